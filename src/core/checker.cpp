@@ -75,26 +75,8 @@ std::string trim(const std::string& s) {
     return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-// "T((-3),1)" -> "T(-3, 1)".
-std::string tidy(const std::string& e) {
-    std::string out;
-    for (std::size_t i = 0; i < e.size(); ++i) {
-        char c = e[i];
-        if (c == '(' && i + 1 < e.size() && e[i + 1] == '-') {
-            std::size_t j = i + 2;
-            while (j < e.size() && (std::isdigit(static_cast<unsigned char>(e[j])) || e[j] == '.' || e[j] == 'e')) ++j;
-            char prev = out.empty() ? '(' : out.back();
-            if (j < e.size() && e[j] == ')' && j > i + 2 && (prev == '(' || prev == ',' || prev == ' ')) {
-                out += e.substr(i + 1, j - i - 1);
-                i = j;
-                continue;
-            }
-        }
-        out += c;
-        if (c == ',' && i + 1 < e.size() && e[i + 1] != ' ') out += ' ';
-    }
-    return trim(out);
-}
+// "T((-3),1)" -> "T(-3, 1)", trimmed (tidy_expr: worksheet.hpp).
+std::string tidy(const std::string& e) { return trim(tidy_expr(e)); }
 
 bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 

@@ -42,7 +42,9 @@ double parse_decimal(const std::string& s) {
     return std::strtod(t.c_str(), nullptr);
 }
 
-// %.*g with '.' whatever the locale, exponent as e5 / e-5.
+}  // namespace
+
+// %.*g with '.' whatever the locale, exponent as e5 / e-5 (declared in expr.hpp).
 std::string g_format(double v, int prec) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*g", prec, v);
@@ -59,6 +61,8 @@ std::string g_format(double v, int prec) {
     }
     return s;
 }
+
+namespace {
 
 // ---- 2. Lexer --------------------------------------------------------------------------------------
 enum class Tok { Num, Ident, Op, End };
@@ -179,6 +183,16 @@ struct Num {
     int col = 1;               // column of the operator / literal / function name
 };
 
+// `out` becomes the binary node (out op rhs), placed at the operator's column `col`.
+void make_binary(Num& out, Num::Op op, int col, Num rhs) {
+    Num n;
+    n.op = op;
+    n.col = col;
+    n.kids.push_back(std::move(out));
+    n.kids.push_back(std::move(rhs));
+    out = std::move(n);
+}
+
 struct Node {
     enum Kind { Call, Inv, Product, Matrix, Power } kind = Call;
     std::string name;          // Call: T, R, S, ...
@@ -294,15 +308,10 @@ public:
             const Token& o = cur();
             if (o.type != Tok::Op || (o.op != '+' && o.op != '-')) return true;
             if (matrix && o.space_before && !o.space_after) return true;  // "[1 -2]": a new entry
-            Num n;
-            n.op = o.op == '+' ? Num::Add : Num::Sub;
-            n.col = o.col;
             ++pos_;
             Num rhs;
             if (!term(rhs, angle, where)) return false;
-            n.kids.push_back(std::move(out));
-            n.kids.push_back(std::move(rhs));
-            out = std::move(n);
+            make_binary(out, o.op == '+' ? Num::Add : Num::Sub, o.col, std::move(rhs));
         }
     }
 
@@ -311,15 +320,10 @@ public:
         for (;;) {
             const Token& o = cur();
             if (o.type != Tok::Op || (o.op != '*' && o.op != '/')) return true;
-            Num n;
-            n.op = o.op == '*' ? Num::Mul : Num::Div;
-            n.col = o.col;
             ++pos_;
             Num rhs;
             if (!unary(rhs, angle, where)) return false;
-            n.kids.push_back(std::move(out));
-            n.kids.push_back(std::move(rhs));
-            out = std::move(n);
+            make_binary(out, o.op == '*' ? Num::Mul : Num::Div, o.col, std::move(rhs));
         }
     }
 
@@ -353,12 +357,7 @@ public:
             bool ok = unary(rhs, angle, where);
             --depth_;
             if (!ok) return false;
-            Num n;
-            n.op = Num::Pow;
-            n.col = o.col;
-            n.kids.push_back(std::move(out));
-            n.kids.push_back(std::move(rhs));
-            out = std::move(n);
+            make_binary(out, Num::Pow, o.col, std::move(rhs));
         }
         return true;
     }

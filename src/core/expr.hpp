@@ -33,5 +33,8 @@ Result<double> eval_number(const std::string& text);    // one number cell: "1/2
 // (an expression that parses but fails to evaluate, e.g. S(1/0), still has a canonical spelling).
 std::string normalize_transform(const std::string& text);
 std::string format_number(double v);                     // shortest round-tripping decimal, "-0" printed as "0"
+// printf's %.*g with '.' as the decimal point whatever the locale and the exponent as e5 / e-5 ("1e+06" ->
+// "1e6"): the base of format_number and of the short numbers in messages (here and in transform2d.cpp).
+std::string g_format(double v, int prec);
 
 }  // namespace tl

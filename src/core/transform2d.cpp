@@ -12,10 +12,10 @@
 #include "transform2d.hpp"
 
 #include <algorithm>
-#include <clocale>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+
+#include "expr.hpp"
 
 namespace tl {
 
@@ -29,22 +29,8 @@ constexpr double kPi = 3.14159265358979323846;
 std::string short_num(double v) {
     if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : (v > 0 ? "infinity" : "-infinity");
     if (std::fabs(v) < 5e-13) v = 0;  // rounding noise such as 1e-17 reads as 0 in a sentence
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", v + 0.0);
-    std::string s(buf);
-    for (char& c : s)
-        if (c == ',') c = '.';  // a non-C locale's decimal comma
-    if (s == "-0") s = "0";
-    // "1e+06" -> "1e6", "1e-05" -> "1e-5"
-    auto e = s.find('e');
-    if (e != std::string::npos) {
-        std::string mant = s.substr(0, e), ex = s.substr(e + 1);
-        bool neg = !ex.empty() && ex[0] == '-';
-        if (!ex.empty() && (ex[0] == '+' || ex[0] == '-')) ex = ex.substr(1);
-        while (ex.size() > 1 && ex[0] == '0') ex = ex.substr(1);
-        s = mant + "e" + (neg ? "-" : "") + ex;
-    }
-    return s;
+    const std::string s = g_format(v + 0.0, 6);  // '.' in any locale, "1e+06" -> "1e6" (expr.hpp)
+    return s == "-0" ? "0" : s;
 }
 
 std::string point_text(double x, double y) { return "(" + short_num(x) + ", " + short_num(y) + ")"; }

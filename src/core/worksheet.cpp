@@ -646,7 +646,9 @@ std::string fmt_display(double v) {
     return buf;
 }
 
-// "T((-3),1)" -> "T(-3, 1)": tidy a substituted expression for display.
+}  // namespace
+
+// "T((-3),1)" -> "T(-3, 1)": tidy a substituted expression for display (declared in worksheet.hpp).
 std::string tidy_expr(const std::string& e) {
     std::string out;
     for (std::size_t i = 0; i < e.size(); ++i) {
@@ -667,6 +669,8 @@ std::string tidy_expr(const std::string& e) {
     }
     return out;
 }
+
+namespace {
 
 std::string plain_matrix(const std::vector<std::vector<double>>& rows) {
     std::string s = "[";

@@ -164,6 +164,9 @@ int line_of(const std::string& json_text, const std::string& pointer);
 nlohmann::json render_text(const std::string& text, const Params& params, std::string* error = nullptr);
 std::string mathml_matrix(const std::vector<std::vector<double>>& rows);  // <math><mrow><mo>[</mo><mtable>…
 std::vector<std::vector<double>> matrix_rows(const Mat3& m);               // rows as printed
+// "T((-3),1)" -> "T(-3, 1)": a substituted expression tidied for display (a parenthesized negative
+// number after '(', ',' or ' ' is shown bare; a space after every comma). Used by render_text and the checker.
+std::string tidy_expr(const std::string& e);
 
 // Every param of variant `variant` (1 = lecture numbers).
 Result<Params> variant_params(const Worksheet& ws, std::uint32_t variant);

@@ -6,8 +6,10 @@
 #include <sstream>
 
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"
 
 using namespace tl;
+using namespace tl::test;
 
 namespace {
 IfsReadError err(const std::string& text) {
@@ -199,30 +201,6 @@ TEST(IfsWrite, NumbersShortestRoundTrip) {
     for (double v : {1.0 / 3, 2.0 / 3, 0.1, 1e-300, 12345.678901234567, -7.0e22})
         EXPECT_EQ(std::strtod(format_ifs_number(v).c_str(), nullptr), v) << v;
 }
-
-namespace {
-void expect_same(const Ifs& a, const Ifs& b) {
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.dim, b.dim);
-    ASSERT_EQ(a.maps.size(), b.maps.size());
-    for (size_t i = 0; i < a.maps.size(); ++i) {
-        EXPECT_EQ(a.maps[i].m, b.maps[i].m) << a.name << " map " << i;
-        EXPECT_EQ(a.maps[i].t, b.maps[i].t) << a.name << " map " << i;
-        EXPECT_EQ(a.maps[i].p, b.maps[i].p) << a.name << " map " << i;
-    }
-}
-void round_trip_file(const std::string& path) {
-    auto f = read_ifs_file(path);
-    ASSERT_TRUE(f.ok()) << f.error();
-    ASSERT_FALSE(f->entries.empty());
-    const std::string text = write_ifs(f->entries, "round trip of " + path);
-    auto g = read_ifs(text);
-    ASSERT_TRUE(g.ok()) << g.error() << "\n" << text;
-    ASSERT_EQ(f->entries.size(), g->entries.size());
-    for (size_t i = 0; i < f->entries.size(); ++i) expect_same(f->entries[i], g->entries[i]);
-    EXPECT_EQ(write_ifs(g->entries, "round trip of " + path), text);  // writing is a fixed point
-}
-}  // namespace
 
 TEST(IfsWrite, RoundTripLibrary) {
     round_trip_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/classic.ifs");

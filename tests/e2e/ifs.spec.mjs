@@ -3,24 +3,7 @@
 // Import/export, keyboard-only use and bad input are in ifs-io.spec.mjs.
 import assert from 'node:assert/strict';
 import { labTest, canvasPixels, pixelStats, pixelDiff } from './harness.mjs';
-
-const editorValue = (page, map, k) => page.getByLabel(`map ${map} ${k}`, { exact: true }).inputValue();
-// Wait until the progressive render has all its points (the status carries data-done).
-const waitDone = (page) => page.waitForFunction(() => document.getElementById('ifs-status')?.dataset.done === 'true', null, { timeout: 60000 });
-// Type a point count into the iterations control (as a person would) — fewer points, faster tests.
-async function usePoints(page, n) {
-  await page.getByLabel('Points (type any number)').fill(String(n));
-  await page.getByLabel('Points (type any number)').press('Enter');
-}
-// Fraction of pixels where some channel differs by more than `thr` (progressive renders on several
-// workers differ in the last grey level from run to run; a moved map changes whole regions).
-function bigDiff(a, b, thr = 60) {
-  let n = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    if (Math.abs(a.data[i] - b.data[i]) > thr || Math.abs(a.data[i + 1] - b.data[i + 1]) > thr || Math.abs(a.data[i + 2] - b.data[i + 2]) > thr) n++;
-  }
-  return n / (a.data.length / 4);
-}
+import { editorValue, waitDone, usePoints, bigDiff } from './ifs-util.mjs';
 
 labTest('choosing the fern draws a non-blank attractor with one parallelogram per map', '#fig=ifs', async ({ page, lab }) => {
   await page.getByLabel('Library entry').selectOption({ label: 'Fern' });

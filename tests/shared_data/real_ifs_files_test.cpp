@@ -5,21 +5,14 @@
 // covered by project-owned inputs in tests/core/ifs_file_test.cpp everywhere.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "ifs.hpp"
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"  // tests/core: slurp, expect_same, round_trip_file
 
 using namespace tl;
+using namespace tl::test;
 
 namespace {
-std::string slurp(const std::string& path) {
-    std::ifstream f(path);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
 // Entry count of a real file counted independently of the reader: the '{' outside comments.
 int count_braces(const std::string& text) {
     int n = 0;
@@ -30,30 +23,6 @@ int count_braces(const std::string& text) {
         else if (c == '{' && !comment) ++n;
     }
     return n;
-}
-}  // namespace
-
-namespace {
-void expect_same(const Ifs& a, const Ifs& b) {
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.dim, b.dim);
-    ASSERT_EQ(a.maps.size(), b.maps.size());
-    for (size_t i = 0; i < a.maps.size(); ++i) {
-        EXPECT_EQ(a.maps[i].m, b.maps[i].m) << a.name << " map " << i;
-        EXPECT_EQ(a.maps[i].t, b.maps[i].t) << a.name << " map " << i;
-        EXPECT_EQ(a.maps[i].p, b.maps[i].p) << a.name << " map " << i;
-    }
-}
-void round_trip_file(const std::string& path) {
-    auto f = read_ifs_file(path);
-    ASSERT_TRUE(f.ok()) << f.error();
-    ASSERT_FALSE(f->entries.empty());
-    const std::string text = write_ifs(f->entries, "round trip of " + path);
-    auto g = read_ifs(text);
-    ASSERT_TRUE(g.ok()) << g.error() << "\n" << text;
-    ASSERT_EQ(f->entries.size(), g->entries.size());
-    for (size_t i = 0; i < f->entries.size(); ++i) expect_same(f->entries[i], g->entries[i]);
-    EXPECT_EQ(write_ifs(g->entries, "round trip of " + path), text);  // writing is a fixed point
 }
 }  // namespace
 

@@ -27,6 +27,20 @@ function parsePoint(text) {
   return p.every(Number.isFinite) ? p : null;
 }
 
+// The markup of one result panel ('a' or 'b'); update() fills it in.
+function panelHtml(k) {
+  return `
+        <figure class="panel panel-${k}">
+          <figcaption>
+            <h2 class="panel-title"></h2>
+            <div class="product-math" aria-live="polite"></div>
+            <p class="mapping"></p>
+          </figcaption>
+          <div class="plot-slot"></div>
+          <p class="caption"></p>
+        </figure>`;
+}
+
 export function mount(container, { core, params = new URLSearchParams() } = {}) {
   const point = parsePoint(params.get('point')) || [1, 1];
   const root = document.createElement('section');
@@ -51,35 +65,17 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
           <code>T(3,1)</code>, <code>S(2,2)</code>, <code>R(30)</code>, <code>H(0.5,0)</code>, <code>T(3,1) S(2,2)</code>.</p>
         <p class="deeplink-row"><a class="deeplink" href="#fig=compose">Link to this figure</a></p>
       </div>
-      <div class="compose-panels">
-        <figure class="panel panel-a">
-          <figcaption>
-            <h2 class="panel-title"></h2>
-            <div class="product-math" aria-live="polite"></div>
-            <p class="mapping"></p>
-          </figcaption>
-          <div class="plot-slot"></div>
-          <p class="caption"></p>
-        </figure>
-        <figure class="panel panel-b">
-          <figcaption>
-            <h2 class="panel-title"></h2>
-            <div class="product-math" aria-live="polite"></div>
-            <p class="mapping"></p>
-          </figcaption>
-          <div class="plot-slot"></div>
-          <p class="caption"></p>
-        </figure>
+      <div class="compose-panels">${panelHtml('a')}${panelHtml('b')}
       </div>
     </div>`;
   container.appendChild(root);
 
-  const first = createMatrixEditor(root.querySelector('.slot-first'), {
-    core, name: 'First', title: 'Applied first', value: core.evalTransform(DEFAULT_FIRST).matrix, onChange: update,
+  // The two editors differ only in their slot, name, title and default expression.
+  const editor = (slot, name, title, expression) => createMatrixEditor(root.querySelector(`.slot-${slot}`), {
+    core, name, title, value: core.evalTransform(expression).matrix, onChange: update,
   });
-  const then = createMatrixEditor(root.querySelector('.slot-then'), {
-    core, name: 'Then', title: 'Applied second', value: core.evalTransform(DEFAULT_THEN).matrix, onChange: update,
-  });
+  const first = editor('first', 'First', 'Applied first', DEFAULT_FIRST);
+  const then = editor('then', 'Then', 'Applied second', DEFAULT_THEN);
   first.setExpression(params.get('first') || DEFAULT_FIRST, { silent: true });
   then.setExpression(params.get('then') || DEFAULT_THEN, { silent: true });
 
