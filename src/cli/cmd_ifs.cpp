@@ -1,6 +1,7 @@
 // cmd_ifs.cpp — the IFS subcommands of the native tool:
 //   render   FILE.ifs [--entry NAME] --out OUT.png [--size N] [--points N] [--seed S] [--deterministic K]
-//            [--bounds xmin,xmax,ymin,ymax] [--mode given|equal|det] [--colour color|density|ink] ...
+//            [--adaptive [--piece-size PX] [--max-pieces N]] [--bounds xmin,xmax,ymin,ymax]
+//            [--mode given|equal|det] [--colour color|density|ink] ...
 //   ifs-info FILE.ifs [--json]        entries, maps, probabilities, contraction factors, dimension, warnings
 //   bench    [--json]                 chaos-game throughput: one-walker baseline vs the lab's engine
 //   points   FILE.ifs [--entry NAME] [--n N] [--seed S]   first N chaos-game points (parity reference)
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -74,6 +76,9 @@ struct RenderArgs {
     int size = 512, burn_in = 20, walkers = 8;
     uint64_t points = 0, seed = 1;
     int deterministic = -1;
+    bool adaptive = false;                 // adaptive deterministic pieces (2D), down to piece_size pixels
+    std::string piece_size, max_pieces;    // parsed in render() (defaults 1 pixel, kDefaultPieceCap)
+    bool piece_size_given = false, max_pieces_given = false;
     double gamma = 2.2, brightness = 1.0, yaw = 30, pitch = 20;
 };
 
@@ -255,6 +260,31 @@ int render(const RenderArgs& a) {
     for (const auto& w : v.warnings)
         if (w.find("negative probability") == std::string::npos) std::cerr << "warning: entry '" << ifs.name << "': " << w << "\n";
 
+    double piece_px = 1;
+    size_t cap = kDefaultPieceCap;
+    if (a.piece_size_given && !a.adaptive) return bad("--piece-size " + a.piece_size + ": only with --adaptive");
+    if (a.max_pieces_given && !a.adaptive) return bad("--max-pieces " + a.max_pieces + ": only with --adaptive");
+    if (a.adaptive) {
+        if (a.deterministic >= 0) return bad("--adaptive and --deterministic K exclude each other: choose one");
+        if (ifs.dim != 2)
+            return bad("--adaptive draws 2D IFS only; entry '" + ifs.name + "' is 3D: use --deterministic K");
+        if (a.piece_size_given) {
+            char* end = nullptr;
+            const double v = std::strtod(a.piece_size.c_str(), &end);
+            if (end == a.piece_size.c_str() || *end != '\0' || !std::isfinite(v) || !(v > 0))
+                return bad("--piece-size '" + a.piece_size + "': must be a number of pixels > 0 (e.g. 1 or 0.5)");
+            piece_px = v;
+        }
+        if (a.max_pieces_given) {
+            const bool digits = !a.max_pieces.empty() && a.max_pieces.size() <= 10 &&
+                                a.max_pieces.find_first_not_of("0123456789") == std::string::npos;
+            const unsigned long long v = digits ? std::strtoull(a.max_pieces.c_str(), nullptr, 10) : 0;
+            if (v < 1 || v > 1000000000ull)
+                return bad("--max-pieces '" + a.max_pieces + "': must be a whole number 1..1000000000");
+            cap = size_t(v);
+        }
+    }
+
     const glm::dmat4 proj = ifs.dim == 3 ? oblique_projection(a.yaw, a.pitch) : glm::dmat4(1.0);
     const int W = a.size, H = a.size;
     Bounds2 view;
@@ -267,7 +297,35 @@ int render(const RenderArgs& a) {
     if (shaded) return render3d_shaded(ifs, a, proj, have_bounds, view);
     const int planes = std::min<int>(int(ifs.maps.size()), 64);
     Histogram h;
-    if (a.deterministic >= 0) {
+    std::string adaptive_note;
+    if (a.adaptive) {
+        // Adaptive deterministic pieces: every f_{i1}∘…∘f_{ik}(start) subdivided until it is at most
+        // piece_px pixels across. The view frames the attractor as the chaos game does (same view).
+        auto bb = attractor_bounds(ifs, 400000, a.seed);
+        if (!bb) return bad(bb.error());
+        Bounds2 b = bb.value();
+        if (!(b.width() > 0)) { b.xmin -= 1e-3; b.xmax += 1e-3; }
+        if (!(b.height() > 0)) { b.ymin -= 1e-3; b.ymax += 1e-3; }
+        Polygon start;
+        if (a.start == "square") start = unit_square();
+        else if (a.start == "triangle") start = unit_triangle();
+        else if (a.start == "box") start = rect_polygon(b);
+        else return bad("--start '" + a.start + "': expected box, square or triangle");
+        if (!have_bounds) view = frame_view(bb.value(), W, H, 0.04);
+        h = Histogram::make(W, H, view, planes);
+        const double size = piece_px * pixel_size(view, W, H);
+        auto st = rasterize_adaptive(ifs, start, size, h, cap);
+        if (!st) {
+            std::string e = st.error();
+            const std::string cap_hint = "raise the cap";
+            if (const size_t at = e.find(cap_hint); at != std::string::npos) e.insert(at + cap_hint.size(), " (--max-pieces N)");
+            return bad("--adaptive: " + e);
+        }
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "adaptive: %zu pieces, each at most %.6g px (%.6g) across, levels %d..%d\n",
+                      st->pieces, piece_px, size, st->min_level, st->max_level);
+        adaptive_note = buf;
+    } else if (a.deterministic >= 0) {
         // Start shape: the attractor's bounding box (default), or the unit square / triangle.
         std::vector<Polygon> polys;
         std::vector<int> first;
@@ -346,13 +404,13 @@ int render(const RenderArgs& a) {
     t.mode = tone.value();
     t.gamma = a.gamma;
     t.brightness = a.brightness;
-    if (a.deterministic >= 0) t.gamma = 1e9;  // flat fill: every covered pixel at full colour
+    if (a.deterministic >= 0 || a.adaptive) t.gamma = 1e9;  // flat fill: every covered pixel at full colour
     std::vector<uint8_t> rgba = tonemap(h, t);
     if (!stbi_write_png(a.out.c_str(), W, H, 4, rgba.data(), W * 4)) return bad("cannot write " + a.out);
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s: %dx%d, view x %.6g..%.6g, y %.6g..%.6g, %zu pixels covered\n", a.out.c_str(),
                   W, H, view.xmin, view.xmax, view.ymin, view.ymax, h.covered());
-    std::cout << buf;
+    std::cout << buf << adaptive_note;
     return 0;
 }
 
@@ -539,7 +597,7 @@ int points_cmd(const std::string& path, const std::string& entry, uint64_t n, ui
 void register_ifs_commands(CLI::App& app) {
     // render
     auto ra = std::make_shared<RenderArgs>();
-    CLI::App* r = app.add_subcommand("render", "render an IFS attractor to a PNG (chaos game, or --deterministic K)");
+    CLI::App* r = app.add_subcommand("render", "render an IFS attractor to a PNG (chaos game, --deterministic K or --adaptive)");
     r->add_option("file", ra->file, "a Fractint .ifs file")->required();
     r->add_option("--entry", ra->entry, "entry name (default: the first entry)");
     r->add_option("--out", ra->out, "output PNG")->required();
@@ -549,7 +607,12 @@ void register_ifs_commands(CLI::App& app) {
     r->add_option("--burn-in", ra->burn_in, "unplotted iterations per walker (default 20)");
     r->add_option("--walkers", ra->walkers, "independent walkers (default 8)");
     r->add_option("--deterministic", ra->deterministic, "draw level K of the deterministic algorithm instead");
-    r->add_option("--start", ra->start, "deterministic start shape: box (attractor's bounding box, default), square, triangle");
+    r->add_flag("--adaptive", ra->adaptive,
+                "2D: the adaptive deterministic algorithm instead: subdivide every piece until it is at most "
+                "--piece-size pixels across (agrees with the chaos game even where fixed levels stay coarse, e.g. the fern)");
+    CLI::Option* piece_size = r->add_option("--piece-size", ra->piece_size, "with --adaptive: largest piece size in pixels (default 1)")->type_name("PX");
+    CLI::Option* max_pieces = r->add_option("--max-pieces", ra->max_pieces, "with --adaptive: piece cap, an error beyond it (default 2000000)")->type_name("N");
+    r->add_option("--start", ra->start, "deterministic/adaptive start shape: box (attractor's bounding box, default), square, triangle");
     r->add_option("--bounds", ra->bounds, "view window xmin,xmax,ymin,ymax (default: frame the attractor)");
     r->add_option("--mode", ra->mode, "probabilities: given (default), equal, det");
     r->add_option("--colour,--color", ra->colour, "color (by map, 2D default), density, ink (black on white), shaded (3D default: depth-buffered, lit)");
@@ -557,7 +620,11 @@ void register_ifs_commands(CLI::App& app) {
     r->add_option("--brightness", ra->brightness, "tone-mapping brightness (default 1)");
     r->add_option("--yaw", ra->yaw, "3D: view yaw in degrees (default 30)");
     r->add_option("--pitch", ra->pitch, "3D: view pitch in degrees (default 20)");
-    r->callback([ra] { render(*ra); });
+    r->callback([ra, piece_size, max_pieces] {
+        ra->piece_size_given = piece_size->count() > 0;
+        ra->max_pieces_given = max_pieces->count() > 0;
+        render(*ra);
+    });
 
     // ifs-info
     auto ipath = std::make_shared<std::string>();

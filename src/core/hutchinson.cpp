@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace tl {
 
@@ -103,7 +104,120 @@ Result<std::vector<Level>> hutchinson_levels(const Ifs& ifs, const Polygon& star
     return levels;
 }
 
-// ---- 4. Rasterizing ------------------------------------------------------------------------------------------
+// ---- 4. Adaptive pieces ----------------------------------------------------------------------------------------
+namespace {
+constexpr int kMaxAdaptiveDepth = 100000;  // a piece still too large after this many compositions: error
+
+std::string num(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+// "; map 2 does not contract (factor 1.2 >= 1), so its pieces need not shrink" for every such map, or "".
+std::string non_contracting_hint(const Ifs& ifs) {
+    std::string s;
+    for (size_t i = 0; i < ifs.maps.size(); ++i) {
+        const double f = contraction_factor(ifs.maps[i], ifs.dim);
+        if (!(f < 1.0)) s += "; map " + std::to_string(i + 1) + " does not contract (factor " + num(f) + " >= 1)";
+    }
+    if (!s.empty()) s += ", so its pieces need not shrink";
+    return s;
+}
+}  // namespace
+
+double polygon_diameter(const Polygon& p) {
+    double d2 = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+        for (size_t j = i + 1; j < p.size(); ++j) {
+            const double dx = p[i].x - p[j].x, dy = p[i].y - p[j].y, q = dx * dx + dy * dy;
+            if (std::isnan(q)) return q;  // a NaN vertex (overflowed piece): NaN, never "small enough"
+            d2 = std::max(d2, q);
+        }
+    return std::sqrt(d2);
+}
+
+double pixel_size(const Bounds2& view, int width, int height) {
+    if (width <= 0 || height <= 0) return 0;
+    return std::max(view.width() / width, view.height() / height);
+}
+
+namespace {
+// The adaptive traversal: calls emit(polygon, first, depth) for every piece in lexicographic word order;
+// an empty string on success, else the error message.
+template <class Emit>
+std::string adaptive_walk(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap, Emit&& emit) {
+    if (ifs.maps.empty()) return "the IFS has no maps: add at least one map";
+    for (size_t i = 0; i < ifs.maps.size(); ++i) {
+        const IfsMap& f = ifs.maps[i];
+        bool finite = true;
+        for (double v : f.m) finite = finite && std::isfinite(v);
+        for (double v : f.t) finite = finite && std::isfinite(v);
+        if (!finite) return "map " + std::to_string(i + 1) + " has a coefficient that is not finite";
+    }
+    if (start.size() < 2) return "the start shape needs at least 2 vertices";
+    if (!(max_piece_size > 0) || !std::isfinite(max_piece_size))
+        return "the piece size " + num(max_piece_size) + " must be a finite number > 0";
+    for (const Vec2& v : start)
+        if (!std::isfinite(v.x) || !std::isfinite(v.y)) return "the start shape has a vertex that is not finite";
+
+    // Depth-first over the words i1 i2 … ik: one frame per level of the current word (memory = depth).
+    struct Frame { IfsMap map; int first; int next; };
+    std::vector<Frame> stack;
+    const int m = int(ifs.maps.size());
+    Polygon poly(start.size());
+    size_t emitted = 0;
+    std::string error;
+    // Emits the piece of `map` or pushes a frame to subdivide it; false on an error.
+    auto examine = [&](const IfsMap& map, int depth, int first) {
+        for (size_t i = 0; i < start.size(); ++i) poly[i] = map.apply(start[i]);
+        const double d = polygon_diameter(poly);
+        if (d <= max_piece_size) {
+            if (emitted >= cap) {
+                error = "the adaptive deterministic algorithm needs more than " + std::to_string(cap) +
+                        " pieces to make every piece at most " + num(max_piece_size) + " across" +
+                        non_contracting_hint(ifs) + ": choose a larger piece size or raise the cap";
+                return false;
+            }
+            ++emitted;
+            emit(poly, first, depth);
+            return true;
+        }
+        if (depth >= kMaxAdaptiveDepth) {
+            error = "the adaptive deterministic algorithm reached level " + std::to_string(depth) +
+                    " with a piece still " + num(d) + " across (more than " + num(max_piece_size) + ")" +
+                    non_contracting_hint(ifs) + ": choose a larger piece size or maps that contract";
+            return false;
+        }
+        stack.push_back(Frame{map, first, 0});
+        return true;
+    };
+    if (!examine(IfsMap{}, 0, -1)) return error;
+    while (!stack.empty()) {
+        Frame& top = stack.back();
+        if (top.next == m) { stack.pop_back(); continue; }
+        const int j = top.next++;
+        const IfsMap child = compose(ifs.maps[size_t(j)], top.map);  // first f_j, then the word so far
+        const int first = stack.size() == 1 ? j : top.first;
+        if (!examine(child, int(stack.size()), first)) return error;
+    }
+    return "";
+}
+}  // namespace
+
+Result<Level> hutchinson_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap) {
+    Level out;
+    const std::string error = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon& p, int first, int depth) {
+        out.pieces.push_back(p);
+        out.first.push_back(first);
+        out.depth.push_back(depth);
+        out.level = std::max(out.level, depth);
+    });
+    if (!error.empty()) return Result<Level>::fail(error);
+    return out;
+}
+
+// ---- 5. Rasterizing ------------------------------------------------------------------------------------------
 namespace {
 // double -> int without undefined behaviour for huge or NaN values (clamped to +-2^30).
 int clampi(double v) {
@@ -188,29 +302,33 @@ void outline(Histogram& h, const std::vector<Vec2>& p, int first) {
 }
 }  // namespace
 
+namespace {
+// One piece into h (world coordinates; px is scratch space).
+void rasterize_piece(Histogram& h, const Polygon& poly, int first, std::vector<Vec2>& px) {
+    if (poly.empty()) return;
+    const double sx = h.width / h.view.width(), sy = h.height / h.view.height();
+    px.clear();
+    bool finite = true;
+    double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
+    for (const Vec2& v : poly) {
+        const Vec2 q((v.x - h.view.xmin) * sx, (h.view.ymax - v.y) * sy);
+        if (!std::isfinite(q.x) || !std::isfinite(q.y)) finite = false;
+        minx = std::min(minx, q.x); maxx = std::max(maxx, q.x);
+        miny = std::min(miny, q.y); maxy = std::max(maxy, q.y);
+        px.push_back(q);
+    }
+    if (!finite || maxx < 0 || maxy < 0 || minx > h.width || miny > h.height) return;
+    h.plotted += 1;
+    fill(h, px, first);      // pixel centres inside
+    outline(h, px, first);   // and the pixels the boundary passes through (no gaps for thin pieces)
+}
+}  // namespace
+
 void rasterize_level(const Level& level, Histogram& h) {
     if (h.width <= 0 || h.height <= 0 || !h.view.valid()) return;
-    const double sx = h.width / h.view.width(), sy = h.height / h.view.height();
     std::vector<Vec2> px;
-    for (size_t k = 0; k < level.pieces.size(); ++k) {
-        const Polygon& poly = level.pieces[k];
-        if (poly.empty()) continue;
-        const int first = k < level.first.size() ? level.first[k] : -1;
-        px.clear();
-        bool finite = true;
-        double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
-        for (const Vec2& v : poly) {
-            const Vec2 q((v.x - h.view.xmin) * sx, (h.view.ymax - v.y) * sy);
-            if (!std::isfinite(q.x) || !std::isfinite(q.y)) finite = false;
-            minx = std::min(minx, q.x); maxx = std::max(maxx, q.x);
-            miny = std::min(miny, q.y); maxy = std::max(maxy, q.y);
-            px.push_back(q);
-        }
-        if (!finite || maxx < 0 || maxy < 0 || minx > h.width || miny > h.height) continue;
-        h.plotted += 1;
-        fill(h, px, first);      // pixel centres inside
-        outline(h, px, first);   // and the pixels the boundary passes through (no gaps for thin pieces)
-    }
+    for (size_t k = 0; k < level.pieces.size(); ++k)
+        rasterize_piece(h, level.pieces[k], k < level.first.size() ? level.first[k] : -1, px);
 }
 
 Result<Mask> deterministic_mask(const Ifs& ifs, const Polygon& start, int level, int width, int height,
@@ -223,6 +341,34 @@ Result<Mask> deterministic_mask(const Ifs& ifs, const Polygon& start, int level,
     if (!l) return R::fail(l.error());
     Histogram h = Histogram::make(width, height, view);
     rasterize_level(l.value(), h);
+    return mask_from_histogram(h);
+}
+
+Result<AdaptiveStats> rasterize_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, Histogram& h,
+                                         size_t cap) {
+    using R = Result<AdaptiveStats>;
+    if (h.width <= 0 || h.height <= 0 || !h.view.valid()) return R::fail("the histogram has no pixels or no valid view");
+    AdaptiveStats st;
+    std::vector<Vec2> px;  // pieces are drawn as they come (no piece list in memory)
+    const std::string error = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon& p, int first, int depth) {
+        rasterize_piece(h, p, first, px);
+        ++st.pieces;
+        st.min_level = std::min(st.min_level, depth);
+        st.max_level = std::max(st.max_level, depth);
+    });
+    if (!error.empty()) return R::fail(error);
+    return st;
+}
+
+Result<Mask> deterministic_mask_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, int width,
+                                         int height, const Bounds2& view, size_t cap) {
+    using R = Result<Mask>;
+    if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+        return R::fail("mask size " + std::to_string(width) + "x" + std::to_string(height) + " must be 1..16384");
+    if (!view.valid()) return R::fail("the view window must have finite xmin < xmax and ymin < ymax");
+    Histogram h = Histogram::make(width, height, view);
+    auto st = rasterize_adaptive(ifs, start, max_piece_size, h, cap);
+    if (!st) return R::fail(st.error());
     return mask_from_histogram(h);
 }
 

@@ -1,5 +1,5 @@
 // ifs_cli_test.cpp — the native tool's IFS subcommands run as a process: render (PNG, y up, seeds,
-// deterministic levels, 3D, bad input), ifs-info (JSON shape, real files), bench, points.
+// deterministic levels, adaptive pieces, 3D, bad input), ifs-info (JSON shape, real files), bench, points.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,6 +121,77 @@ TEST(CliRender, DeterministicLevelsAndAgreementWithChaos) {
     EXPECT_EQ(big.code, 2);
     EXPECT_NE(big.err.find("8^12"), std::string::npos) << big.err;
     EXPECT_NE(big.err.find("choose level <="), std::string::npos) << big.err;
+}
+
+TEST(CliRender, AdaptiveFernAgreesWithChaos) {
+    // --adaptive subdivides every piece down to one pixel: the fern, which fixed levels leave coarse,
+    // covers the same pixels as the chaos game (both frame the attractor the same way: same view).
+    const std::string d = tmp("fern_adaptive.png"), c = tmp("fern_chaos.png");
+    auto r1 = run_cli({"render", kLib, "--entry", "fern", "--out", d, "--size", "256", "--adaptive", "--colour", "ink"});
+    ASSERT_EQ(r1.code, 0) << r1.err;
+    auto r2 = run_cli({"render", kLib, "--entry", "fern", "--out", c, "--size", "256", "--colour", "ink"});
+    ASSERT_EQ(r2.code, 0) << r2.err;
+    auto view = [](const std::string& out) { const size_t a = out.find("view"), b = out.find(", ", out.find(", y")); return out.substr(a, b - a); };
+    EXPECT_EQ(view(r1.out), view(r2.out));
+    // "adaptive: 201037 pieces, each at most 1 px (0.042) across, levels 3..35"
+    const size_t at = r1.out.find("adaptive: ");
+    ASSERT_NE(at, std::string::npos) << r1.out;
+    unsigned long pieces = 0;
+    double px = 0, world = 0;
+    int lo = -1, hi = -1;
+    ASSERT_EQ(std::sscanf(r1.out.c_str() + at, "adaptive: %lu pieces, each at most %lf px (%lf) across, levels %d..%d",
+                          &pieces, &px, &world, &lo, &hi), 5) << r1.out;
+    EXPECT_GT(pieces, 50000u);
+    EXPECT_EQ(px, 1.0);
+    EXPECT_LT(lo + 20, hi) << "the frond goes much deeper than the stem";
+    Png a = load_png(d), b = load_png(c);
+    ASSERT_EQ(a.w, 256);
+    ASSERT_EQ(b.w, 256);
+    auto inked = [](const Png& p, int x, int y) { return p.rgba[(size_t(y) * 256 + size_t(x)) * 4] < 200; };
+    size_t inter = 0, uni = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            inter += inked(a, x, y) && inked(b, x, y);
+            uni += inked(a, x, y) || inked(b, x, y);
+        }
+    ASSERT_GT(uni, 5000u);
+    EXPECT_GE(double(inter) / double(uni), 0.9) << inter << " / " << uni;
+    // a finer --piece-size makes more pieces
+    auto fine = run_cli({"render", kLib, "--entry", "fern", "--out", tmp("fern_fine.png"), "--size", "128", "--adaptive",
+                         "--piece-size", "0.5"});
+    ASSERT_EQ(fine.code, 0) << fine.err;
+    EXPECT_NE(fine.out.find("each at most 0.5 px"), std::string::npos) << fine.out;
+}
+
+TEST(CliRender, AdaptiveBadValuesExit2) {
+    const std::string out = tmp("bad_adaptive.png");
+    for (const char* v : {"0", "-1", "nan", "inf", "abc", "1x", ""}) {
+        auto r = run_cli({"render", kLib, "--entry", "fern", "--out", out, "--adaptive", "--piece-size", v});
+        EXPECT_EQ(r.code, 2) << "'" << v << "'";
+        EXPECT_NE(r.err.find("--piece-size '" + std::string(v) + "': must be a number of pixels > 0"), std::string::npos) << r.err;
+    }
+    auto cap = run_cli({"render", kLib, "--entry", "fern", "--out", out, "--adaptive", "--max-pieces", "100"});
+    EXPECT_EQ(cap.code, 2);
+    EXPECT_NE(cap.err.find("needs more than 100 pieces"), std::string::npos) << cap.err;
+    EXPECT_NE(cap.err.find("--max-pieces N"), std::string::npos) << cap.err;
+    for (const char* v : {"0", "-5", "x", "99999999999"}) {
+        auto r = run_cli({"render", kLib, "--entry", "fern", "--out", out, "--adaptive", "--max-pieces", v});
+        EXPECT_EQ(r.code, 2) << v;
+        EXPECT_NE(r.err.find("--max-pieces"), std::string::npos) << r.err;
+    }
+    auto nc = run_cli({"render", kQuirks, "--entry", "flip", "--out", out, "--size", "64", "--adaptive"});
+    EXPECT_EQ(nc.code, 2);
+    EXPECT_NE(nc.err.find("map 2 does not contract"), std::string::npos) << nc.err;
+    EXPECT_NE(nc.err.find("--adaptive: the adaptive deterministic algorithm"), std::string::npos) << nc.err;
+    auto both = run_cli({"render", kLib, "--out", out, "--adaptive", "--deterministic", "3"});
+    EXPECT_EQ(both.code, 2);
+    EXPECT_NE(both.err.find("exclude each other"), std::string::npos) << both.err;
+    auto alone = run_cli({"render", kLib, "--out", out, "--piece-size", "1"});
+    EXPECT_EQ(alone.code, 2);
+    EXPECT_NE(alone.err.find("only with --adaptive"), std::string::npos) << alone.err;
+    auto three = run_cli({"render", kLib3, "--entry", "menger", "--out", out, "--adaptive"});
+    EXPECT_EQ(three.code, 2);
+    EXPECT_NE(three.err.find("2D IFS only"), std::string::npos) << three.err;
 }
 
 TEST(CliRender, ThreeDEntries) {
