@@ -39,6 +39,7 @@
 
 #include "camera3d.hpp"
 #include "chaos.hpp"
+#include "cube_mesh.hpp"
 #include "hutchinson.hpp"
 #include "ifs.hpp"
 #include "ifs_file.hpp"
@@ -51,6 +52,7 @@ namespace {
 
 constexpr double kMaxRunPerCall = 50e6;      // points per run() call: keeps one call well under a second
 constexpr size_t kMaxCubes = 400000;         // Menger level 4 = 160,000 fits; level 5 (3.2 M) does not
+constexpr size_t kCoarseAbove = 20000;       // more cubes than this: level k-1 is kept for camera moves
 constexpr size_t kMax2dPieces = 300000;      // deterministic 2D levels
 constexpr int kMaxPlanes = 12;               // per-map colour planes (more maps fold into the last one)
 constexpr int kMaxImageSide = 8192;          // PNG export
@@ -633,35 +635,50 @@ public:
         o.set("count", double(xyzm.size() / 4));
         return o;
     }
-    // Level k of the deterministic algorithm started from the attractor's bounding box, as cubes
-    // (one instance per piece). { ok, count, error } — error when m^k exceeds the cap.
+    // Level k of the deterministic algorithm started from the attractor's box, as cubes drawn as one
+    // mesh of their visible surface; above kCoarseAbove pieces also level k-1 (drawn while the camera
+    // moves: setCoarse). { ok, count (pieces), faces, visibleFaces, triangles, coarseLevel (-1: none),
+    // coarseCount, buildMs, error } — error when m^k exceeds the cap (the previous cubes stay).
     val setCubes(int level) {
         if (!has_ifs_) return failure("no IFS");
+        const double t0 = emscripten_get_now();
         auto pieces = tl::level_pieces(ifs_, level, kMaxCubes);
         if (!pieces.ok()) return failure(pieces.error());
-        // B maps the unit cube onto the box: x -> lo + (hi - lo) * x
-        const glm::dvec3 size = box_.hi - box_.lo;
-        std::vector<tl::web::CubeInstance> cubes;
-        cubes.reserve(pieces.value().size());
-        for (const auto& pc : pieces.value()) {
-            const auto& M = pc.map;  // row-major linear part m, translation t
-            tl::web::CubeInstance ci{};
-            for (int r = 0; r < 3; ++r) {
-                ci.col0[r] = float(M.m[3 * r + 0] * size.x);
-                ci.col1[r] = float(M.m[3 * r + 1] * size.y);
-                ci.col2[r] = float(M.m[3 * r + 2] * size.z);
-                ci.t[r] = float(M.m[3 * r + 0] * box_.lo.x + M.m[3 * r + 1] * box_.lo.y + M.m[3 * r + 2] * box_.lo.z + M.t[r]);
+        // started from the exact invariant box so that neighbouring pieces share whole faces
+        const tl::Bounds3 start = tl::invariant_box(ifs_, box_);
+        mesh_[0] = tl::build_cube_mesh(pieces.value(), start);
+        renderer_.set_mesh(0, mesh_[0].vertices, mesh_[0].indices, int(ifs_.maps.size()));
+        coarse_level_ = -1;
+        mesh_[1] = tl::CubeMesh{};
+        if (pieces.value().size() > kCoarseAbove && level > 0) {
+            auto coarser = tl::level_pieces(ifs_, level - 1, kMaxCubes);
+            if (coarser.ok()) {
+                mesh_[1] = tl::build_cube_mesh(coarser.value(), start);
+                renderer_.set_mesh(1, mesh_[1].vertices, mesh_[1].indices, int(ifs_.maps.size()));
+                coarse_level_ = level - 1;
             }
-            ci.map = float(std::max(0, pc.first));
-            cubes.push_back(ci);
         }
-        renderer_.set_cubes(cubes, int(ifs_.maps.size()));
+        renderer_.use_mesh(0);
         renderer_.show_points(false);
         val o = val::object();
         o.set("ok", true);
-        o.set("count", double(cubes.size()));
+        o.set("count", double(mesh_[0].pieces));
+        o.set("faces", double(mesh_[0].faces_total));
+        o.set("visibleFaces", double(mesh_[0].faces_visible));
+        o.set("triangles", double(mesh_[0].indices.size() / 3));
+        o.set("coarseLevel", coarse_level_);
+        o.set("coarseCount", double(mesh_[1].pieces));
+        o.set("buildMs", emscripten_get_now() - t0);
         return o;
     }
+    // Draw the coarser level (while the camera moves) or the chosen one; false when there is none.
+    bool setCoarse(bool coarse) {
+        const bool can = coarse && coarse_level_ >= 0;
+        renderer_.use_mesh(can ? 1 : 0);
+        return can;
+    }
+    // Triangles the last draw sent to WebGL (the faces turned towards the eye).
+    double sentTriangles() const { return double(sent_) / 3.0; }
     void showPoints(bool p) { renderer_.show_points(p); }
     void setPointSize(double s) { renderer_.set_point_size(float(std::clamp(s, 1.0, 8.0))); }
     void rotate(double dyaw, double dpitch) { camera_.rotate(dyaw, dpitch); }
@@ -685,6 +702,10 @@ public:
         renderer_.fit(w, h);
         const glm::mat4 view(camera_.view());
         const glm::mat4 proj(camera_.projection(double(w) / double(h)));
+        auto ranges = tl::visible_ranges(mesh_[renderer_.active_mesh()], camera_.eye());  // faces turned away: not sent
+        sent_ = 0;
+        for (const auto& r : ranges) sent_ += r.count;
+        renderer_.set_visible(std::move(ranges));
         renderer_.draw(&view[0][0], &proj[0][0]);
     }
 
@@ -692,6 +713,9 @@ private:
     tl::web::Ifs3dRenderer renderer_;
     tl::Ifs ifs_;
     tl::Bounds3 box_;
+    tl::CubeMesh mesh_[2];                   // the chosen level and one coarser (for the per-frame visible ranges)
+    int coarse_level_ = -1;
+    size_t sent_ = 0;
     bool has_ifs_ = false;
     tl::OrbitCamera camera_;
 };
@@ -757,6 +781,8 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("setIfs", &IfsLab3D::setIfs)
         .function("setPoints", &IfsLab3D::setPoints)
         .function("setCubes", &IfsLab3D::setCubes)
+        .function("setCoarse", &IfsLab3D::setCoarse)
+        .function("sentTriangles", &IfsLab3D::sentTriangles)
         .function("showPoints", &IfsLab3D::showPoints)
         .function("setPointSize", &IfsLab3D::setPointSize)
         .function("rotate", &IfsLab3D::rotate)

@@ -70,17 +70,6 @@ void IfsImageRenderer::draw() {
 }
 
 // ---- Ifs3dRenderer -------------------------------------------------------------------------------
-namespace {
-// unit cube [0,1]^3: corner i has x = bit 0, y = bit 1, z = bit 2
-const float kCorners[8 * 3] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1};
-const GLushort kCubeIndices[36] = {
-    0, 2, 1, 1, 2, 3,   // z = 0
-    4, 5, 6, 5, 7, 6,   // z = 1
-    0, 1, 4, 1, 5, 4,   // y = 0
-    2, 6, 3, 3, 6, 7,   // y = 1
-    0, 4, 2, 2, 4, 6,   // x = 0
-    1, 3, 5, 3, 7, 5};  // x = 1
-}  // namespace
 
 Ifs3dRenderer::Ifs3dRenderer(const std::string& selector) {
     ctx_ = create_context(selector, true);
@@ -104,37 +93,28 @@ Ifs3dRenderer::Ifs3dRenderer(const std::string& selector) {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(12));
 
-    glGenVertexArrays(1, &cubes_vao_);
-    glGenBuffers(1, &corner_vbo_);
-    glGenBuffers(1, &index_ebo_);
-    glGenBuffers(1, &instance_vbo_);
-    glBindVertexArray(cubes_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, corner_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, sizeof kCorners, kCorners, GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, reinterpret_cast<void*>(0));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_ebo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof kCubeIndices, kCubeIndices, GL_STATIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-    const GLsizei stride = sizeof(CubeInstance);
-    for (int a = 0; a < 4; ++a) {
-        glEnableVertexAttribArray(1 + a);
-        glVertexAttribPointer(1 + a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(a * 12));
-        glVertexAttribDivisor(1 + a, 1);
+    for (MeshSlot& m : mesh_) {
+        glGenVertexArrays(1, &m.vao);
+        glGenBuffers(1, &m.vbo);
+        glGenBuffers(1, &m.ebo);
+        glBindVertexArray(m.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(0));
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(12));
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
     }
-    glEnableVertexAttribArray(5);
-    glVertexAttribPointer(5, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(48));
-    glVertexAttribDivisor(5, 1);
     glBindVertexArray(0);
 }
 
 Ifs3dRenderer::~Ifs3dRenderer() {
     if (!ctx_.ok()) return;
     ctx_.make_current();
-    GLuint buffers[4] = {points_vbo_, corner_vbo_, index_ebo_, instance_vbo_};
-    glDeleteBuffers(4, buffers);
-    GLuint vaos[2] = {points_vao_, cubes_vao_};
-    glDeleteVertexArrays(2, vaos);
+    GLuint buffers[5] = {points_vbo_, mesh_[0].vbo, mesh_[0].ebo, mesh_[1].vbo, mesh_[1].ebo};
+    glDeleteBuffers(5, buffers);
+    GLuint vaos[3] = {points_vao_, mesh_[0].vao, mesh_[1].vao};
+    glDeleteVertexArrays(3, vaos);
     if (points_program_) glDeleteProgram(points_program_);
     if (cubes_program_) glDeleteProgram(cubes_program_);
     destroy_context(ctx_);
@@ -156,23 +136,20 @@ void Ifs3dRenderer::set_points(const std::vector<float>& xyzm, int map_count) {
     map_count_ = map_count > 0 ? map_count : 1;
 }
 
-void Ifs3dRenderer::set_cubes(const std::vector<CubeInstance>& cubes, int map_count) {
+void Ifs3dRenderer::set_mesh(int slot, const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices,
+                             int map_count) {
     if (!ok()) return;
     ctx_.make_current();
-    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, cubes.size() * sizeof(CubeInstance), cubes.data(), GL_STATIC_DRAW);
-    cube_count_ = static_cast<int>(cubes.size());
+    MeshSlot& m = mesh_[slot == 1 ? 1 : 0];
+    glBindVertexArray(m.vao);   // the element buffer binding belongs to the VAO
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    m.index_count = static_cast<int>(indices.size());
+    ranges_set_ = false;
     map_count_ = map_count > 0 ? map_count : 1;
-    // Back-face culling halves the rasterizing when every instance keeps (or every one flips) the
-    // orientation: det > 0 keeps the cube's counter-clockwise outward winding, det < 0 mirrors it.
-    int pos = 0, neg = 0;
-    for (const auto& c : cubes) {
-        const double d = double(c.col0[0]) * (double(c.col1[1]) * c.col2[2] - double(c.col1[2]) * c.col2[1]) -
-                         double(c.col1[0]) * (double(c.col0[1]) * c.col2[2] - double(c.col0[2]) * c.col2[1]) +
-                         double(c.col2[0]) * (double(c.col0[1]) * c.col1[2] - double(c.col0[2]) * c.col1[1]);
-        if (d > 0) ++pos; else if (d < 0) ++neg;
-    }
-    cull_ = (neg == 0 && pos > 0) ? GL_BACK : (pos == 0 && neg > 0) ? GL_FRONT : 0;
 }
 
 void Ifs3dRenderer::draw(const float* view, const float* proj) {
@@ -199,13 +176,23 @@ void Ifs3dRenderer::draw(const float* view, const float* proj) {
         glBindVertexArray(points_vao_);
         glDrawArrays(GL_POINTS, 0, point_count_);
     } else {
-        if (cube_count_ == 0) return;
-        if (cull_) { glEnable(GL_CULL_FACE); glCullFace(cull_); } else glDisable(GL_CULL_FACE);
+        const MeshSlot& m = mesh_[active_];
+        if (m.index_count == 0) return;
+        glEnable(GL_CULL_FACE);                // the mesh is wound counter-clockwise seen from outside
+        glCullFace(GL_BACK);
         glUseProgram(cubes_program_);
         glUniformMatrix4fv(u_cub_view_, 1, GL_FALSE, view);
         glUniformMatrix4fv(u_cub_proj_, 1, GL_FALSE, proj);
-        glBindVertexArray(cubes_vao_);
-        glDrawElementsInstanced(GL_TRIANGLES, 36, GL_UNSIGNED_SHORT, nullptr, cube_count_);
+        glBindVertexArray(m.vao);
+        if (!ranges_set_) {
+            glDrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+        } else {
+            for (const auto& r : ranges_) {   // a handful of draws: one per direction facing the eye
+                if (r.first + r.count > static_cast<size_t>(m.index_count)) continue;
+                glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.count), GL_UNSIGNED_INT,
+                               reinterpret_cast<void*>(r.first * sizeof(std::uint32_t)));
+            }
+        }
         glDisable(GL_CULL_FACE);
     }
     glBindVertexArray(0);

@@ -4,16 +4,20 @@
 //                     uploaded as ONE texture and drawn as ONE quad. SwiftShader has no GPU, so we
 //                     never draw millions of GL points per frame.
 //   Ifs3dRenderer     3D: chaos-game points (one GL_POINTS draw of a static buffer) or deterministic
-//                     level-k cubes (ONE instanced, indexed draw: 8 corners, 36 indices per cube;
-//                     flat lighting from screen-space derivatives), seen by an orbit camera.
+//                     level-k cubes as ONE indexed draw of their visible surface (core cube_mesh:
+//                     shared faces removed, grid cells merged; flat lighting from screen-space
+//                     derivatives), seen by an orbit camera. Not an instanced draw of whole cubes:
+//                     SwiftShader runs instanced draws instance by instance (Menger level 4: 0.2 fps).
 // Both keep the GL objects of one canvas; errors (no WebGL2, shader failures) are strings.
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <GLES3/gl3.h>
 
+#include "cube_mesh.hpp"
 #include "gl_util.hpp"
 
 namespace tl::web {
@@ -41,13 +45,6 @@ private:
     std::string error_;
 };
 
-// One cube instance: the affine image x ↦ L x + t of the unit cube, L by columns, and a colour index.
-struct CubeInstance {
-    float col0[3], col1[3], col2[3], t[3];
-    float map;
-};
-static_assert(sizeof(CubeInstance) == 13 * sizeof(float), "tightly packed instance");
-
 class Ifs3dRenderer {
 public:
     explicit Ifs3dRenderer(const std::string& canvas_selector);
@@ -60,23 +57,36 @@ public:
     void fit(int& width, int& height);
     // xyz + map index per point (4 floats each), uploaded once; drawn until replaced.
     void set_points(const std::vector<float>& xyzm, int map_count);
-    void set_cubes(const std::vector<CubeInstance>& cubes, int map_count);
+    // Mesh slot 0 (the chosen level) or 1 (one level coarser, drawn while the camera moves): x, y, z,
+    // colour index per vertex and counter-clockwise (outward) triangles, from tl::CubeMesh.
+    void set_mesh(int slot, const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices,
+                  int map_count);
+    void use_mesh(int slot) { active_ = slot == 1 ? 1 : 0; }
+    int active_mesh() const { return active_; }
+    // The index ranges of the active mesh to draw (tl::visible_ranges for the eye); all of it until set.
+    void set_visible(std::vector<tl::IndexRange> ranges) { ranges_ = std::move(ranges); ranges_set_ = true; }
     void show_points(bool points) { show_points_ = points; }
     void set_point_size(float s) { point_size_ = s; }
     // Draw with column-major float matrices (GLM layout).
     void draw(const float* view, const float* proj);
     int point_count() const { return point_count_; }
-    int cube_count() const { return cube_count_; }
+    int mesh_triangles() const { return mesh_[active_].index_count / 3; }
 
 private:
     GlContext ctx_;
     GLuint points_program_ = 0, cubes_program_ = 0;
     GLuint points_vao_ = 0, points_vbo_ = 0;
-    GLuint cubes_vao_ = 0, corner_vbo_ = 0, index_ebo_ = 0, instance_vbo_ = 0;
+    struct MeshSlot {
+        GLuint vao = 0, vbo = 0, ebo = 0;
+        int index_count = 0;
+    };
+    MeshSlot mesh_[2];
+    int active_ = 0;
     GLint u_pts_vp_ = -1, u_pts_size_ = -1, u_pts_maps_ = -1, u_cub_view_ = -1, u_cub_proj_ = -1;
-    int point_count_ = 0, cube_count_ = 0, map_count_ = 1, fb_w_ = 1, fb_h_ = 1;
+    int point_count_ = 0, map_count_ = 1, fb_w_ = 1, fb_h_ = 1;
     bool show_points_ = true;
-    GLenum cull_ = 0;                        // GL_BACK, GL_FRONT or 0 (mixed orientations: no culling)
+    std::vector<tl::IndexRange> ranges_;
+    bool ranges_set_ = false;
     float point_size_ = 1.0f;
     std::string error_;
 };

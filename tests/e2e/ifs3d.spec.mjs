@@ -1,5 +1,5 @@
 // ifs3d.spec.mjs — the 3D IFS view (#fig=ifs3d): cubes render and the Menger level changes the picture
-// (level 4 = 160,000 instanced cubes), points render, the orbit camera answers to drag, wheel and keys.
+// (level 4 = 160,000 cubes as one mesh of their visible faces; level 3 while the camera moves), points render, the orbit camera answers to drag, wheel and keys.
 import assert from 'node:assert/strict';
 import { labTest, canvasPixels, pixelStats, pixelDiff } from './harness.mjs';
 
@@ -9,7 +9,11 @@ labTest('Menger sponge as cubes: non-blank, and the level changes the picture', 
   await page.getByLabel('Cubes (deterministic level k)').check();
   await page.waitForFunction(() => document.getElementById('ifs3d-status').dataset.show === 'cubes');
   await page.waitForTimeout(300);
-  assert.match(await status(page), /level 3: 8,000 cubes in one instanced draw/);
+  // level 3 of the sponge: 2·20³ + 4·8³ = 18,048 visible faces, merged into fewer quads
+  const m3 = /level 3: 8,000 cubes as one mesh of ([\d,]+) visible triangles/.exec(await status(page));
+  assert.ok(m3, await status(page));
+  const t3 = Number(m3[1].replace(/,/g, ''));
+  assert.ok(t3 > 0 && t3 < 2 * 18048, `level 3 triangles: ${t3}`);
   const l3 = await canvasPixels(page, '#ifs3d-canvas');
   const s3 = pixelStats(l3);
   assert.ok(s3.nonBackground > 0.1, `cubes cover ${s3.nonBackground} of the canvas`);
@@ -25,7 +29,7 @@ labTest('Menger sponge as cubes: non-blank, and the level changes the picture', 
   assert.ok(d34 > 0.02, `level 4 differs from level 3 on ${d34} of the pixels`);
   await page.keyboard.press('Home');
   await page.keyboard.press('Home');
-  await page.waitForFunction(() => /level 0: 1 cube in one instanced draw/.test(document.getElementById('ifs3d-status').textContent));
+  await page.waitForFunction(() => /level 0: 1 cube as one mesh of 12 visible triangles/.test(document.getElementById('ifs3d-status').textContent));
   await page.waitForTimeout(300);
   assert.ok(pixelDiff(l3, await canvasPixels(page, '#ifs3d-canvas')) > 0.05, 'level 0 (one cube) differs from level 3');
   // orbiting level 4 stays interactive: report the frame rate (not asserted: a benchmark, not a timed test)
@@ -36,6 +40,9 @@ labTest('Menger sponge as cubes: non-blank, and the level changes the picture', 
   await page.mouse.down();
   for (let i = 0; i < 30; i++) await page.mouse.move(canvas.x + 200 + i * 6, canvas.y + 200);
   await page.mouse.up();
+  assert.ok((await page.evaluate(() => window.ifs3dStats.coarseFrames)) > 0, 'the coarser mesh was drawn while dragging');
+  await page.waitForFunction(() => !/while the camera moves/.test(document.getElementById('ifs3d-status').textContent));
+  assert.match(await status(page), /level 4: 160,000 cubes as one mesh/);
   const st = await page.evaluate(() => window.ifs3dStats);
   console.log(`Menger level 4 (160,000 cubes) while orbiting: ${st.fps.toFixed(1)} frames/s, draw call ${st.lastDrawMs.toFixed(1)} ms`);
   lab.expectNoErrors();

@@ -7,7 +7,9 @@
 //   engine_vs_one_walker     wasm_engine_mpts / wasm_one_walker_mpts
 //   preview_fps, preview_points_per_frame, preview_frame_ms   live edit preview of the 2D lab (800×600 canvas,
 //                            histogram at half resolution as while dragging; preview_fullres_* at full resolution)
-//   cubes_fps, cubes_count, cubes_draw_ms                      Menger level 4, one instanced draw (800×600)
+//   cubes_count, cubes_triangles, cubes_build_ms               Menger level 4 as one mesh of its visible faces
+//   cubes_fps, cubes_sent_triangles                            orbiting at the full level (800×600)
+//   cubes_moving_fps, cubes_moving_sent_triangles              orbiting while the camera moves (level 3 mesh)
 import { loadCore } from './wasm.js';
 import { loadLibrary, findEntry } from './ifs-library.js';
 
@@ -126,20 +128,28 @@ async function run() {
   lab3.setIfs(menger.rows, 'given');
   const cubes = lab3.setCubes(4);
   res.cubes_count = cubes.count;
-  lab3.draw();
-  await nextFrame();
-  let draw = 0;
-  const c0 = performance.now();
-  const cframes = 20;
-  for (let f = 0; f < cframes; f++) {
-    lab3.rotate(0.03, 0);
-    const d0 = performance.now();
+  res.cubes_triangles = cubes.triangles;
+  res.cubes_build_ms = cubes.buildMs;
+  async function orbit(coarse, frames) {
+    lab3.setCoarse(coarse);
     lab3.draw();
-    draw += performance.now() - d0;
     await nextFrame();
+    let sent = 0;
+    const c0 = performance.now();
+    for (let f = 0; f < frames; f++) {
+      lab3.rotate(0.03, 0);
+      lab3.draw();
+      sent += lab3.sentTriangles();
+      await nextFrame();
+    }
+    return { fps: frames / ((performance.now() - c0) / 1000), sent: Math.round(sent / frames) };
   }
-  res.cubes_fps = cframes / ((performance.now() - c0) / 1000);
-  res.cubes_draw_ms = draw / cframes;
+  const full = await orbit(false, 10);
+  const movingOrbit = await orbit(true, 30);
+  res.cubes_fps = full.fps;
+  res.cubes_sent_triangles = full.sent;
+  res.cubes_moving_fps = movingOrbit.fps;
+  res.cubes_moving_sent_triangles = movingOrbit.sent;
   lab3.delete();
   return res;
 }
@@ -158,8 +168,12 @@ const LABELS = {
   preview_fullres_frame_ms: ['full-resolution compute + draw per frame', 'ms'],
   preview_fullres_histogram: ['full-resolution histogram', 'px'],
   cubes_count: ['Menger level 4 cubes', ''],
-  cubes_fps: ['Menger level 4 orbiting', 'frames/s'],
-  cubes_draw_ms: ['cube draw call (CPU side)', 'ms'],
+  cubes_triangles: ['Menger level 4 mesh (visible faces, merged)', 'triangles'],
+  cubes_build_ms: ['building the level 4 and level 3 meshes', 'ms'],
+  cubes_fps: ['Menger level 4 orbiting, full level', 'frames/s'],
+  cubes_sent_triangles: ['triangles sent per frame (faces towards the eye)', ''],
+  cubes_moving_fps: ['Menger level 4 while the camera moves (level 3 mesh)', 'frames/s'],
+  cubes_moving_sent_triangles: ['triangles sent per frame while moving', ''],
   points_per_run: ['points per timed run', ''],
   histogram: ['histogram', ''],
 };

@@ -1,13 +1,12 @@
 // ifs3d.js — the 3D IFS view (#fig=ifs3d, #fig=ifs3d&entry=<name>): Sierpinski tetrahedron, Menger
 // sponge, 3D fern (and imported 3D entries) as chaos-game points or as the cubes of deterministic level k
-// (one instanced draw with simple lighting), seen through an orbit camera whose look-at and perspective
+// (one mesh of their visible faces, built by the core's cube_mesh, simple lighting), seen through an orbit camera whose look-at and perspective
 // matrices come from the core (camera3d.hpp, via IfsLab3D in bindings_ifs.cpp).
 // Camera: drag to rotate, wheel or pinch to zoom; with the view focused, arrows rotate and + / − zoom.
 import { loadLibrary, addImported, allEntries, findEntry, displayName } from './ifs-library.js';
 
 const POINT_CHOICES = [10000, 50000, 200000, 500000, 1000000, 2000000];
 const MAX_CUBES = 400000;
-const COARSE_ABOVE = 20000;   // while the camera moves, more cubes than this are drawn one level coarser
 const fmtInt = (n) => Math.round(n).toLocaleString('en-US');
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 
@@ -75,7 +74,8 @@ export async function mount(container, { core, params }) {
   let entry = null;
   let show = 'points';
   let count = 0;
-  const fps = { frames: 0, since: performance.now(), value: 0 };
+  let triangles = 0;
+  const fps = { frames: 0, since: performance.now(), value: 0, coarseFrames: 0 };
   window.ifs3dStats = { fps: 0, lastDrawMs: 0 };
 
   // ---- drawing ----------------------------------------------------------------------------------------
@@ -90,7 +90,9 @@ export async function mount(container, { core, params }) {
       const now = performance.now();
       fps.frames += 1;
       if (now - fps.since > 500) { fps.value = (fps.frames * 1000) / (now - fps.since); fps.frames = 0; fps.since = now; }
-      window.ifs3dStats = { fps: fps.value, lastDrawMs: now - t0 };
+      if (coarse) fps.coarseFrames += 1;
+      window.ifs3dStats = { fps: fps.value, lastDrawMs: now - t0, coarseFrames: fps.coarseFrames,
+        sentTriangles: show === 'cubes' ? lab.sentTriangles() : 0 };
       updateStatus();
     });
   }
@@ -98,7 +100,7 @@ export async function mount(container, { core, params }) {
   function updateStatus() {
     const cam = lab.camera();
     const what = show === 'points' ? `${fmtInt(count)} points (chaos game)`
-      : `level ${ui.level.value}: ${fmtInt(count)} ${count === 1 ? 'cube' : 'cubes'} in one instanced draw${coarse ? ` (level ${Number(ui.level.value) - 1} while the camera moves)` : ''}`;
+      : `level ${ui.level.value}: ${fmtInt(count)} ${count === 1 ? 'cube' : 'cubes'} as one mesh of ${fmtInt(triangles)} visible triangles${coarse ? ` (level ${Number(ui.level.value) - 1} while the camera moves)` : ''}`;
     ui.status.textContent = `${entry ? displayName(entry.name) : ''}: ${what}. Camera yaw ${(cam.yaw * 180 / Math.PI).toFixed(0)}°, pitch ${(cam.pitch * 180 / Math.PI).toFixed(0)}°, distance ${cam.distance.toFixed(2)}.`;
     ui.status.dataset.count = String(count);
     ui.status.dataset.show = show;
@@ -115,20 +117,18 @@ export async function mount(container, { core, params }) {
     ui.level.setAttribute('aria-valuetext', `level ${k}, ${fmtInt(m ** k)} cubes`);
   }
 
-  // Level of detail: SwiftShader (no GPU) needs seconds per frame for 160,000 cubes, so while the camera
-  // moves a big cube level is drawn one level coarser (Menger: 8,000 cubes) and the full level returns
-  // 350 ms after the last camera input.
+  // Level of detail: the core keeps a big cube level (more than 20,000 cubes) and the level below it
+  // as two meshes of their visible faces. Without a GPU (SwiftShader) Menger level 4 takes a few
+  // hundred ms per frame, so while the camera moves the coarser mesh is drawn (Menger level 3) and
+  // the full level returns 250 ms after the last camera input. Switching costs nothing.
   let coarse = false;
   let settleTimer = 0;
   function moving() {
-    if (show === 'cubes' && count > COARSE_ABOVE && !coarse && Number(ui.level.value) > 0) {
-      const r = lab.setCubes(Number(ui.level.value) - 1);
-      if (r.ok) coarse = true;
-    }
+    if (show === 'cubes' && !coarse && lab.setCoarse(true)) coarse = true;
     clearTimeout(settleTimer);
     settleTimer = setTimeout(() => {
-      if (coarse) { coarse = false; lab.setCubes(Number(ui.level.value)); requestDraw(); updateStatus(); }
-    }, 350);
+      if (coarse) { coarse = false; lab.setCoarse(false); requestDraw(); updateStatus(); }
+    }, 250);
   }
 
   function rebuild() {
@@ -142,6 +142,7 @@ export async function mount(container, { core, params }) {
       const r = lab.setCubes(Number(ui.level.value));
       if (!r.ok) { showMessage(`${r.error}. Still showing the previous picture.`); return; }
       count = r.count;
+      triangles = r.triangles;
     }
     requestDraw();
   }

@@ -1,0 +1,338 @@
+// cube_mesh.cpp — visible-surface mesh of level pieces (see cube_mesh.hpp).
+//
+// Section index
+//   1. Faces of the pieces, keyed by their quantized corners
+//   2. Removing the faces two pieces share
+//   3. Greedy merging of axis-aligned grid cells
+//   4. Emitting quads, grouped by direction and sorted by plane
+//   5. The invariant box and the visible ranges
+#include "cube_mesh.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+#include <unordered_map>
+
+namespace tl {
+namespace {
+
+// ---- 1. Faces -----------------------------------------------------------------------------------
+struct Face {
+    std::array<glm::dvec3, 4> c;                         // corners, counter-clockwise seen from outside
+    glm::dvec3 outward;                                  // unnormalized outward direction
+    float colour = 0;
+    size_t piece = 0;                                    // which piece it bounds
+    bool hidden = false;
+};
+
+using Key = std::array<int64_t, 12>;                     // the four quantized corners, sorted
+struct KeyHash {
+    size_t operator()(const Key& k) const {
+        uint64_t h = 1469598103934665603ULL;
+        for (int64_t v : k) { h ^= uint64_t(v); h *= 1099511628211ULL; }
+        return size_t(h);
+    }
+};
+
+Key face_key(const Face& f, double q) {
+    std::array<std::array<int64_t, 3>, 4> p;
+    for (int i = 0; i < 4; ++i)
+        for (int d = 0; d < 3; ++d) p[size_t(i)][size_t(d)] = int64_t(std::llround(f.c[size_t(i)][d] / q));
+    std::sort(p.begin(), p.end());
+    Key k;
+    for (int i = 0; i < 4; ++i)
+        for (int d = 0; d < 3; ++d) k[size_t(i * 3 + d)] = p[size_t(i)][size_t(d)];
+    return k;
+}
+
+double quad_area(const std::array<glm::dvec3, 4>& c) {  // a parallelogram (or rectangle)
+    return glm::length(glm::cross(c[1] - c[0], c[3] - c[0]));
+}
+
+// The six faces of the parallelepiped o + u0 e0 + u1 e1 + u2 e2, u in [0,1]³, oriented outward.
+void piece_faces(const glm::dvec3& o, const glm::dvec3 e[3], float colour, size_t piece, double min_area,
+                 std::vector<Face>& out,
+                 size_t& faces_total) {
+    const glm::dvec3 centre = o + 0.5 * (e[0] + e[1] + e[2]);
+    for (int a = 0; a < 3; ++a) {
+        const glm::dvec3 eb = e[(a + 1) % 3], ec = e[(a + 2) % 3];
+        for (int s = 0; s < 2; ++s) {
+            Face f;
+            const glm::dvec3 base = o + double(s) * e[a];
+            f.c = {base, base + eb, base + eb + ec, base + ec};
+            ++faces_total;
+            if (quad_area(f.c) <= min_area) continue;       // a flat piece: this face has no area
+            const glm::dvec3 fc = 0.25 * (f.c[0] + f.c[1] + f.c[2] + f.c[3]);
+            glm::dvec3 n = glm::cross(f.c[1] - f.c[0], f.c[3] - f.c[0]);
+            glm::dvec3 out_dir = fc - centre;
+            if (glm::dot(out_dir, out_dir) <= min_area * min_area) out_dir = s ? n : -n;  // zero thickness: two sides
+            if (glm::dot(n, out_dir) < 0) {
+                std::swap(f.c[1], f.c[3]);
+                n = -n;
+            }
+            f.outward = n;
+            f.colour = colour;
+            f.piece = piece;
+            out.push_back(f);
+        }
+    }
+}
+
+// ---- 3. Greedy merging ----------------------------------------------------------------------------
+// An axis-aligned face: its normal axis, side, plane coordinate and its rectangle in the other two axes.
+struct AxisRect {
+    int axis = 0, side = 0;
+    double plane = 0, u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+};
+
+bool axis_rect(const Face& f, double eps, AxisRect& r) {
+    const glm::dvec3 n = f.outward;
+    int axis = 0;
+    for (int d = 1; d < 3; ++d)
+        if (std::fabs(n[d]) > std::fabs(n[axis])) axis = d;
+    const glm::dvec3 lo = glm::min(glm::min(f.c[0], f.c[1]), glm::min(f.c[2], f.c[3]));
+    const glm::dvec3 hi = glm::max(glm::max(f.c[0], f.c[1]), glm::max(f.c[2], f.c[3]));
+    if (hi[axis] - lo[axis] > eps) return false;           // not perpendicular to a coordinate axis
+    const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+    for (const auto& c : f.c) {                            // every corner on the bounding rectangle's corners
+        const bool on_u = std::fabs(c[ua] - lo[ua]) <= eps || std::fabs(c[ua] - hi[ua]) <= eps;
+        const bool on_v = std::fabs(c[va] - lo[va]) <= eps || std::fabs(c[va] - hi[va]) <= eps;
+        if (!on_u || !on_v) return false;
+    }
+    r.axis = axis;
+    r.side = n[axis] > 0 ? 1 : 0;
+    r.plane = 0.5 * (lo[axis] + hi[axis]);
+    r.u0 = lo[ua]; r.u1 = hi[ua]; r.v0 = lo[va]; r.v1 = hi[va];
+    return true;
+}
+
+void emit_rect(int axis, int side, double plane, double u0, double u1, double v0, double v1, float colour,
+               CubeMesh& m) {
+    const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+    std::array<glm::dvec3, 4> c;
+    const double uv[4][2] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+    for (int i = 0; i < 4; ++i) {
+        c[size_t(i)][axis] = plane;
+        c[size_t(i)][ua] = uv[i][0];
+        c[size_t(i)][va] = uv[i][1];
+    }
+    // (u, v, axis) is a right-handed cyclic frame: u × v = +axis, so this order faces +axis.
+    if (side == 0) std::swap(c[1], c[3]);
+    const uint32_t base = uint32_t(m.vertex_count());
+    for (const auto& p : c) m.vertices.insert(m.vertices.end(), {float(p.x), float(p.y), float(p.z), colour});
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    ++m.quads;
+}
+
+void emit_face(const Face& f, CubeMesh& m) {
+    const uint32_t base = uint32_t(m.vertex_count());
+    for (const auto& p : f.c) m.vertices.insert(m.vertices.end(), {float(p.x), float(p.y), float(p.z), f.colour});
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    ++m.quads;
+}
+
+// Merge one group of coplanar, same-side, same-colour axis rectangles when they are cells of one grid;
+// otherwise emit them one by one.
+void merge_group(const std::vector<AxisRect>& rects, float colour, double eps, CubeMesh& m) {
+    const AxisRect& r0 = rects.front();
+    const double du = r0.u1 - r0.u0, dv = r0.v1 - r0.v0;
+    double umin = r0.u0, vmin = r0.v0;
+    for (const auto& r : rects) { umin = std::min(umin, r.u0); vmin = std::min(vmin, r.v0); }
+    std::vector<std::pair<int64_t, int64_t>> cells;      // (row j, column i)
+    cells.reserve(rects.size());
+    bool grid = du > eps && dv > eps;
+    for (const auto& r : rects) {
+        if (!grid) break;
+        const double fi = (r.u0 - umin) / du, fj = (r.v0 - vmin) / dv;
+        const int64_t i = std::llround(fi), j = std::llround(fj);
+        if (std::fabs(r.u1 - r.u0 - du) > eps || std::fabs(r.v1 - r.v0 - dv) > eps ||
+            std::fabs(umin + double(i) * du - r.u0) > eps || std::fabs(vmin + double(j) * dv - r.v0) > eps) {
+            grid = false;
+            break;
+        }
+        cells.emplace_back(j, i);
+    }
+    if (!grid) {
+        for (const auto& r : rects) emit_rect(r.axis, r.side, r.plane, r.u0, r.u1, r.v0, r.v1, colour, m);
+        return;
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    // runs along u within each row, then stack runs with the same [i0, i1] on consecutive rows
+    struct Open { int64_t j0, j1; };
+    std::map<std::pair<int64_t, int64_t>, Open> open;    // (i0, i1) -> rows it spans so far
+    auto flush = [&](const std::pair<int64_t, int64_t>& span, const Open& o) {
+        emit_rect(r0.axis, r0.side, r0.plane, umin + double(span.first) * du, umin + double(span.second + 1) * du,
+                  vmin + double(o.j0) * dv, vmin + double(o.j1 + 1) * dv, colour, m);
+    };
+    size_t k = 0;
+    while (k < cells.size()) {
+        const int64_t j = cells[k].first;
+        std::vector<std::pair<int64_t, int64_t>> runs;
+        while (k < cells.size() && cells[k].first == j) {
+            const int64_t i0 = cells[k].second;
+            int64_t i1 = i0;
+            ++k;
+            while (k < cells.size() && cells[k].first == j && cells[k].second == i1 + 1) { ++i1; ++k; }
+            runs.emplace_back(i0, i1);
+        }
+        for (auto it = open.begin(); it != open.end();) {  // close spans that do not continue on row j
+            const bool continues = it->second.j1 == j - 1 && std::binary_search(runs.begin(), runs.end(), it->first);
+            if (!continues) { flush(it->first, it->second); it = open.erase(it); } else ++it;
+        }
+        for (const auto& run : runs) {
+            auto it = open.find(run);
+            if (it != open.end()) it->second.j1 = j;
+            else open.emplace(run, Open{j, j});
+        }
+    }
+    for (const auto& [span, o] : open) flush(span, o);
+}
+
+}  // namespace
+
+double CubeMesh::area() const {
+    double a = 0;
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+        glm::dvec3 p[3];
+        for (int i = 0; i < 3; ++i) {
+            const size_t v = size_t(indices[t + size_t(i)]) * 4;
+            p[i] = {vertices[v], vertices[v + 1], vertices[v + 2]};
+        }
+        a += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    }
+    return a;
+}
+
+CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& box, const CubeMeshOptions& options) {
+    CubeMesh m;
+    m.pieces = pieces.size();
+    const glm::dvec3 size = box.hi - box.lo;
+    const double diag = std::max(glm::length(size), 1e-300);
+    const double q = diag * 1e-7;                         // corner quantum for matching shared faces
+    const double eps = diag * 1e-9;                       // "the same coordinate" for axis tests
+    const double min_area = diag * diag * 1e-18;
+    std::vector<Face> faces;
+    faces.reserve(pieces.size() * 6);
+    for (const auto& pc : pieces) {
+        const auto& M = pc.map.m;
+        glm::dvec3 e[3], o;
+        for (int r = 0; r < 3; ++r) {
+            e[0][r] = M[size_t(3 * r + 0)] * size.x;
+            e[1][r] = M[size_t(3 * r + 1)] * size.y;
+            e[2][r] = M[size_t(3 * r + 2)] * size.z;
+            o[r] = M[size_t(3 * r)] * box.lo.x + M[size_t(3 * r + 1)] * box.lo.y + M[size_t(3 * r + 2)] * box.lo.z +
+                   pc.map.t[size_t(r)];
+        }
+        bool finite = true;
+        for (int d = 0; d < 3; ++d)
+            finite = finite && std::isfinite(o[d]) && std::isfinite(e[0][d]) && std::isfinite(e[1][d]) &&
+                     std::isfinite(e[2][d]);
+        if (!finite) continue;
+        piece_faces(o, e, float(std::max(0, pc.first)), size_t(&pc - pieces.data()), min_area, faces, m.faces_total);
+    }
+    // ---- 2. shared faces: the same four corners, opposite outward directions
+    if (options.remove_shared) {
+        std::unordered_map<Key, size_t, KeyHash> seen;
+        seen.reserve(faces.size());
+        for (size_t i = 0; i < faces.size(); ++i) {
+            auto [it, fresh] = seen.emplace(face_key(faces[i], q), i);
+            if (fresh) continue;
+            Face& other = faces[it->second];
+            if (!other.hidden && other.piece != faces[i].piece && glm::dot(other.outward, faces[i].outward) < 0) {
+                other.hidden = faces[i].hidden = true;
+                m.faces_hidden += 2;
+                seen.erase(it);                           // a third copy (overlapping pieces) stays visible
+            }
+        }
+    }
+    // ---- 3./4. merge grid cells per (axis, side, plane, colour); the map's order sorts each
+    // direction's quads by plane. Faces that are not axis-aligned come last, in one group.
+    std::map<std::tuple<int, int, int64_t, float>, std::vector<AxisRect>> groups;
+    std::vector<const Face*> other;
+    for (const auto& f : faces) {
+        if (f.hidden) continue;
+        ++m.faces_visible;
+        AxisRect r;
+        if (axis_rect(f, eps, r))
+            groups[{r.axis, r.side, int64_t(std::llround(r.plane / q)), f.colour}].push_back(r);
+        else
+            other.push_back(&f);
+    }
+    auto group_for = [&](int axis, int side) -> CubeMeshGroup& {
+        if (m.groups.empty() || m.groups.back().axis != axis || m.groups.back().side != side) {
+            CubeMeshGroup g;
+            g.axis = axis;
+            g.side = side;
+            g.first_quad = m.quads;
+            m.groups.push_back(g);
+        }
+        return m.groups.back();
+    };
+    for (const auto& [key, rects] : groups) {
+        const int axis = std::get<0>(key), side = std::get<1>(key);
+        CubeMeshGroup& g = group_for(axis, side);
+        const size_t before = m.quads;
+        if (options.merge) merge_group(rects, std::get<3>(key), eps, m);
+        else
+            for (const auto& r : rects) emit_rect(r.axis, r.side, r.plane, r.u0, r.u1, r.v0, r.v1, std::get<3>(key), m);
+        g.planes.insert(g.planes.end(), m.quads - before, rects.front().plane);
+        g.quads += m.quads - before;
+    }
+    if (!other.empty()) {
+        CubeMeshGroup& g = group_for(-1, 0);
+        for (const Face* f : other) emit_face(*f, m);
+        g.quads = m.quads - g.first_quad;
+    }
+    return m;
+}
+
+// ---- 5. The invariant box and the visible ranges ---------------------------------------------------------
+Bounds3 invariant_box(const Ifs& ifs, const Bounds3& start, int max_iterations) {
+    if (ifs.maps.empty() || !start.valid()) return start;
+    Bounds3 b = start;
+    for (int it = 0; it < max_iterations; ++it) {
+        glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        for (const auto& f : ifs.maps)
+            for (int c = 0; c < 8; ++c) {
+                const glm::dvec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z);
+                const glm::dvec3 q = f.apply(p);
+                lo = glm::min(lo, q);
+                hi = glm::max(hi, q);
+            }
+        const Bounds3 next{lo, hi};
+        if (!next.valid() || glm::length(hi - lo) > 1e12 * std::max(1.0, glm::length(start.hi - start.lo)))
+            return start;                                 // runs away: not contractive
+        const double change = glm::length(next.lo - b.lo) + glm::length(next.hi - b.hi);
+        b = next;
+        if (change <= 1e-15 * std::max(glm::length(b.hi - b.lo), 1e-300)) return b;
+    }
+    return start;
+}
+
+std::vector<IndexRange> visible_ranges(const CubeMesh& mesh, const glm::dvec3& eye) {
+    std::vector<IndexRange> out;
+    auto add = [&](size_t first_quad, size_t quads) {
+        if (quads == 0) return;
+        const size_t first = first_quad * 6, count = quads * 6;
+        if (!out.empty() && out.back().first + out.back().count == first) out.back().count += count;
+        else out.push_back({first, count});
+    };
+    for (const auto& g : mesh.groups) {
+        if (g.axis < 0) { add(g.first_quad, g.quads); continue; }
+        const double e = eye[g.axis];
+        if (g.side == 1) {   // outward +axis: seen from eye[axis] > plane, a prefix of the ascending planes
+            const size_t n = size_t(std::lower_bound(g.planes.begin(), g.planes.end(), e) - g.planes.begin());
+            add(g.first_quad, n);
+        } else {             // outward -axis: seen from eye[axis] < plane, a suffix
+            const size_t k = size_t(std::upper_bound(g.planes.begin(), g.planes.end(), e) - g.planes.begin());
+            add(g.first_quad + k, g.quads - k);
+        }
+    }
+    return out;
+}
+
+}  // namespace tl

@@ -1,0 +1,203 @@
+// cube_mesh_test.cpp — the visible-surface mesh of level pieces: shared faces removed (Menger's face
+// count 2·20^n + 4·8^n and surface area 2(20/9)^n + 4(8/9)^n), greedy merging keeps the area and
+// never merges across colours, outward winding, degenerate and non-axis-aligned pieces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cube_mesh.hpp"
+#include "hutchinson.hpp"
+#include "ifs_file.hpp"
+
+using namespace tl;
+
+namespace {
+Ifs library3d(const std::string& name) {
+    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/classic3d.ifs");
+    EXPECT_TRUE(f.ok()) << f.error();
+    auto e = find_entry(f.value(), name);
+    EXPECT_TRUE(e.ok()) << e.error();
+    return e.value();
+}
+const Bounds3 kUnit{glm::dvec3(0.0), glm::dvec3(1.0)};
+
+LevelPiece box_piece(glm::dvec3 t, glm::dvec3 s, int first) {  // x ↦ diag(s) x + t
+    LevelPiece p;
+    p.map.m = {s.x, 0, 0, 0, s.y, 0, 0, 0, s.z};
+    p.map.t = {t.x, t.y, t.z};
+    p.first = first;
+    return p;
+}
+
+// Every triangle faces away from `inside` (a point inside the solid, for convex solids).
+void expect_outward(const CubeMesh& m, glm::dvec3 inside) {
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        glm::dvec3 p[3];
+        for (int i = 0; i < 3; ++i) {
+            const size_t v = size_t(m.indices[t + size_t(i)]) * 4;
+            p[i] = {m.vertices[v], m.vertices[v + 1], m.vertices[v + 2]};
+        }
+        const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+        EXPECT_GT(glm::dot(n, (p[0] + p[1] + p[2]) / 3.0 - inside), 0) << "triangle " << t / 3;
+    }
+}
+}  // namespace
+
+TEST(CubeMesh, OneCubeIsSixOutwardFaces) {
+    const CubeMesh m = build_cube_mesh({box_piece({0, 0, 0}, {1, 1, 1}, 0)}, kUnit);
+    EXPECT_EQ(m.faces_total, 6u);
+    EXPECT_EQ(m.faces_hidden, 0u);
+    EXPECT_EQ(m.quads, 6u);
+    EXPECT_EQ(m.indices.size(), 36u);
+    EXPECT_NEAR(m.area(), 6.0, 1e-12);
+    expect_outward(m, {0.5, 0.5, 0.5});
+}
+
+TEST(CubeMesh, TwoTouchingCubesShareOneFaceAndMergeIntoABox) {
+    const std::vector<LevelPiece> two = {box_piece({0, 0, 0}, {1, 1, 1}, 0), box_piece({1, 0, 0}, {1, 1, 1}, 0)};
+    const Bounds3 box{glm::dvec3(0.0), glm::dvec3(1.0)};
+    const CubeMesh raw = build_cube_mesh(two, box, {true, false});
+    EXPECT_EQ(raw.faces_hidden, 2u);
+    EXPECT_EQ(raw.faces_visible, 10u);
+    EXPECT_EQ(raw.quads, 10u);
+    EXPECT_NEAR(raw.area(), 10.0, 1e-12);
+    const CubeMesh merged = build_cube_mesh(two, box);
+    EXPECT_EQ(merged.quads, 6u) << "a 2x1x1 box";
+    EXPECT_NEAR(merged.area(), 10.0, 1e-12);
+    expect_outward(merged, {1.0, 0.5, 0.5});
+    const CubeMesh kept = build_cube_mesh(two, box, {false, false});
+    EXPECT_EQ(kept.quads, 12u) << "without removal both shared faces stay";
+}
+
+TEST(CubeMesh, DifferentColoursAreNotMerged) {
+    const CubeMesh m = build_cube_mesh({box_piece({0, 0, 0}, {1, 1, 1}, 0), box_piece({1, 0, 0}, {1, 1, 1}, 1)}, kUnit);
+    EXPECT_EQ(m.faces_visible, 10u);
+    EXPECT_EQ(m.quads, 10u);
+}
+
+TEST(CubeMesh, CubesTouchingAtAnEdgeKeepAllFaces) {
+    const CubeMesh m = build_cube_mesh({box_piece({0, 0, 0}, {1, 1, 1}, 0), box_piece({1, 1, 0}, {1, 1, 1}, 0)}, kUnit);
+    EXPECT_EQ(m.faces_hidden, 0u);
+    EXPECT_NEAR(m.area(), 12.0, 1e-12);
+}
+
+TEST(CubeMesh, MengerFaceCountAndSurfaceArea) {
+    // Level n of the sponge has 20^n cubes of side 3^-n; its surface is 2·20^n + 4·8^n faces of area
+    // 9^-n, i.e. 2(20/9)^n + 4(8/9)^n.
+    const Ifs menger = library3d("menger");
+    for (int n = 0; n <= 3; ++n) {
+        auto pieces = level_pieces(menger, n);
+        ASSERT_TRUE(pieces.ok()) << pieces.error();
+        const CubeMesh raw = build_cube_mesh(pieces.value(), kUnit, {true, false});
+        EXPECT_EQ(raw.faces_visible, size_t(2 * std::pow(20, n) + 4 * std::pow(8, n))) << "level " << n;
+        const double area = 2 * std::pow(20.0 / 9.0, n) + 4 * std::pow(8.0 / 9.0, n);
+        EXPECT_NEAR(raw.area(), area, 1e-6 * area) << "level " << n;      // float vertices
+        const CubeMesh merged = build_cube_mesh(pieces.value(), kUnit);
+        EXPECT_NEAR(merged.area(), area, 1e-6 * area) << "level " << n;   // float vertices
+        EXPECT_LE(merged.quads, raw.quads);
+        if (n >= 2) EXPECT_LT(merged.quads * 4, raw.quads * 3) << "merging must save a quarter at level " << n;
+    }
+}
+
+TEST(CubeMesh, MengerLevelFourSendsAFraction) {
+    const Ifs menger = library3d("menger");
+    auto pieces = level_pieces(menger, 4);
+    ASSERT_TRUE(pieces.ok());
+    const CubeMesh m = build_cube_mesh(pieces.value(), kUnit);
+    EXPECT_EQ(m.pieces, 160000u);
+    EXPECT_EQ(m.faces_visible, 2u * 160000u + 4u * 4096u);
+    // instanced cubes: 12 triangles per piece; the mesh: 2 per quad, and about half face any one eye
+    EXPECT_LT(m.quads * 2 * 4, size_t(160000) * 12) << m.quads << " quads";
+    size_t sent = 0;
+    for (const auto& r : visible_ranges(m, {2.5, 1.9, 3.1})) sent += r.count;
+    EXPECT_LT(sent * 100, m.indices.size() * 55) << sent / 3 << " of " << m.indices.size() / 3 << " triangles";
+    EXPECT_GT(sent * 100, m.indices.size() * 30);
+    RecordProperty("menger4_quads", std::to_string(m.quads));
+    RecordProperty("menger4_triangles_sent", std::to_string(sent / 3));
+}
+
+TEST(CubeMesh, TetrahedronCubesTouchOnlyAtEdges) {
+    // The four half-size images of [-1,1]³ meet along edges, never a whole face: nothing is removed.
+    const Ifs tet = library3d("tetrahedron");
+    auto pieces = level_pieces(tet, 3);
+    ASSERT_TRUE(pieces.ok());
+    const Bounds3 box{glm::dvec3(-1.0), glm::dvec3(1.0)};
+    const CubeMesh m = build_cube_mesh(pieces.value(), box, {true, false});
+    EXPECT_EQ(m.faces_total, 64u * 6u);
+    EXPECT_EQ(m.faces_hidden, 0u);
+    EXPECT_NEAR(m.area(), 64 * 6 * 0.25 * 0.25, 1e-6);   // 64 cubes of side 2/8
+}
+
+TEST(CubeMesh, InvariantBoxIsTheExactBoundingBox) {
+    const Bounds3 rough{glm::dvec3(0.01, -0.02, 0.003), glm::dvec3(0.97, 1.01, 0.99)};
+    const Bounds3 b = invariant_box(library3d("menger"), rough);
+    for (int d = 0; d < 3; ++d) {
+        EXPECT_NEAR(b.lo[d], 0.0, 1e-14);
+        EXPECT_NEAR(b.hi[d], 1.0, 1e-14);
+    }
+    const Bounds3 t = invariant_box(library3d("tetrahedron"), rough);
+    for (int d = 0; d < 3; ++d) {
+        EXPECT_NEAR(t.lo[d], -1.0, 1e-14);
+        EXPECT_NEAR(t.hi[d], 1.0, 1e-14);
+    }
+    Ifs grow = library3d("menger");
+    grow.maps[0].m = {2, 0, 0, 0, 2, 0, 0, 0, 2};        // not contractive: the start box comes back
+    const Bounds3 g = invariant_box(grow, rough);
+    EXPECT_EQ(g.lo, rough.lo);
+    EXPECT_EQ(g.hi, rough.hi);
+    // with the exact box the pieces share faces; with the rough one they do not touch exactly
+    auto pieces = level_pieces(library3d("menger"), 2);
+    ASSERT_TRUE(pieces.ok());
+    EXPECT_EQ(build_cube_mesh(pieces.value(), b).faces_visible, 2u * 400u + 4u * 64u);
+    EXPECT_EQ(build_cube_mesh(pieces.value(), rough).faces_hidden, 0u);
+}
+
+TEST(CubeMesh, VisibleRangesHoldEveryFrontFaceAndOnlyThose) {
+    auto pieces = level_pieces(library3d("menger"), 2);
+    ASSERT_TRUE(pieces.ok());
+    const CubeMesh m = build_cube_mesh(pieces.value(), kUnit);
+    for (const glm::dvec3 eye : {glm::dvec3(2.5, 1.9, 3.1), glm::dvec3(-1.5, 0.5, 0.4), glm::dvec3(0.5, 0.5, 0.5),
+                                 glm::dvec3(0.2, -3, 0.9)}) {
+        std::vector<char> sent(m.indices.size() / 3, 0);
+        for (const auto& r : visible_ranges(m, eye)) {
+            ASSERT_LE(r.first + r.count, m.indices.size());
+            for (size_t i = r.first; i < r.first + r.count; i += 3) sent[i / 3] = 1;
+        }
+        for (size_t t = 0; t < sent.size(); ++t) {
+            glm::dvec3 p[3];
+            for (int i = 0; i < 3; ++i) {
+                const size_t v = size_t(m.indices[t * 3 + size_t(i)]) * 4;
+                p[i] = {m.vertices[v], m.vertices[v + 1], m.vertices[v + 2]};
+            }
+            const double facing = glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), eye - p[0]);
+            if (facing > 1e-9) EXPECT_TRUE(sent[t]) << "front-facing triangle " << t << " not drawn";
+            if (facing < -1e-9) EXPECT_FALSE(sent[t]) << "back-facing triangle " << t << " sent";
+        }
+    }
+    // one cube seen from far out on +x: only its +x face
+    const CubeMesh one = build_cube_mesh({box_piece({0, 0, 0}, {1, 1, 1}, 0)}, kUnit);
+    auto r = visible_ranges(one, {5, 0.5, 0.5});
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].count, 6u);
+    size_t corner = 0;
+    for (const auto& x : visible_ranges(one, {5, 5, 5})) corner += x.count;
+    EXPECT_EQ(corner, 18u);
+}
+
+TEST(CubeMesh, SkewedAndFlatPiecesStayFinite) {
+    const Ifs fern = library3d("fern3d");               // rotated, sheared and one flat (stem) map
+    auto pieces = level_pieces(fern, 3);
+    ASSERT_TRUE(pieces.ok());
+    const Bounds3 box{glm::dvec3(-3, 0, -1), glm::dvec3(3, 10, 1)};
+    const CubeMesh m = build_cube_mesh(pieces.value(), box);
+    EXPECT_GT(m.quads, 0u);
+    for (float v : m.vertices) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_LT(m.faces_visible, m.faces_total) << "the flat stem pieces drop their zero-area faces";
+    LevelPiece flat = box_piece({0, 0, 0}, {1, 0, 1}, 0);
+    const CubeMesh f = build_cube_mesh({flat}, kUnit);
+    EXPECT_EQ(f.faces_visible, 2u) << "a flat box is its two sides";
+    EXPECT_NEAR(f.area(), 2.0, 1e-12);
+    LevelPiece bad = box_piece({NAN, 0, 0}, {1, 1, 1}, 0);
+    EXPECT_EQ(build_cube_mesh({bad}, kUnit).quads, 0u);
+    EXPECT_EQ(build_cube_mesh({}, kUnit).quads, 0u);
+}
