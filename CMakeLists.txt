@@ -35,6 +35,8 @@ target_compile_definitions(tlcore PUBLIC GLM_FORCE_CTOR_INIT)
 target_compile_options(tlcore PUBLIC -ffp-contract=off -Wall -Wextra)
 
 if(EMSCRIPTEN)
+  # wasm SIMD128 for the chaos engine's vector lanes (chaos.cpp); Chromium has shipped it since 91
+  target_compile_options(tlcore PRIVATE -msimd128)
   add_subdirectory(src/web)
 else()
   add_subdirectory(src/cli)

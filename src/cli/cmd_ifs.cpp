@@ -559,9 +559,39 @@ int bench(bool json, uint64_t points, int reps, int walkers) {
 
 // ---- points ------------------------------------------------------------------------------------------------------
 int points_cmd(const std::string& path, const std::string& entry, uint64_t n, uint64_t seed, int burn_in, bool engine,
-               int walkers) {
+               int walkers, int histogram) {
     Ifs ifs;
     if (!load_entry(path, entry, ifs)) return kBadInput;
+    if (histogram != 0) {   // the engine's run() into a SIZE² histogram framed on the attractor (parity of run())
+        if (!engine) return bad("--histogram needs --engine");
+        if (ifs.dim != 2) return bad("--histogram: 2D entries only");
+        if (histogram < 16 || histogram > 4096) return bad("--histogram " + std::to_string(histogram) + ": 16..4096");
+        if (n > 200000000) return bad("--n: at most 200,000,000 points with --histogram");
+        ChaosOptions o;
+        o.seed = seed;
+        o.burn_in = burn_in;
+        o.walkers = walkers;
+        auto e = ChaosEngine::create(ifs, o);
+        if (!e) return bad(e.error());
+        auto b = attractor_bounds(ifs, 200000, 1);
+        if (!b) return bad(b.error());
+        const Bounds2 v = frame_view(b.value(), histogram, histogram, 0.05);
+        Histogram h = Histogram::make(histogram, histogram, v);
+        e.value().run(h, n);
+        nlohmann::json out;
+        out["entry"] = ifs.name;
+        out["n"] = n;
+        out["seed"] = seed;
+        out["walkers"] = e.value().options().walkers;
+        out["view"] = {v.xmin, v.xmax, v.ymin, v.ymax};
+        out["size"] = histogram;
+        out["plotted"] = h.plotted;
+        out["outside"] = h.outside;
+        out["runaway"] = h.runaway;
+        out["fingerprint"] = counts_fingerprint(h.counts);
+        std::cout << out.dump() << "\n";
+        return 0;
+    }
     if (n > 10000000) return bad("--n: at most 10,000,000 points");
     nlohmann::json out;
     out["entry"] = ifs.name;
@@ -645,7 +675,7 @@ void register_ifs_commands(CLI::App& app) {
     b->callback([ba] { bench(ba->json, ba->points, ba->reps, ba->walkers); });
 
     // points
-    struct PointsArgs { std::string file, entry; uint64_t n = 10, seed = 1; int burn_in = 20; bool engine = false; int walkers = 8; };
+    struct PointsArgs { std::string file, entry; uint64_t n = 10, seed = 1; int burn_in = 20; bool engine = false; int walkers = 8; int histogram = 0; };
     auto pa = std::make_shared<PointsArgs>();
     CLI::App* p = app.add_subcommand("points", "print the first N chaos-game points as JSON (native/wasm parity reference)");
     p->add_option("file", pa->file, "a Fractint .ifs file")->required();
@@ -655,7 +685,8 @@ void register_ifs_commands(CLI::App& app) {
     p->add_option("--burn-in", pa->burn_in, "unplotted iterations first (default 20)");
     p->add_flag("--engine", pa->engine, "the float engine's points (walkers round-robin) instead of the double reference");
     p->add_option("--walkers", pa->walkers, "engine walkers (default 8)");
-    p->callback([pa] { points_cmd(pa->file, pa->entry, pa->n, pa->seed, pa->burn_in, pa->engine, pa->walkers); });
+    p->add_option("--histogram", pa->histogram, "with --engine: run N points into a SIZE x SIZE histogram framed on the attractor and print its fingerprint");
+    p->callback([pa] { points_cmd(pa->file, pa->entry, pa->n, pa->seed, pa->burn_in, pa->engine, pa->walkers, pa->histogram); });
 }
 
 }  // namespace tl::cli

@@ -1,6 +1,9 @@
 // chaos.cpp — see chaos.hpp for the section index.
 // The hot loop (ChaosEngine::run_impl) runs groups of 4 walkers interleaved: 4 independent PCG32
 // streams and 4 independent float points per step, so the CPU overlaps their dependency chains.
+// For 2D IFS with <= 8 maps, run_simd2 runs 8 walkers as two 4-lane vectors (GCC/Clang vector
+// extensions: SSE2 natively, SIMD128 under emscripten -msimd128): xoshiro128+ lanes, branchless map
+// choice and coefficient select, and only the histogram increments are scalar.
 #include "chaos.hpp"
 
 #include <algorithm>
@@ -235,8 +238,16 @@ void ChaosEngine::reseed(uint64_t seed) {
     opt_.seed = seed;
     rng_.clear();
     pos_.assign(size_t(opt_.walkers) * 3, 0.0f);
+    xs_.assign(size_t(opt_.walkers) * 4, 0u);
     for (int k = 0; k < opt_.walkers; ++k) {
         rng_.emplace_back(seed, uint64_t(k));
+        uint64_t sm = seed * 0x9E3779B97F4A7C15ULL + uint64_t(k) * 0xD1B54A32D192ED03ULL + 1;
+        for (int w = 0; w < 4; ++w) {                     // splitmix64: never an all-zero state
+            uint64_t z = (sm += 0x9E3779B97F4A7C15ULL);
+            z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+            z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+            xs_[size_t(k) * 4 + size_t(w)] = uint32_t((z ^ (z >> 31)) >> 32) | (w == 0 ? 1u : 0u);
+        }
         restart(k);
     }
     iterations_ = 0;
@@ -285,6 +296,123 @@ void ChaosEngine::restart(int k) {
                              : step<2, false>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2]);
         else small ? step<3, true>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2])
                    : step<3, false>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2]);
+    }
+}
+
+// ---- SIMD kernel (2D, <= 8 maps) -------------------------------------------------------------------
+namespace {
+typedef float f4 __attribute__((vector_size(16)));
+typedef int32_t i4 __attribute__((vector_size(16)));
+typedef uint32_t u4 __attribute__((vector_size(16)));
+inline i4 select_bits(i4 mask, i4 a, i4 b) { return (mask & a) | (~mask & b); }
+inline f4 select_f(i4 mask, f4 a, f4 b) { return (f4)select_bits(mask, (i4)a, (i4)b); }
+inline f4 splat(float v) { return f4{v, v, v, v}; }
+inline u4 splat_u(uint32_t v) { return u4{v, v, v, v}; }
+}  // namespace
+
+template <bool PerMap>
+void ChaosEngine::run_simd2(Histogram& h, uint64_t steps, int groups, uint64_t& plotted, uint64_t& outside,
+                            uint64_t& runaway, uint16_t* low) {
+    const int nm = int(maps_.size() / 12);
+    // thresholds below 2^32 (a threshold of 2^32 is never reached: those maps sit at the end)
+    uint32_t cum[7];
+    int ncum = 0;
+    for (int k = 0; k + 1 < nm && k < 7; ++k)
+        if (cum_[k] < (uint64_t(1) << 32)) cum[ncum++] = uint32_t(cum_[k]);
+    // per map: a b e c d f as splats
+    f4 A[8], B[8], E[8], C[8], Dm[8], F[8];
+    for (int k = 0; k < nm; ++k) {
+        const float* m = &maps_[size_t(k) * 12];
+        A[k] = splat(m[0]); B[k] = splat(m[1]); E[k] = splat(m[9]);
+        C[k] = splat(m[3]); Dm[k] = splat(m[4]); F[k] = splat(m[10]);
+    }
+    const f4 x0 = splat(float(h.view.xmin)), y1 = splat(float(h.view.ymax));
+    const f4 sx = splat(float(double(h.width) / h.view.width())), sy = splat(float(double(h.height) / h.view.height()));
+    const f4 fw = splat(float(h.width)), fh = splat(float(h.height)), zero = splat(0.0f);
+    const i4 hw = i4{h.width, h.width, h.width, h.width};
+    uint32_t* counts = h.counts.data();
+    uint32_t* planes = h.map_counts.data();
+    const size_t plane_size = size_t(h.width) * size_t(h.height);
+    const int last_plane = std::max(0, h.planes - 1);
+    uint32_t sink = 0;                                    // target of the increments of lanes outside the view
+    uint16_t sink16 = 0;
+    for (int g = 0; g < groups; ++g) {
+        const int w0 = g * 8;                             // walkers w0..w0+7: vectors P (0..3) and Q (4..7)
+        u4 s0[2], s1[2], s2[2], s3[2];
+        f4 x[2], y[2];
+        for (int v = 0; v < 2; ++v)
+            for (int l = 0; l < 4; ++l) {
+                const size_t k = size_t(w0 + v * 4 + l);
+                s0[v][l] = xs_[k * 4]; s1[v][l] = xs_[k * 4 + 1]; s2[v][l] = xs_[k * 4 + 2]; s3[v][l] = xs_[k * 4 + 3];
+                x[v][l] = pos_[k * 3]; y[v][l] = pos_[k * 3 + 1];
+            }
+        i4 in_count = i4{0, 0, 0, 0};
+        for (uint64_t s = 0; s < steps; ++s) {
+            i4 idx[2], in[2], mk[2];
+            for (int v = 0; v < 2; ++v) {
+                // xoshiro128+: r = s0 + s3, then the state update
+                const u4 r = s0[v] + s3[v];
+                const u4 t = s1[v] << 9;
+                s2[v] ^= s0[v]; s3[v] ^= s1[v]; s1[v] ^= s2[v]; s0[v] ^= s3[v]; s2[v] ^= t;
+                s3[v] = (s3[v] << 11) | (s3[v] >> 21);
+                i4 k = i4{0, 0, 0, 0};
+                for (int j = 0; j < ncum; ++j) k -= (i4)(r >= splat_u(cum[j]));   // compare gives -1
+                f4 a = A[0], b = B[0], e = E[0], c = C[0], d = Dm[0], f = F[0];
+                for (int j = 1; j < nm; ++j) {
+                    const i4 m = k == i4{j, j, j, j};
+                    a = select_f(m, A[j], a); b = select_f(m, B[j], b); e = select_f(m, E[j], e);
+                    c = select_f(m, C[j], c); d = select_f(m, Dm[j], d); f = select_f(m, F[j], f);
+                }
+                const f4 nx = a * x[v] + b * y[v] + e;
+                const f4 ny = c * x[v] + d * y[v] + f;
+                x[v] = nx; y[v] = ny;
+                const f4 fx = (nx - x0) * sx, fy = (y1 - ny) * sy;
+                in[v] = (fx >= zero) & (fx < fw) & (fy >= zero) & (fy < fh);
+                const i4 ix = __builtin_convertvector(select_f(in[v], fx, zero), i4);
+                const i4 iy = __builtin_convertvector(select_f(in[v], fy, zero), i4);
+                idx[v] = iy * hw + ix;
+                mk[v] = k;
+                in_count -= in[v];
+            }
+            if ((s & 0xFFFFFu) == 0xFFFFFu) {             // flush the lane counters long before they overflow
+                for (int l = 0; l < 4; ++l) plotted += uint64_t(in_count[l]);
+                in_count = i4{0, 0, 0, 0};
+            }
+            for (int v = 0; v < 2; ++v)
+                for (int l = 0; l < 4; ++l) {
+                    if (low) {
+                        uint16_t* p = in[v][l] ? low + idx[v][l] : &sink16;
+                        if (++*p == 0 && in[v][l]) counts[idx[v][l]] += 65536u;   // wrapped: carry
+                    } else {
+                        uint32_t* p = in[v][l] ? counts + idx[v][l] : &sink;
+                        ++*p;
+                    }
+                    if (PerMap) {
+                        const int pl = std::min(int(mk[v][l]), last_plane);
+                        uint32_t* q = in[v][l] ? planes + size_t(pl) * plane_size + size_t(idx[v][l]) : &sink;
+                        ++*q;
+                    }
+                }
+            for (int v = 0; v < 2; ++v) {
+                if ((in[v][0] & in[v][1] & in[v][2] & in[v][3]) != 0) continue;   // all inside: common case
+                for (int l = 0; l < 4; ++l) {
+                    if (in[v][l]) continue;
+                    const float mag = std::fabs(x[v][l]) + std::fabs(y[v][l]);
+                    if (mag <= escape_) { ++outside; continue; }
+                    ++runaway;                            // escaped or NaN: restart this walker
+                    const int k = w0 + v * 4 + l;
+                    restart(k);
+                    x[v][l] = pos_[size_t(k) * 3]; y[v][l] = pos_[size_t(k) * 3 + 1];
+                }
+            }
+        }
+        for (int l = 0; l < 4; ++l) plotted += uint64_t(in_count[l]);
+        for (int v = 0; v < 2; ++v)
+            for (int l = 0; l < 4; ++l) {
+                const size_t k = size_t(w0 + v * 4 + l);
+                xs_[k * 4] = s0[v][l]; xs_[k * 4 + 1] = s1[v][l]; xs_[k * 4 + 2] = s2[v][l]; xs_[k * 4 + 3] = s3[v][l];
+                pos_[k * 3] = x[v][l]; pos_[k * 3 + 1] = y[v][l];
+            }
     }
 }
 
@@ -342,6 +470,20 @@ void ChaosEngine::run_impl(Histogram& h, uint64_t n) {
 
     constexpr int G = 4;
     int k0 = 0;
+    if (D == 2 && Small && W >= 8) {                     // SIMD: walkers 0 .. 8·(W/8)-1
+        const int groups = W / 8;
+        // Big histograms (beyond the CPU's L2 at 32 bits) with enough points to pay for one pass:
+        // accumulate in 16 bits, then add into the 32-bit counts.
+        const size_t px = size_t(h.width) * size_t(h.height);
+        const bool compact = px >= (size_t(1) << 18) && n >= px / 2;
+        if (compact && low_.size() != px) low_.assign(px, 0);
+        run_simd2<PerMap>(h, steps, groups, plotted, outside, runaway, compact ? low_.data() : nullptr);
+        if (compact) {
+            for (size_t i = 0; i < px; ++i) counts[i] += low_[i];   // counts >= 2^32 are not reached here
+            std::fill(low_.begin(), low_.end(), uint16_t(0));
+        }
+        k0 = groups * 8;
+    }
     for (; k0 + G <= W; k0 += G) {
         uint64_t st[G], inc[G];
         float x[G], y[G], z[G];
@@ -528,6 +670,7 @@ std::string fingerprint(const std::vector<T>& v) {
 }
 }  // namespace
 std::string points_fingerprint(const std::vector<double>& pts) { return fingerprint(pts); }
+std::string counts_fingerprint(const std::vector<uint32_t>& counts) { return fingerprint(counts); }
 std::string points_fingerprint(const std::vector<float>& pts) { return fingerprint(pts); }
 
 // ---- 6. Auto-framing -----------------------------------------------------------------------------------

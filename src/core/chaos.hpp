@@ -87,7 +87,9 @@ struct ChaosOptions {
 };
 
 // The lab's engine: float math in the hot loop, alias-table map choice, one PCG32 per walker,
-// interleaved walkers, 32-bit counts. Cheap to create (rebuild it on every edit).
+// interleaved walkers, 32-bit counts; for 2D IFS with at most 8 maps, 8 walkers at a time in SIMD
+// lanes with a xoshiro128+ stream each (the same bits natively and in wasm). Cheap to create
+// (rebuild it on every edit).
 class ChaosEngine {
 public:
     // Validates the IFS (errors from validate()) and precomputes the float tables.
@@ -111,6 +113,12 @@ private:
     ChaosEngine() = default;
     void restart(int walker);                                // start point + burn-in for one walker
     template <int D, bool PerMap, bool Small> void run_impl(Histogram& h, uint64_t n);
+    // 2D, <= 8 maps: 8 walkers per step as two 4-lane vectors (SSE2 natively, wasm SIMD128 in the
+    // browser), xoshiro128+ per lane for the map choice; `steps` steps of walkers [0, 8·groups).
+    // Density counts go to `low` (16-bit, half the cache footprint; a wrap adds 65536 to h.counts)
+    // when it is given, else straight to h.counts.
+    template <bool PerMap> void run_simd2(Histogram& h, uint64_t steps, int groups, uint64_t& plotted,
+                                          uint64_t& outside, uint64_t& runaway, uint16_t* low);
     uint32_t pick(uint32_t r) const;                         // map index from one random u32
     int dim_ = 2;
     ChaosOptions opt_;
@@ -118,7 +126,9 @@ private:
     std::vector<double> probs_;
     AliasTable alias_;                                       // map choice for more than 8 maps
     uint64_t cum_[8] = {0};                                  // <= 8 maps: cumulative thresholds·2^32 (branchless)
-    std::vector<Pcg32> rng_;
+    std::vector<Pcg32> rng_;                                 // per walker: scalar steps, restarts, points()
+    std::vector<uint32_t> xs_;                               // per walker: xoshiro128+ state (4 words), SIMD lanes
+    std::vector<uint16_t> low_;                              // 16-bit density accumulator (all zero between runs)
     std::vector<float> pos_;                                 // 3 floats per walker
     float escape_ = 1e6f;
     float proj_[8] = {1, 0, 0, 0, 0, 1, 0, 0};               // 2 rows of P (x, y) as 4 floats
@@ -137,6 +147,7 @@ Result<std::vector<double>> chaos_points(const Ifs& ifs, uint64_t seed, size_t n
 // FNV-1a 64 over the bit patterns (a short fingerprint to compare natively vs wasm), as 16 hex digits.
 std::string points_fingerprint(const std::vector<double>& pts);
 std::string points_fingerprint(const std::vector<float>& pts);
+std::string counts_fingerprint(const std::vector<uint32_t>& counts);   // the same FNV-1a over histogram counts
 
 // ---- 6. Auto-framing ------------------------------------------------------------------------------------
 // Attractor bounds from `points` chaos-game points (2D; 3D through `projection`). Min/max when every

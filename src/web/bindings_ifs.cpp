@@ -375,6 +375,7 @@ public:
     double outside() const { return double(hist_.outside); }
     double runaway() const { return double(hist_.runaway); }
     double covered() const { return double(hist_.covered()); }
+    std::string fingerprint() const { return tl::counts_fingerprint(hist_.counts); }   // parity with `points --histogram`
 
 private:
     std::unique_ptr<tl::ChaosEngine> engine_;
@@ -744,7 +745,8 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("plotted", &IfsChaosJob::plotted)
         .function("outside", &IfsChaosJob::outside)
         .function("runaway", &IfsChaosJob::runaway)
-        .function("covered", &IfsChaosJob::covered);
+        .function("covered", &IfsChaosJob::covered)
+        .function("fingerprint", &IfsChaosJob::fingerprint);
 
     class_<IfsLab2D>("IfsLab2D")
         .constructor<std::string>()

@@ -328,3 +328,67 @@ TEST(Masks, CoverageOfTheCarpetMatchesItsArea) {
     EXPECT_FALSE(coverage_mask(c, 0, 10, Bounds2{}).ok());
     EXPECT_FALSE(coverage_mask(c, 10, 10, Bounds2{0, 0, 0, 1}).ok());
 }
+
+// ---- the SIMD lanes (2D, <= 8 maps, 8 walkers) and their 16-bit accumulation --------------------------
+TEST(ChaosEngineSimd, SixteenBitAndThirtyTwoBitAccumulationAgree) {
+    // one run of 600,000 points into 1024² accumulates in 16 bits (n >= pixels / 2); two runs of
+    // 300,000 go straight to the 32-bit counts. The walkers take the same steps, so the pictures match.
+    auto a = ChaosEngine::create(fern(), ChaosOptions{3});
+    auto b = ChaosEngine::create(fern(), ChaosOptions{3});
+    ASSERT_TRUE(a.ok() && b.ok());
+    const Bounds2 v{-2.5, 3, -0.2, 10.2};
+    Histogram h1 = Histogram::make(1024, 1024, v), h2 = Histogram::make(1024, 1024, v);
+    a.value().run(h1, 600000);
+    b.value().run(h2, 300000);
+    b.value().run(h2, 300000);
+    EXPECT_EQ(h1.plotted, h2.plotted);
+    EXPECT_EQ(sum(h1.counts), h1.plotted);
+    EXPECT_TRUE(h1.counts == h2.counts) << "the 16-bit path must give the same counts";
+}
+
+TEST(ChaosEngineSimd, CountsPastSixtyFiveThousandCarry) {
+    // one map shrinking everything towards the origin: every point lands in one pixel
+    Ifs f;
+    f.maps = {IfsMap::from_2d(0.5, 0, 0, 0.5, 0, 0, 1)};
+    auto e = ChaosEngine::create(f, ChaosOptions{1});
+    ASSERT_TRUE(e.ok());
+    Histogram h = Histogram::make(512, 512, Bounds2{-1, 1, -1, 1});   // 2^18 pixels: the 16-bit path
+    e.value().run(h, 300000);
+    EXPECT_EQ(h.plotted, 300000u);
+    EXPECT_EQ(h.max_count(), 300000u) << "65,536 · 4 + 37,856: four carries";
+    EXPECT_EQ(h.covered(), 1u);
+    e.value().run(h, 300000);
+    EXPECT_EQ(h.max_count(), 600000u) << "the 16-bit buffer starts from zero on every run";
+}
+
+TEST(ChaosEngineSimd, PerMapPlanesSumToTheCounts) {
+    auto e = ChaosEngine::create(fern(), ChaosOptions{9});
+    ASSERT_TRUE(e.ok());
+    Histogram h = Histogram::make(256, 256, Bounds2{-2.5, 3, -0.2, 10.2}, 4);
+    e.value().run(h, 400000);
+    const size_t px = 256 * 256;
+    uint64_t stem = 0;
+    for (size_t i = 0; i < px; ++i) {
+        uint64_t s = 0;
+        for (int k = 0; k < 4; ++k) s += h.map_counts[size_t(k) * px + i];
+        ASSERT_EQ(s, h.counts[i]) << "pixel " << i;
+        stem += h.map_counts[i];
+    }
+    // the stem map has probability 0.01
+    EXPECT_NEAR(double(stem) / double(h.plotted), 0.01, 0.002);
+}
+
+TEST(ChaosEngineSimd, WalkersBeyondEightMixSimdAndScalar) {
+    // 12 walkers: 8 in the SIMD lanes, 4 in the scalar loop; 20 maps (Menger-like 2D) take the scalar path
+    for (int walkers : {8, 12, 16, 1}) {
+        ChaosOptions o{5};
+        o.walkers = walkers;
+        auto e = ChaosEngine::create(sierpinski(), o);
+        ASSERT_TRUE(e.ok());
+        Histogram h = Histogram::make(128, 128, Bounds2{-0.05, 1.05, -0.05, 1.05});
+        e.value().run(h, 100003);
+        EXPECT_EQ(h.points() + h.runaway, 100003u) << walkers << " walkers";
+        EXPECT_EQ(sum(h.counts), h.plotted);
+        EXPECT_GT(h.covered(), 1500u) << walkers << " walkers";
+    }
+}

@@ -95,7 +95,9 @@ TEST(CubeMesh, MengerFaceCountAndSurfaceArea) {
         const CubeMesh merged = build_cube_mesh(pieces.value(), kUnit);
         EXPECT_NEAR(merged.area(), area, 1e-6 * area) << "level " << n;   // float vertices
         EXPECT_LE(merged.quads, raw.quads);
-        if (n >= 2) EXPECT_LT(merged.quads * 4, raw.quads * 3) << "merging must save a quarter at level " << n;
+        if (n >= 2) {
+            EXPECT_LT(merged.quads * 4, raw.quads * 3) << "merging must save a quarter at level " << n;
+        }
     }
 }
 
@@ -156,7 +158,7 @@ TEST(CubeMesh, VisibleRangesHoldEveryFrontFaceAndOnlyThose) {
     auto pieces = level_pieces(library3d("menger"), 2);
     ASSERT_TRUE(pieces.ok());
     const CubeMesh m = build_cube_mesh(pieces.value(), kUnit);
-    for (const glm::dvec3 eye : {glm::dvec3(2.5, 1.9, 3.1), glm::dvec3(-1.5, 0.5, 0.4), glm::dvec3(0.5, 0.5, 0.5),
+    for (const glm::dvec3& eye : {glm::dvec3(2.5, 1.9, 3.1), glm::dvec3(-1.5, 0.5, 0.4), glm::dvec3(0.5, 0.5, 0.5),
                                  glm::dvec3(0.2, -3, 0.9)}) {
         std::vector<char> sent(m.indices.size() / 3, 0);
         for (const auto& r : visible_ranges(m, eye)) {
@@ -170,8 +172,12 @@ TEST(CubeMesh, VisibleRangesHoldEveryFrontFaceAndOnlyThose) {
                 p[i] = {m.vertices[v], m.vertices[v + 1], m.vertices[v + 2]};
             }
             const double facing = glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), eye - p[0]);
-            if (facing > 1e-9) EXPECT_TRUE(sent[t]) << "front-facing triangle " << t << " not drawn";
-            if (facing < -1e-9) EXPECT_FALSE(sent[t]) << "back-facing triangle " << t << " sent";
+            if (facing > 1e-9) {
+                EXPECT_TRUE(sent[t]) << "front-facing triangle " << t << " not drawn";
+            }
+            if (facing < -1e-9) {
+                EXPECT_FALSE(sent[t]) << "back-facing triangle " << t << " sent";
+            }
         }
     }
     // one cube seen from far out on +x: only its +x face

@@ -40,6 +40,33 @@ labTest('same seed, same first points natively and in wasm (reference game and l
   lab.expectNoErrors();
 });
 
+labTest('the engine\'s histograms (SIMD lanes, 16-bit accumulation) are identical natively and in wasm', '#fig=ifs', async ({ page, lab }) => {
+  // 300,000 points into 1024² accumulate straight into 32 bits; 600,000 and more go through the 16-bit
+  // buffer (the carry past 65,536 is a native unit test); the dragon has 2 maps, the fern 4, Sierpinski 3.
+  for (const [entry, n, seed] of [['fern', 300000, 5], ['fern', 2000000, 5], ['dragon', 2000000, 77], ['sierpinski', 600000, 2]]) {
+    const ref = JSON.parse(execFileSync(BIN, ['points', path.join(SRC, 'worksheets/ifs/classic.ifs'), '--entry', entry,
+      '--engine', '--n', String(n), '--seed', String(seed), '--histogram', '1024'], { encoding: 'utf8' }));
+    const w = await page.evaluate(async ({ entry, n, seed, view }) => {
+      const core = await (await import('./js/wasm.js')).loadCore();
+      const parsed = core.ifsParse(await (await fetch('worksheets/ifs/classic.ifs')).text());
+      const e = parsed.entries.find((x) => x.name === entry);
+      const job = new core.IfsChaosJob();
+      const r = job.setup(e.rows, 2, 'given', view[0], view[1], view[2], view[3], 1024, 1024, 0, seed);
+      if (!r.ok) return { error: r.error };
+      job.run(n);
+      const out = { fingerprint: job.fingerprint(), plotted: job.plotted(), outside: job.outside(), runaway: job.runaway() };
+      job.delete();
+      return out;
+    }, { entry, n, seed, view: ref.view });
+    assert.equal(w.error, undefined, w.error);
+    assert.equal(w.plotted + w.outside + w.runaway, n, `${entry}: every point accounted for`);
+    assert.deepEqual(w, { fingerprint: ref.fingerprint, plotted: ref.plotted, outside: ref.outside, runaway: ref.runaway },
+      `${entry}, ${n} points`);
+    console.log(`${entry} ${n} points seed ${seed}: histogram ${w.fingerprint} identical`);
+  }
+  lab.expectNoErrors();
+});
+
 labTest('the preview tone mapping matches the core tonemap within one level', '#fig=ifs&entry=fern', async ({ page, lab }) => {
   await page.getByLabel('Points (type any number)').fill('300000');
   await page.getByLabel('Points (type any number)').press('Enter');

@@ -144,10 +144,10 @@ async function run() {
     }
     return { fps: frames / ((performance.now() - c0) / 1000), sent: Math.round(sent / frames) };
   }
-  const full = await orbit(false, 10);
+  const still = await orbit(false, 10);
   const movingOrbit = await orbit(true, 30);
-  res.cubes_fps = full.fps;
-  res.cubes_sent_triangles = full.sent;
+  res.cubes_fps = still.fps;
+  res.cubes_sent_triangles = still.sent;
   res.cubes_moving_fps = movingOrbit.fps;
   res.cubes_moving_sent_triangles = movingOrbit.sent;
   lab3.delete();

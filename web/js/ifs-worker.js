@@ -6,7 +6,9 @@
 //   → { type: 'setup', gen, rows, dim, mode, view: {xmin,xmax,ymin,ymax}, width, height, planes, seed }
 //   ← { type: 'ready', gen, ok, error }
 //   → { type: 'run', gen, points, ms }  plot up to `points` more points (walkers continue), stopping early
-//                                        once `ms` milliseconds have passed (sub-chunks of 1M), then reply
+//                                        once `ms` milliseconds have passed (sub-chunks of 4M: a chunk of at
+//                                        least half the pixels is accumulated in 16 bits, then added once),
+//                                        then reply
 //   ← { type: 'delta', gen, points (done), plotted, outside, runaway, ms, counts: Uint32Array, mapCounts: Uint32Array }
 //                                        the histogram of THIS run only (cleared before the run)
 //   ← { type: 'error', gen, error }      on any failure
@@ -32,7 +34,7 @@ async function handle(m) {
     const t0 = performance.now();
     let done = 0;
     while (done < m.points) {
-      const n = Math.min(1000000, m.points - done);
+      const n = Math.min(4000000, m.points - done);
       job.run(n);
       done += n;
       if (performance.now() - t0 > (m.ms || 250)) break;
