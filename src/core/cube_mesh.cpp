@@ -313,6 +313,14 @@ Bounds3 invariant_box(const Ifs& ifs, const Bounds3& start, int max_iterations) 
     return start;
 }
 
+Bounds3 cube_start_box(const Ifs& ifs, const Bounds3& estimate, double tolerance) {
+    const Bounds3 inv = invariant_box(ifs, estimate);
+    const double tol = tolerance * glm::length(estimate.hi - estimate.lo);
+    for (int d = 0; d < 3; ++d)
+        if (!(std::fabs(inv.lo[d] - estimate.lo[d]) <= tol && std::fabs(inv.hi[d] - estimate.hi[d]) <= tol)) return estimate;
+    return inv;
+}
+
 std::vector<IndexRange> visible_ranges(const CubeMesh& mesh, const glm::dvec3& eye) {
     std::vector<IndexRange> out;
     auto add = [&](size_t first_quad, size_t quads) {

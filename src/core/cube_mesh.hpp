@@ -64,6 +64,10 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
 // Menger sponge), so neighbouring level pieces share whole faces. `start` itself when the iteration
 // does not settle (a non-contractive IFS) or gives non-finite numbers.
 Bounds3 invariant_box(const Ifs& ifs, const Bounds3& start, int max_iterations = 5000);
+// The box the cubes start from: the invariant box when it confirms `estimate` (every face within
+// tolerance × the estimate's diagonal), else `estimate`. Rotating maps (the 3D fern) inflate the
+// box iteration far beyond the attractor; axis-aligned ones (Menger, tetrahedron) snap it exact.
+Bounds3 cube_start_box(const Ifs& ifs, const Bounds3& estimate, double tolerance = 0.02);
 
 // ---- 4. What one eye can see --------------------------------------------------------------------------
 struct IndexRange {

@@ -645,8 +645,9 @@ public:
         const double t0 = emscripten_get_now();
         auto pieces = tl::level_pieces(ifs_, level, kMaxCubes);
         if (!pieces.ok()) return failure(pieces.error());
-        // started from the exact invariant box so that neighbouring pieces share whole faces
-        const tl::Bounds3 start = tl::invariant_box(ifs_, box_);
+        // started from the exact invariant box where it confirms the estimate, so that neighbouring
+        // pieces share whole faces (Menger); otherwise from the estimated box (3D fern)
+        const tl::Bounds3 start = tl::cube_start_box(ifs_, box_);
         mesh_[0] = tl::build_cube_mesh(pieces.value(), start);
         renderer_.set_mesh(0, mesh_[0].vertices, mesh_[0].indices, int(ifs_.maps.size()));
         coarse_level_ = -1;

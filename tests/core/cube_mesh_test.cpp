@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "chaos.hpp"
 #include "cube_mesh.hpp"
 #include "hutchinson.hpp"
 #include "ifs_file.hpp"
@@ -152,6 +153,22 @@ TEST(CubeMesh, InvariantBoxIsTheExactBoundingBox) {
     ASSERT_TRUE(pieces.ok());
     EXPECT_EQ(build_cube_mesh(pieces.value(), b).faces_visible, 2u * 400u + 4u * 64u);
     EXPECT_EQ(build_cube_mesh(pieces.value(), rough).faces_hidden, 0u);
+}
+
+TEST(CubeMesh, StartBoxSnapsOnlyWhenTheIterationConfirmsTheEstimate) {
+    const Bounds3 rough{glm::dvec3(0.001, -0.002, 0.0003), glm::dvec3(0.997, 1.001, 0.999)};
+    const Bounds3 m = cube_start_box(library3d("menger"), rough);
+    EXPECT_NEAR(m.lo.x, 0.0, 1e-14);
+    EXPECT_NEAR(m.hi.y, 1.0, 1e-14);
+    // the 3D fern's frond map turns the box, so the box iteration grows far past the attractor
+    const Ifs fern = library3d("fern3d");
+    auto est = attractor_bounds3(fern, 100000, 5);
+    ASSERT_TRUE(est.ok());
+    const Bounds3 inv = invariant_box(fern, est.value());
+    EXPECT_GT(glm::length(inv.hi - inv.lo), 1.1 * glm::length(est->hi - est->lo));
+    const Bounds3 f = cube_start_box(fern, est.value());
+    EXPECT_EQ(f.lo, est->lo);
+    EXPECT_EQ(f.hi, est->hi);
 }
 
 TEST(CubeMesh, VisibleRangesHoldEveryFrontFaceAndOnlyThose) {
