@@ -37,6 +37,14 @@ target_compile_options(tlcore PUBLIC -ffp-contract=off -Wall -Wextra)
 if(EMSCRIPTEN)
   # wasm SIMD128 for the chaos engine's vector lanes (chaos.cpp); Chromium has shipped it since 91
   target_compile_options(tlcore PRIVATE -msimd128)
+  # Size: the page loads one module for every figure (budget 300 KiB gzipped). Only the chaos
+  # engine and the tone mapping are hot; the rest of the core is compiled for size.
+  foreach(src IN LISTS TL_CORE_SOURCES)
+    get_filename_component(name "${src}" NAME_WE)
+    if(NOT name MATCHES "^(chaos|tonemap)$")
+      set_source_files_properties("${src}" PROPERTIES COMPILE_OPTIONS "-Os")
+    endif()
+  endforeach()
   add_subdirectory(src/web)
 else()
   add_subdirectory(src/cli)

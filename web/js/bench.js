@@ -62,7 +62,9 @@ async function run() {
   const workers = Array.from({ length: nw }, startWorker);
   await Promise.all(workers.map((wk, k) => wk.ask({ type: 'setup', gen: 1, rows, dim: 2, mode: 'given', view,
     width: SIZE, height: SIZE, planes: 0, seed: 1 + 7919 * (k + 1) })));
-  await Promise.all(workers.map((wk) => wk.ask({ type: 'run', gen: 1, points: N / 4 / nw, ms: 1e9 })));  // warm-up
+  // warm-up: each worker compiles the module itself and starts in the baseline tier; two runs let the
+  // optimizing tier take over before anything is timed
+  for (let w = 0; w < 2; w++) await Promise.all(workers.map((wk) => wk.ask({ type: 'run', gen: 1, points: N / 2 / nw, ms: 1e9 })));
   const merged = new Uint32Array(SIZE * SIZE);
   const multi = [];
   for (let r = 0; r < REPS; r++) {
