@@ -123,7 +123,7 @@ async function run() {
   res.preview_fullres_histogram = full.size;
   lab.delete();
 
-  // ---- Menger sponge level 4: 160,000 cubes in one instanced draw, orbiting
+  // ---- Menger sponge level 4: 160,000 cubes as one mesh of their visible faces, orbiting (full level, then the level-3 mesh drawn while the camera moves)
   state.textContent = 'Running… Menger sponge level 4 (cubes)';
   const menger = findEntry('menger', 3);
   const lab3 = new core.IfsLab3D('#bench-canvas3d');
