@@ -54,6 +54,7 @@ constexpr double kMaxRunPerCall = 50e6;      // points per run() call: keeps one
 constexpr size_t kMaxCubes = 400000;         // Menger level 4 = 160,000 fits; level 5 (3.2 M) does not
 constexpr size_t kCoarseAbove = 20000;       // more cubes than this: level k-1 is kept for camera moves
 constexpr size_t kMax2dPieces = 300000;      // deterministic 2D levels
+constexpr size_t kMaxAdaptivePieces = 3000000;  // adaptive deterministic pieces (fern at 1 px on 800x600: ~1 M)
 constexpr int kMaxPlanes = 12;               // per-map colour planes (more maps fold into the last one)
 constexpr int kMaxImageSide = 8192;          // PNG export
 
@@ -470,6 +471,29 @@ public:
         o.set("pieces", double(lv.value().pieces.size()));
         return o;
     }
+    // Adaptive deterministic algorithm: every image of the attractor's bounding box split until it
+    // is at most `pixels` pixels across, rasterized into the (cleared) histogram. (The box contains
+    // the attractor, so the pieces cover it; a unit square far from it would only sample it.)
+    // { ok, pieces, minLevel, maxLevel, error }. The previous picture stays on error (the cap, a map
+    // that does not contract).
+    val showAdaptive(double pixels) {
+        if (!has_ifs_) return failure("no IFS");
+        if (!(pixels >= 0.25 && pixels <= 64)) return failure("the piece size must be between 0.25 and 64 pixels");
+        fit();
+        auto box = tl::attractor_bounds(ifs_, 100000);
+        if (!box.ok()) return failure(box.error());
+        tl::Histogram h = tl::Histogram::make(width_, height_, view_, std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
+        auto st = tl::rasterize_adaptive(ifs_, tl::rect_polygon(box.value()), pixels * tl::pixel_size(view_, width_, height_),
+                                         h, kMaxAdaptivePieces);
+        if (!st.ok()) return failure(st.error());
+        hist_ = std::move(h);
+        val o = val::object();
+        o.set("ok", true);
+        o.set("pieces", double(st.value().pieces));
+        o.set("minLevel", st.value().min_level);
+        o.set("maxLevel", st.value().max_level);
+        return o;
+    }
     // Tone-map the histogram, upload it as the texture, draw the quad.
     void render() {
         if (!renderer_.ok() || hist_.width == 0) return;
@@ -525,18 +549,25 @@ public:
     }
 
     // PNG export: the current view at width×height with `points` chaos-game points (or level k when
-    // level >= 0), tone-mapped. { ok, width, height, rgba: Uint8Array (a copy) }.
-    val exportImage(int w, int h, double points, int level, const std::string& start) {
+    // level >= 0, or the adaptive algorithm down to `adaptive_pixels` export pixels when that is > 0),
+    // tone-mapped. { ok, width, height, rgba: Uint8Array (a copy) }.
+    val exportImage(int w, int h, double points, int level, const std::string& start, double adaptive_pixels) {
         if (!has_ifs_) return failure("no IFS");
         if (w < 16 || h < 16 || w > kMaxImageSide || h > kMaxImageSide)
             return failure("the image size must be between 16 and " + std::to_string(kMaxImageSide) + " pixels");
         tl::Histogram hist = tl::Histogram::make(w, h, view_.with_aspect(double(w) / double(h)),
                                                  std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
+        const tl::Polygon shape = start == "triangle" ? tl::unit_triangle() : tl::unit_square();
         if (level >= 0) {
-            const tl::Polygon shape = start == "triangle" ? tl::unit_triangle() : tl::unit_square();
             auto lv = tl::hutchinson_level(ifs_, shape, level, kMax2dPieces);
             if (!lv.ok()) return failure(lv.error());
             tl::rasterize_level(lv.value(), hist);
+        } else if (adaptive_pixels > 0) {   // the adaptive algorithm at the export's own pixel size
+            auto box = tl::attractor_bounds(ifs_, 100000);
+            if (!box.ok()) return failure(box.error());
+            auto st = tl::rasterize_adaptive(ifs_, tl::rect_polygon(box.value()),
+                                             adaptive_pixels * tl::pixel_size(hist.view, w, h), hist, kMaxAdaptivePieces);
+            if (!st.ok()) return failure(st.error());
         } else {
             tl::ChaosOptions opt;
             opt.seed = seed_;
@@ -763,6 +794,7 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("clear", &IfsLab2D::clear)
         .function("run", &IfsLab2D::run)
         .function("showLevel", &IfsLab2D::showLevel)
+        .function("showAdaptive", &IfsLab2D::showAdaptive)
         .function("render", &IfsLab2D::render)
         .function("points", &IfsLab2D::points)
         .function("plotted", &IfsLab2D::plotted)

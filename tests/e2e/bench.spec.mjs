@@ -6,7 +6,14 @@ import { execFileSync } from 'node:child_process';
 import { labTest } from './harness.mjs';
 
 labTest('bench.html reports chaos-game throughput, preview fps and cube fps', '', async ({ page, lab }) => {
-  await page.waitForFunction(() => window.benchDone === true, null, { timeout: 280000, polling: 500 });
+  // wait for the end, but stop at once on a page error (a broken module never sets benchDone)
+  const t0 = Date.now();
+  while (!(await page.evaluate(() => window.benchDone === true))) {
+    const fatal = lab.errors.filter((e) => e.startsWith('pageerror'));
+    if (fatal.length) throw new Error(`bench.html failed:\n${fatal.join('\n')}`);
+    if (Date.now() - t0 > 280000) throw new Error('bench.html did not finish within 280 s');
+    await page.waitForTimeout(500);
+  }
   const r = await page.evaluate(() => window.benchResult);
   assert.equal(r.error, undefined, `the benchmark failed: ${r.error}`);
   for (const k of ['wasm_one_walker_mpts', 'wasm_engine_mpts', 'wasm_engine_single_mpts', 'preview_fps', 'preview_frame_ms',

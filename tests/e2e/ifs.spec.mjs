@@ -88,3 +88,47 @@ labTest('dragging a corner handle shears the map; the rotate knob rotates it', '
   lab.expectNoErrors();
 });
 
+
+// Covered pixels (any channel clearly above the dark background) of a canvas read-back.
+function coverage(p) {
+  const on = new Uint8Array(p.width * p.height);
+  for (let i = 0; i < on.length; i++) on[i] = Math.max(p.data[4 * i], p.data[4 * i + 1], p.data[4 * i + 2]) > 60 ? 1 : 0;
+  return on;
+}
+function iou(a, b) {
+  let inter = 0, union = 0;
+  for (let i = 0; i < a.length; i++) { inter += a[i] & b[i]; union += a[i] | b[i]; }
+  return union ? inter / union : 1;
+}
+
+labTest('the adaptive deterministic algorithm draws the fern the chaos game draws; a size the cap cannot reach is drawn coarser, with a note', '#fig=ifs&entry=fern', async ({ page, lab }) => {
+  await usePoints(page, 20000000);
+  await waitDone(page);
+  const chaos = await canvasPixels(page, '#ifs-canvas');
+  await page.getByLabel('Deterministic until every piece is pixel-sized (adaptive)').check();
+  await page.waitForFunction(() => /^Adaptive: [\d,]+ images of the attractor's bounding box/.test(document.getElementById('ifs-status').textContent));
+  const status = await page.locator('#ifs-status').textContent();
+  const pieces = Number(/Adaptive: ([\d,]+)/.exec(status)[1].replace(/,/g, ''));
+  assert.ok(pieces > 100000, status);
+  assert.match(status, /levels \d+ to \d+: deep where a map shrinks slowly/);
+  assert.ok(await page.getByLabel('Largest piece').isVisible());
+  assert.ok(!(await page.getByLabel('Start shape').isVisible()), 'the adaptive algorithm starts from the bounding box');
+  const det = await canvasPixels(page, '#ifs-canvas');
+  const j = iou(coverage(chaos), coverage(det));
+  console.log(`fern: adaptive (${pieces} pieces) vs 20M chaos-game points, IoU of covered pixels ${j.toFixed(3)}`);
+  assert.ok(j >= 0.85, `IoU ${j}`);
+  // the maple's overlapping maps need more than the cap at 1 px: drawn with larger pieces, and said so
+  await page.getByLabel('Library entry').selectOption({ label: 'Maple' });
+  await page.waitForFunction(() => /would need more than 3,000,000/.test(document.getElementById('ifs-message').textContent));
+  const note = await page.locator('#ifs-message').textContent();
+  const used = Number(/drawn with pieces of at most (\d+) px/.exec(note)[1]);
+  assert.ok(used >= 2 && used <= 32, note);
+  assert.match(await page.locator('#ifs-status').textContent(), new RegExp(`at most ${used} px across`));
+  const maple = await canvasPixels(page, '#ifs-canvas');
+  assert.ok(pixelDiff(det, maple) > 0.02, 'the maple is drawn');
+  assert.ok(pixelStats(maple).nonBackground > 0.05);
+  // choosing that size itself: no note
+  await page.getByLabel('Largest piece').selectOption(String(used));
+  await page.waitForFunction(() => document.getElementById('ifs-message').hidden);
+  lab.expectNoErrors();
+});

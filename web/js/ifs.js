@@ -22,6 +22,7 @@ const DEFAULT_POINTS = 5e6;
 const MAX_POINTS = 1e9;              // typed counts above this are capped (with a message)
 const PREVIEW_POINTS = 300000;       // points per frame while dragging (live preview)
 const MAX_LEVEL_PIECES = 300000;     // deterministic 2D cap (same as the binding)
+const MAX_ADAPTIVE_PIECES = 3000000; // adaptive deterministic cap (kMaxAdaptivePieces in the binding)
 const COEFFS = ['a', 'b', 'c', 'd', 'e', 'f', 'p'];
 const fmtInt = (n) => Math.round(n).toLocaleString('en-US');
 const fmtNum = (x) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : String(x));
@@ -80,15 +81,20 @@ export async function mount(container, { core, params }) {
           <div class="ifs-radio" role="radiogroup" aria-label="Algorithm">
             <label><input type="radio" name="ifs-algo" value="chaos" checked> Chaos game (random iteration)</label>
             <label><input type="radio" name="ifs-algo" value="det"> Deterministic (apply every map k times)</label>
+            <label><input type="radio" name="ifs-algo" value="adaptive"> Deterministic until every piece is pixel-sized (adaptive)</label>
           </div>
           <div id="ifs-chaos-controls">
             <label>Number of points <input type="range" id="ifs-points-slider" min="0" max="${POINT_STEPS.length - 1}" step="1"></label>
             <label>Points (type any number) <input type="text" inputmode="numeric" id="ifs-points" size="12"></label>
           </div>
           <div id="ifs-det-controls" hidden>
-            <label>Level k <input type="range" id="ifs-level" min="0" max="8" step="1" value="4"></label>
-            <output id="ifs-level-out" for="ifs-level"></output>
-            <label>Start shape
+            <div id="ifs-level-controls">
+              <label>Level k <input type="range" id="ifs-level" min="0" max="8" step="1" value="4"></label>
+              <output id="ifs-level-out" for="ifs-level"></output>
+            </div>
+            <label id="ifs-piece-label" hidden>Largest piece
+              <select id="ifs-piece"><option value="1">1 pixel</option><option value="2">2 pixels</option><option value="4">4 pixels</option><option value="8">8 pixels</option></select></label>
+            <label id="ifs-start-label">Start shape
               <select id="ifs-start"><option value="square">unit square</option><option value="triangle">triangle</option></select></label>
           </div>
         </fieldset>
@@ -127,6 +133,8 @@ export async function mount(container, { core, params }) {
     redo: $('ifs-redo'), add: $('ifs-add'), frame: $('ifs-frame'), handles: $('ifs-handles'),
     pointsSlider: $('ifs-points-slider'), points: $('ifs-points'), level: $('ifs-level'), levelOut: $('ifs-level-out'),
     start: $('ifs-start'), chaosControls: $('ifs-chaos-controls'), detControls: $('ifs-det-controls'),
+    levelControls: $('ifs-level-controls'), pieceLabel: $('ifs-piece-label'), piece: $('ifs-piece'),
+    startLabel: $('ifs-start-label'),
     tone: $('ifs-tone'), gamma: $('ifs-gamma'), brightness: $('ifs-brightness'), file: $('ifs-file'),
     paste: $('ifs-paste'), pasteLoad: $('ifs-paste-load'), exportIfs: $('ifs-export-ifs'), pngSize: $('ifs-png-size'),
     exportPng: $('ifs-export-png'), editor: $('ifs-editor'), dropHint: container.querySelector('.ifs-drop-hint'),
@@ -175,6 +183,7 @@ export async function mount(container, { core, params }) {
   function updateUndoButtons() { ui.undo.disabled = undoStack.length === 0; ui.redo.disabled = redoStack.length === 0; }
 
   function showMessage(text, kind = 'error') {
+    delete ui.message.dataset.from;
     ui.message.textContent = text;
     ui.message.hidden = !text;
     ui.message.dataset.kind = kind;
@@ -240,6 +249,23 @@ export async function mount(container, { core, params }) {
       if (!r.ok) showMessage(r.error);
       lab.render();
       levelPieces = r.ok ? r.pieces : 0;
+    } else if (algo === 'adaptive') {
+      // the chosen largest piece, or (when that needs more pieces than the cap, as the maple's
+      // overlapping maps do at 1 px) the next size up to 32 px that fits, with a note saying so
+      const want = Number(ui.piece.value);
+      let r = null, px = want;
+      for (; px <= 32; px *= 2) { r = lab.showAdaptive(px); if (r.ok || !/needs more than/.test(r.error)) break; }
+      if (!r.ok) {
+        showMessage(`${r.error}. Still showing the previous picture.`);
+        ui.message.dataset.from = 'adaptive';
+      } else {
+        adaptive = { ...r, px };
+        if (px !== want) {
+          showMessage(`Pieces of at most ${want} px would need more than ${fmtInt(MAX_ADAPTIVE_PIECES)} of them (these maps overlap), so this is drawn with pieces of at most ${px} px.`, 'warning');
+          ui.message.dataset.from = 'adaptive';
+        } else if (ui.message.dataset.from === 'adaptive') showMessage('');
+      }
+      lab.render();
     } else {
       lab.clear();
       lab.run(Math.min(targetPoints, PREVIEW_POINTS));
@@ -251,6 +277,7 @@ export async function mount(container, { core, params }) {
     updateStatus();
   }
   let levelPieces = 0;
+  let adaptive = null;                                     // the last adaptive result { pieces, minLevel, maxLevel }
 
   // Idle refinement: the remaining points on the worker pool (every core), merged as they arrive.
   function refine(g) {
@@ -292,6 +319,14 @@ export async function mount(container, { core, params }) {
 
   function updateStatus() {
     if (!good) { ui.status.textContent = ''; return; }
+    if (algo === 'adaptive') {
+      ui.status.textContent = adaptive
+        ? `Adaptive: ${fmtInt(adaptive.pieces)} images of the attractor's bounding box, each split until it is at most ${adaptive.px} px across (${adaptive.minLevel === adaptive.maxLevel
+          ? `all at level ${adaptive.minLevel}: every map shrinks alike`
+          : `levels ${adaptive.minLevel} to ${adaptive.maxLevel}: deep where a map shrinks slowly`}).`
+        : '';
+      return;
+    }
     if (algo === 'det') {
       const k = Number(ui.level.value);
       ui.status.textContent = `Level ${k}: ${fmtInt(levelPieces)} pieces = ${model.maps.length}^${k} images of the ${ui.start.value === 'triangle' ? 'triangle' : 'unit square'}.`;
@@ -517,7 +552,15 @@ export async function mount(container, { core, params }) {
     const h = Math.max(16, Math.round((w * lab.height()) / lab.width()));
     const area = (w * h) / Math.max(1, lab.width() * lab.height());
     const pts = Math.min(5e7, Math.max(2e6, targetPoints * area));
-    const r = lab.exportImage(w, h, pts, algo === 'det' ? Number(ui.level.value) : -1, ui.start.value);
+    let r;
+    if (algo === 'adaptive') {   // the picture's piece size in export pixels, coarser only when the cap says so
+      for (let px = adaptive ? adaptive.px : Number(ui.piece.value); px <= 64; px *= 2) {
+        r = lab.exportImage(w, h, pts, -1, ui.start.value, px);
+        if (r.ok || !/needs more than/.test(r.error)) break;
+      }
+    } else {
+      r = lab.exportImage(w, h, pts, algo === 'det' ? Number(ui.level.value) : -1, ui.start.value, 0);
+    }
     if (!r.ok) { showMessage(r.error); return; }
     const cv = document.createElement('canvas');
     cv.width = r.width; cv.height = r.height;
@@ -579,13 +622,17 @@ export async function mount(container, { core, params }) {
   container.querySelectorAll('input[name="ifs-algo"]').forEach((r) => r.addEventListener('change', () => {
     algo = container.querySelector('input[name="ifs-algo"]:checked').value;
     ui.chaosControls.hidden = algo !== 'chaos';
-    ui.detControls.hidden = algo !== 'det';
+    ui.detControls.hidden = algo === 'chaos';
+    ui.levelControls.hidden = algo !== 'det';
+    ui.pieceLabel.hidden = algo !== 'adaptive';
+    ui.startLabel.hidden = algo !== 'det';                 // adaptive starts from the attractor's bounding box
     restart();
   }));
   ui.pointsSlider.addEventListener('input', () => setPoints(POINT_STEPS[Number(ui.pointsSlider.value)], { fromSlider: true }));
   ui.points.addEventListener('change', () => setPoints(Number(ui.points.value.replace(/[, _]/g, ''))));
   ui.level.addEventListener('input', () => { updateLevelRange(); restart(); });
   ui.start.addEventListener('change', restart);
+  ui.piece.addEventListener('change', restart);
   const toneChanged = () => { lab.setTone(ui.tone.value, Number(ui.gamma.value), Number(ui.brightness.value)); requestRender(); };
   ui.tone.addEventListener('change', toneChanged);
   ui.gamma.addEventListener('input', toneChanged);
