@@ -562,17 +562,17 @@ int points_cmd(const std::string& path, const std::string& entry, uint64_t n, ui
                int walkers, int histogram) {
     Ifs ifs;
     if (!load_entry(path, entry, ifs)) return kBadInput;
+    ChaosOptions o;
+    o.seed = seed;
+    o.burn_in = burn_in;
+    o.walkers = walkers;
+    auto e = ChaosEngine::create(ifs, o);                 // the lab's engine (used with --engine)
+    if (engine && !e) return bad(e.error());
     if (histogram != 0) {   // the engine's run() into a SIZE² histogram framed on the attractor (parity of run())
         if (!engine) return bad("--histogram needs --engine");
         if (ifs.dim != 2) return bad("--histogram: 2D entries only");
         if (histogram < 16 || histogram > 4096) return bad("--histogram " + std::to_string(histogram) + ": 16..4096");
         if (n > 200000000) return bad("--n: at most 200,000,000 points with --histogram");
-        ChaosOptions o;
-        o.seed = seed;
-        o.burn_in = burn_in;
-        o.walkers = walkers;
-        auto e = ChaosEngine::create(ifs, o);
-        if (!e) return bad(e.error());
         auto b = attractor_bounds(ifs, 200000, 1);
         if (!b) return bad(b.error());
         const Bounds2 v = frame_view(b.value(), histogram, histogram, 0.05);
@@ -600,12 +600,6 @@ int points_cmd(const std::string& path, const std::string& entry, uint64_t n, ui
     out["n"] = n;
     out["burn_in"] = burn_in;
     if (engine) {
-        ChaosOptions o;
-        o.seed = seed;
-        o.burn_in = burn_in;
-        o.walkers = walkers;
-        auto e = ChaosEngine::create(ifs, o);
-        if (!e) return bad(e.error());
         std::vector<float> p = e.value().sample(size_t(n));
         out["source"] = "engine";
         out["walkers"] = e.value().options().walkers;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -257,8 +258,10 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
         if (f.hidden) continue;
         ++m.faces_visible;
         AxisRect r;
-        if (axis_rect(f, eps, r))
-            groups[{r.axis, r.side, int64_t(std::llround(r.plane / q)), f.colour}].push_back(r);
+        if (axis_rect(f, eps, r)) {   // +axis faces by descending plane: nearest the eye first in each range
+            const int64_t plane = int64_t(std::llround(r.plane / q));
+            groups[{r.axis, r.side, r.side == 1 ? -plane : plane, f.colour}].push_back(r);
+        }
         else
             other.push_back(&f);
     }
@@ -332,10 +335,13 @@ std::vector<IndexRange> visible_ranges(const CubeMesh& mesh, const glm::dvec3& e
     for (const auto& g : mesh.groups) {
         if (g.axis < 0) { add(g.first_quad, g.quads); continue; }
         const double e = eye[g.axis];
-        if (g.side == 1) {   // outward +axis: seen from eye[axis] > plane, a prefix of the ascending planes
-            const size_t n = size_t(std::lower_bound(g.planes.begin(), g.planes.end(), e) - g.planes.begin());
-            add(g.first_quad, n);
-        } else {             // outward -axis: seen from eye[axis] < plane, a suffix
+        // Both are suffixes that start at the plane nearest the eye (front to back: early depth
+        // rejection skips the shading of what lies behind).
+        if (g.side == 1) {   // outward +axis: seen from eye[axis] > plane; planes descending
+            const size_t k = size_t(std::lower_bound(g.planes.begin(), g.planes.end(), e, std::greater<double>()) -
+                                    g.planes.begin());   // planes > e come first
+            add(g.first_quad + k, g.quads - k);
+        } else {             // outward -axis: seen from eye[axis] < plane; planes ascending
             const size_t k = size_t(std::upper_bound(g.planes.begin(), g.planes.end(), e) - g.planes.begin());
             add(g.first_quad + k, g.quads - k);
         }

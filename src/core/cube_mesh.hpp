@@ -32,7 +32,8 @@ struct CubeMeshGroup {
     int axis = -1;                                       // 0, 1, 2: quads perpendicular to that axis; -1: any
     int side = 0;                                        // 1: outward +axis, 0: outward -axis
     size_t first_quad = 0, quads = 0;                    // quads [first_quad, first_quad + quads) of the mesh
-    std::vector<double> planes;                          // per quad, ascending: its coordinate on `axis`
+    std::vector<double> planes;                          // per quad: its coordinate on `axis`, ascending for
+                                                         // side 0 and descending for side 1 (near the eye first)
 };
 struct CubeMesh {
     std::vector<float> vertices;                         // x, y, z, colour index (first map) per vertex

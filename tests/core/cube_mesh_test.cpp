@@ -197,6 +197,17 @@ TEST(CubeMesh, VisibleRangesHoldEveryFrontFaceAndOnlyThose) {
             }
         }
     }
+    // front to back: within a group the planes run from the eye's side inwards
+    for (const auto& g : m.groups) {
+        if (g.axis < 0) continue;
+        for (size_t i = 1; i < g.planes.size(); ++i) {
+            if (g.side == 1) {
+                EXPECT_GE(g.planes[i - 1], g.planes[i]);
+            } else {
+                EXPECT_LE(g.planes[i - 1], g.planes[i]);
+            }
+        }
+    }
     // one cube seen from far out on +x: only its +x face
     const CubeMesh one = build_cube_mesh({box_piece({0, 0, 0}, {1, 1, 1}, 0)}, kUnit);
     auto r = visible_ranges(one, {5, 0.5, 0.5});

@@ -13,8 +13,10 @@
 import { loadCore } from './wasm.js';
 import { loadLibrary, findEntry } from './ifs-library.js';
 
-const N = 16e6;            // points per timed run (the native bench uses 40e6; Mpts/s do not depend on it beyond warm-up)
-const REPS = 3;
+const N = 16e6;            // points per timed run on this thread (the native bench uses 40e6; Mpts/s do not depend on it beyond warm-up)
+const N_WORKERS = 64e6;    // points per timed run over all workers: about as long as a one-walker run, so a 20 ms hiccup
+                           // of one worker (the run waits for both) moves the figure by a few per cent, not by half
+const REPS = 5;
 const SIZE = 1024;
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor(s.length / 2)]; };
 const state = document.getElementById('bench-state');
@@ -34,7 +36,7 @@ async function run() {
   const fern = findEntry('fern', 2);
   const rows = fern.rows;
   const view = core.ifsFrameView(-2.182, 2.6558, 0, 9.9983, SIZE, SIZE, 0.02);   // as `transformlab bench`
-  const res = { points_per_run: N, histogram: `${SIZE}x${SIZE}`, entry: fern.name };
+  const res = { points_per_run: N, points_per_workers_run: N_WORKERS, histogram: `${SIZE}x${SIZE}`, entry: fern.name };
 
   // ---- this thread: one walker vs the engine, alternated, after a warm-up
   const job = new core.IfsChaosJob();
@@ -72,7 +74,7 @@ async function run() {
     await pause(0);
     merged.fill(0);
     const t0 = performance.now();
-    const deltas = await Promise.all(workers.map((wk) => wk.ask({ type: 'run', gen: 1, points: N / nw, ms: 1e9 })));
+    const deltas = await Promise.all(workers.map((wk) => wk.ask({ type: 'run', gen: 1, points: N_WORKERS / nw, ms: 1e9 })));
     let total = 0;
     for (const d of deltas) {
       const c = d.counts;
@@ -176,7 +178,8 @@ const LABELS = {
   cubes_sent_triangles: ['triangles sent per frame (faces towards the eye)', ''],
   cubes_moving_fps: ['Menger level 4 while the camera moves (level 3 mesh)', 'frames/s'],
   cubes_moving_sent_triangles: ['triangles sent per frame while moving', ''],
-  points_per_run: ['points per timed run', ''],
+  points_per_run: ['points per timed run on this thread', ''],
+  points_per_workers_run: ['points per timed run over all workers', ''],
   histogram: ['histogram', ''],
 };
 
