@@ -38,10 +38,11 @@ if(EMSCRIPTEN)
   # wasm SIMD128 for the chaos engine's vector lanes (chaos.cpp); Chromium has shipped it since 91
   target_compile_options(tlcore PRIVATE -msimd128)
   # Size: the page loads one module for every figure (budget 300 KiB gzipped). Only the chaos
-  # engine, the tone mapping and the deterministic rasterizer are hot; the rest is compiled for size.
+  # engine, the tone mapping, the deterministic rasterizer and the cube mesh are hot; the rest is
+  # compiled for size.
   foreach(src IN LISTS TL_CORE_SOURCES)
     get_filename_component(name "${src}" NAME_WE)
-    if(NOT name MATCHES "^(chaos|tonemap|hutchinson)$")
+    if(NOT name MATCHES "^(chaos|tonemap|hutchinson|cube_mesh)$")
       set_source_files_properties("${src}" PROPERTIES COMPILE_OPTIONS "-Os")
     endif()
   endforeach()

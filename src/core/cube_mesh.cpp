@@ -15,7 +15,6 @@
 #include <limits>
 #include <map>
 #include <tuple>
-#include <unordered_map>
 
 namespace tl {
 namespace {
@@ -26,7 +25,7 @@ struct Face {
     glm::dvec3 outward;                                  // unnormalized outward direction
     float colour = 0;
     size_t piece = 0;                                    // which piece it bounds
-    bool hidden = false;
+    int slot = 0;                                        // which of its six faces: 2·axis + side
 };
 
 using Key = std::array<int64_t, 12>;                     // the four quantized corners, sorted
@@ -77,6 +76,7 @@ void piece_faces(const glm::dvec3& o, const glm::dvec3 e[3], float colour, size_
             f.outward = n;
             f.colour = colour;
             f.piece = piece;
+            f.slot = 2 * a + s;
             out.push_back(f);
         }
     }
@@ -216,9 +216,11 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
     const double q = diag * 1e-7;                         // corner quantum for matching shared faces
     const double eps = diag * 1e-9;                       // "the same coordinate" for axis tests
     const double min_area = diag * diag * 1e-18;
-    std::vector<Face> faces;
-    faces.reserve(pieces.size() * 6);
-    for (const auto& pc : pieces) {
+    // The faces of one piece (its affine image of the box), recomputed where needed: the mesh never
+    // holds all 6·pieces faces at once (Menger level 4: 960,000 of them, 130 MB as corner lists).
+    auto faces_of = [&](size_t k, std::vector<Face>& out) {
+        out.clear();
+        const LevelPiece& pc = pieces[k];
         const auto& M = pc.map.m;
         glm::dvec3 e[3], o;
         for (int r = 0; r < 3; ++r) {
@@ -228,43 +230,86 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
             o[r] = M[size_t(3 * r)] * box.lo.x + M[size_t(3 * r + 1)] * box.lo.y + M[size_t(3 * r + 2)] * box.lo.z +
                    pc.map.t[size_t(r)];
         }
-        bool finite = true;
         for (int d = 0; d < 3; ++d)
-            finite = finite && std::isfinite(o[d]) && std::isfinite(e[0][d]) && std::isfinite(e[1][d]) &&
-                     std::isfinite(e[2][d]);
-        if (!finite) continue;
-        piece_faces(o, e, float(std::max(0, pc.first)), size_t(&pc - pieces.data()), min_area, faces, m.faces_total);
-    }
-    // ---- 2. shared faces: the same four corners, opposite outward directions
+            if (!std::isfinite(o[d]) || !std::isfinite(e[0][d]) || !std::isfinite(e[1][d]) || !std::isfinite(e[2][d]))
+                return false;
+        size_t total = 0;
+        piece_faces(o, e, float(std::max(0, pc.first)), k, min_area, out, total);
+        return true;
+    };
+    std::vector<Face> local, other_local;
+    for (size_t k = 0; k < pieces.size(); ++k)
+        if (faces_of(k, local)) m.faces_total += 6;
+    // ---- 2. shared faces: the same four corners, opposite outward directions. One pass hashes every
+    // face (16 bytes each), a sort brings equal corner sets together, equal keys are then checked.
+    std::vector<char> hidden(pieces.size() * 6, 0);
     if (options.remove_shared) {
-        std::unordered_map<Key, size_t, KeyHash> seen;
-        seen.reserve(faces.size());
-        for (size_t i = 0; i < faces.size(); ++i) {
-            auto [it, fresh] = seen.emplace(face_key(faces[i], q), i);
-            if (fresh) continue;
-            Face& other = faces[it->second];
-            if (!other.hidden && other.piece != faces[i].piece && glm::dot(other.outward, faces[i].outward) < 0) {
-                other.hidden = faces[i].hidden = true;
-                m.faces_hidden += 2;
-                seen.erase(it);                           // a third copy (overlapping pieces) stays visible
+        struct Hashed { uint64_t hash; uint32_t id; };   // id = 6·piece + slot
+        std::vector<Hashed> hk;
+        hk.reserve(pieces.size() * 6);
+        for (size_t k = 0; k < pieces.size(); ++k) {
+            if (!faces_of(k, local)) continue;
+            for (const Face& f : local) hk.push_back({KeyHash()(face_key(f, q)), uint32_t(k * 6 + size_t(f.slot))});
+        }
+        std::sort(hk.begin(), hk.end(), [](const Hashed& x, const Hashed& y) {
+            return x.hash != y.hash ? x.hash < y.hash : x.id < y.id;
+        });
+        auto face_by_id = [&](uint32_t id, std::vector<Face>& buf) -> const Face* {
+            faces_of(id / 6, buf);
+            for (const Face& f : buf)
+                if (f.slot == int(id % 6)) return &f;
+            return nullptr;
+        };
+        for (size_t i = 0; i < hk.size();) {
+            size_t j = i + 1;
+            while (j < hk.size() && hk[j].hash == hk[i].hash) ++j;
+            // in index order, as a first-come table would: a face pairs with the earliest unpaired one
+            // of the same corners whose outward direction is opposite and that bounds another piece
+            int64_t first = int64_t(i);
+            for (size_t t = i + 1; t < j; ++t) {
+                if (first < 0) { first = int64_t(t); continue; }
+                const Face* a = face_by_id(hk[size_t(first)].id, local);
+                const Face* b = face_by_id(hk[t].id, other_local);
+                if (!a || !b || face_key(*a, q) != face_key(*b, q)) continue;   // a hash collision
+                if (a->piece != b->piece && glm::dot(a->outward, b->outward) < 0) {
+                    hidden[hk[size_t(first)].id] = hidden[hk[t].id] = 1;
+                    m.faces_hidden += 2;
+                    first = -1;                           // a third copy (overlapping pieces) stays visible
+                }
+            }
+            i = j;
+        }
+    }
+    // ---- 3./4. merge grid cells per (axis, side, plane, colour): one sort of a flat list puts each
+    // direction's quads in plane order. Faces that are not axis-aligned come last, in one group.
+    struct Keyed {
+        int axis, side;
+        int64_t plane;                                    // quantized; negated for side 1 (descending)
+        float colour;
+        AxisRect r;
+    };
+    std::vector<Keyed> keyed;
+    keyed.reserve(pieces.size() * 6 - m.faces_hidden);
+    std::vector<Face> other;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+        if (!faces_of(k, local)) continue;
+        for (const Face& f : local) {
+            if (hidden[k * 6 + size_t(f.slot)]) continue;
+            ++m.faces_visible;
+            AxisRect r;
+            if (axis_rect(f, eps, r)) {   // +axis faces by descending plane: nearest the eye first in each range
+                const int64_t plane = int64_t(std::llround(r.plane / q));
+                keyed.push_back({r.axis, r.side, r.side == 1 ? -plane : plane, f.colour, r});
+            } else {
+                other.push_back(f);
             }
         }
     }
-    // ---- 3./4. merge grid cells per (axis, side, plane, colour); the map's order sorts each
-    // direction's quads by plane. Faces that are not axis-aligned come last, in one group.
-    std::map<std::tuple<int, int, int64_t, float>, std::vector<AxisRect>> groups;
-    std::vector<const Face*> other;
-    for (const auto& f : faces) {
-        if (f.hidden) continue;
-        ++m.faces_visible;
-        AxisRect r;
-        if (axis_rect(f, eps, r)) {   // +axis faces by descending plane: nearest the eye first in each range
-            const int64_t plane = int64_t(std::llround(r.plane / q));
-            groups[{r.axis, r.side, r.side == 1 ? -plane : plane, f.colour}].push_back(r);
-        }
-        else
-            other.push_back(&f);
-    }
+    std::sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
+        return std::tie(x.axis, x.side, x.plane, x.colour) < std::tie(y.axis, y.side, y.plane, y.colour);
+    });
+    m.vertices.reserve((keyed.size() + other.size()) * 16);
+    m.indices.reserve((keyed.size() + other.size()) * 6);
     auto group_for = [&](int axis, int side) -> CubeMeshGroup& {
         if (m.groups.empty() || m.groups.back().axis != axis || m.groups.back().side != side) {
             CubeMeshGroup g;
@@ -275,19 +320,27 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
         }
         return m.groups.back();
     };
-    for (const auto& [key, rects] : groups) {
-        const int axis = std::get<0>(key), side = std::get<1>(key);
-        CubeMeshGroup& g = group_for(axis, side);
+    std::vector<AxisRect> rects;
+    for (size_t i = 0; i < keyed.size();) {
+        size_t j = i;
+        rects.clear();
+        for (; j < keyed.size() && keyed[j].axis == keyed[i].axis && keyed[j].side == keyed[i].side &&
+               keyed[j].plane == keyed[i].plane && keyed[j].colour == keyed[i].colour;
+             ++j)
+            rects.push_back(keyed[j].r);
+        const float colour = keyed[i].colour;
+        CubeMeshGroup& g = group_for(keyed[i].axis, keyed[i].side);
         const size_t before = m.quads;
-        if (options.merge) merge_group(rects, std::get<3>(key), eps, m);
+        if (options.merge) merge_group(rects, colour, eps, m);
         else
-            for (const auto& r : rects) emit_rect(r.axis, r.side, r.plane, r.u0, r.u1, r.v0, r.v1, std::get<3>(key), m);
+            for (const auto& r : rects) emit_rect(r.axis, r.side, r.plane, r.u0, r.u1, r.v0, r.v1, colour, m);
         g.planes.insert(g.planes.end(), m.quads - before, rects.front().plane);
         g.quads += m.quads - before;
+        i = j;
     }
     if (!other.empty()) {
         CubeMeshGroup& g = group_for(-1, 0);
-        for (const Face* f : other) emit_face(*f, m);
+        for (const Face& f : other) emit_face(f, m);
         g.quads = m.quads - g.first_quad;
     }
     return m;
