@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,7 +22,7 @@ inline std::string quote(const std::string& s) {
 }
 
 // Run TL_BINARY with the given arguments (each quoted), in `cwd` if given.
-inline Run run_cli(std::initializer_list<std::string> args, const std::string& cwd = "") {
+inline Run run_cli(const std::vector<std::string>& args, const std::string& cwd = "") {
     static int counter = 0;
     const std::string base = "/tmp/tl_cli_" + std::to_string(getpid()) + "_" + std::to_string(counter++);
     std::string cmd;

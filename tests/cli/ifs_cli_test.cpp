@@ -342,3 +342,92 @@ TEST(CliPoints, ReferencePointsAreReproducible) {
     EXPECT_EQ(k["points"].size(), 30u);
     EXPECT_EQ(k["source"], "engine");
 }
+
+// ---- golden images ---------------------------------------------------------------------------------------
+// tests/data/golden/<entry>-128.png are `render --size 128 --points 400000 --seed 1` (2D in ink on paper,
+// the Menger sponge shaded) made by this engine. Regenerate them with the commands in golden_args()
+// after a change that is meant to alter the pictures, and look at them.
+// Tolerances, from what these four measure: the same seed gives IoU 1 and difference 0 (the engine is
+// deterministic; the slack is for a future engine that draws the same picture). Another seed gives
+// coverage IoU 0.987-0.992 and a mean grey difference of 2.8-4.4 levels over the covered pixels (the
+// chaos game's noise; the shaded Menger points 22.6, from depth and lighting). The picture upside down
+// gives IoU 0.06-0.53 and 112-231 levels, the fern's frond map moved by 5% of the frame IoU 0.84 and
+// 39.6 levels (tested below). So: IoU >= 0.93 and a mean difference <= 12 (shaded 3D: 35) admit noise
+// and reject a wrong picture.
+namespace {
+struct Compare { double iou = 0, mean_diff = 0; };
+uint8_t grey(const Png& p, size_t i) { return uint8_t((p.rgba[4 * i] + p.rgba[4 * i + 1] + p.rgba[4 * i + 2]) / 3); }
+Compare compare(const Png& a, const Png& b, uint8_t background) {
+    Compare c;
+    if (a.w != b.w || a.h != b.h || a.rgba.empty()) return c;
+    size_t inter = 0, uni = 0;
+    double diff = 0;
+    for (size_t i = 0; i < size_t(a.w) * size_t(a.h); ++i) {
+        const bool ia = std::abs(int(grey(a, i)) - background) > 6, ib = std::abs(int(grey(b, i)) - background) > 6;
+        inter += ia && ib;
+        uni += ia || ib;
+        if (ia || ib) diff += std::abs(int(grey(a, i)) - int(grey(b, i)));
+    }
+    c.iou = uni ? double(inter) / double(uni) : 1.0;
+    c.mean_diff = uni ? diff / double(uni) : 0.0;
+    return c;
+}
+struct Golden { const char* entry; bool three_d; };
+const Golden kGoldens[] = {{"sierpinski", false}, {"fern", false}, {"dragon", false}, {"menger", true}};
+std::vector<std::string> golden_args(const Golden& g, const std::string& out, int seed, const std::string& file = "") {
+    std::vector<std::string> a = {"render", file.empty() ? (g.three_d ? kLib3 : kLib) : file, "--entry", g.entry, "--size", "128",
+                                  "--points", "400000", "--seed", std::to_string(seed), "--out", out};
+    if (!g.three_d) { a.push_back("--colour"); a.push_back("ink"); }
+    return a;
+}
+std::string golden_path(const Golden& g) { return std::string(TL_SOURCE_DIR) + "/tests/data/golden/" + g.entry + "-128.png"; }
+// the background grey of each mode: ink on white paper; the shaded 3D view on its light background
+uint8_t background_of(const Png& p) { return grey(p, 0); }
+}  // namespace
+
+TEST(CliGolden, RendersMatchTheGoldenImages) {
+    for (const Golden& g : kGoldens) {
+        const Png want = load_png(golden_path(g));
+        ASSERT_EQ(want.w, 128) << "missing or unreadable golden " << golden_path(g);
+        const std::string out = tmp(std::string("golden_") + g.entry + ".png");
+        auto r = run_cli(golden_args(g, out, 1));
+        ASSERT_EQ(r.code, 0) << r.err;
+        const Png got = load_png(out);
+        const Compare c = compare(want, got, background_of(want));
+        const double max_diff = g.three_d ? 35.0 : 12.0;   // shaded points: depth and lighting noise per pixel
+        EXPECT_GE(c.iou, 0.93) << g.entry;
+        EXPECT_LE(c.mean_diff, max_diff) << g.entry;
+        // another seed passes too: the tolerance is wide enough for the chaos game's noise
+        const std::string out2 = tmp(std::string("golden2_") + g.entry + ".png");
+        ASSERT_EQ(run_cli(golden_args(g, out2, 2)).code, 0);
+        const Compare c2 = compare(want, load_png(out2), background_of(want));
+        EXPECT_GE(c2.iou, 0.93) << g.entry << " seed 2";
+        EXPECT_LE(c2.mean_diff, max_diff) << g.entry << " seed 2";
+        std::cout << g.entry << ": IoU " << c.iou << ", mean grey difference " << c.mean_diff << " (seed 2: IoU " << c2.iou
+                  << ", " << c2.mean_diff << ")\n";
+    }
+}
+
+TEST(CliGolden, AWrongPictureFailsTheTolerance) {
+    // upside down (a y-axis bug) and one map moved (a coefficient bug) both fall outside
+    for (const Golden& g : kGoldens) {
+        if (g.three_d) continue;
+        const Png want = load_png(golden_path(g));
+        ASSERT_EQ(want.w, 128);
+        Png flipped = want;
+        for (int y = 0; y < want.h; ++y)
+            std::copy_n(&want.rgba[size_t(want.h - 1 - y) * size_t(want.w) * 4], size_t(want.w) * 4,
+                        &flipped.rgba[size_t(y) * size_t(want.w) * 4]);
+        const Compare cf = compare(want, flipped, background_of(want));
+        EXPECT_TRUE(cf.iou < 0.93 || cf.mean_diff > 12.0) << g.entry << " flipped: IoU " << cf.iou;
+        std::cout << g.entry << " flipped: IoU " << cf.iou << ", mean grey difference " << cf.mean_diff << "\n";
+    }
+    // the fern with its main frond map's translation f moved from 1.6 to 2.1 (5% of the frame)
+    const std::string moved = write_tmp("fern_moved.ifs", "fern {\n 0 0 0 .16 0 0 .01\n .85 .04 -.04 .85 0 2.1 .85\n"
+                                                         " .2 -.26 .23 .22 0 1.6 .07\n -.15 .28 .26 .24 0 .44 .07\n}\n");
+    const std::string out = tmp("golden_moved.png");
+    ASSERT_EQ(run_cli(golden_args(kGoldens[1], out, 1, moved)).code, 0);
+    const Compare cm = compare(load_png(golden_path(kGoldens[1])), load_png(out), 255);
+    EXPECT_TRUE(cm.iou < 0.93 || cm.mean_diff > 12.0) << "moved map: IoU " << cm.iou << ", diff " << cm.mean_diff;
+    std::cout << "moved map: IoU " << cm.iou << ", mean grey difference " << cm.mean_diff << "\n";
+}
