@@ -360,6 +360,17 @@ Result<AdaptiveStats> rasterize_adaptive(const Ifs& ifs, const Polygon& start, d
     return st;
 }
 
+Result<AdaptiveStats> count_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap) {
+    AdaptiveStats st;
+    const std::string error = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon&, int, int depth) {
+        ++st.pieces;
+        st.min_level = std::min(st.min_level, depth);
+        st.max_level = std::max(st.max_level, depth);
+    });
+    if (!error.empty()) return Result<AdaptiveStats>::fail(error);
+    return st;
+}
+
 Result<Mask> deterministic_mask_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, int width,
                                          int height, const Bounds2& view, size_t cap) {
     using R = Result<Mask>;

@@ -86,6 +86,10 @@ struct AdaptiveStats {
 };
 Result<AdaptiveStats> rasterize_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, Histogram& h,
                                          size_t cap = kDefaultPieceCap);
+// The same walk without drawing: how many pieces (and levels) a size needs, or the cap error
+// (about 5x faster than drawing them; to pick a size before drawing).
+Result<AdaptiveStats> count_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size,
+                                     size_t cap = kDefaultPieceCap);
 // Coverage of the adaptive pieces (max_piece_size in the view's units; pixel_size() is one pixel).
 Result<Mask> deterministic_mask_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, int width,
                                          int height, const Bounds2& view, size_t cap = kDefaultPieceCap);

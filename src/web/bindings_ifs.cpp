@@ -473,18 +473,28 @@ public:
     }
     // Adaptive deterministic algorithm: every image of the attractor's bounding box split until it
     // is at most `pixels` pixels across, rasterized into the (cleared) histogram. (The box contains
-    // the attractor, so the pieces cover it; a unit square far from it would only sample it.)
-    // { ok, pieces, minLevel, maxLevel, error }. The previous picture stays on error (the cap, a map
-    // that does not contract).
-    val showAdaptive(double pixels) {
+    // the attractor, so the pieces cover it; a unit square far from it would only sample it.) With
+    // `coarser` a size whose piece count passes the cap is doubled (up to 32 px) until one fits, found
+    // by counting before drawing. { ok, pieces, minLevel, maxLevel, pixels (the size used), error }.
+    // The previous picture stays on error (the cap, a map that does not contract).
+    val showAdaptive(double pixels, bool coarser) {
         if (!has_ifs_) return failure("no IFS");
         if (!(pixels >= 0.25 && pixels <= 64)) return failure("the piece size must be between 0.25 and 64 pixels");
         fit();
         auto box = tl::attractor_bounds(ifs_, 100000);
         if (!box.ok()) return failure(box.error());
+        const tl::Polygon start = tl::rect_polygon(box.value());
+        const double unit = tl::pixel_size(view_, width_, height_);
+        double px = pixels;
+        if (coarser) {
+            for (;; px *= 2) {
+                auto n = tl::count_adaptive(ifs_, start, px * unit, kMaxAdaptivePieces);
+                if (n.ok()) break;
+                if (px * 2 > 32 || n.error().find("needs more than") == std::string::npos) return failure(n.error());
+            }
+        }
         tl::Histogram h = tl::Histogram::make(width_, height_, view_, std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
-        auto st = tl::rasterize_adaptive(ifs_, tl::rect_polygon(box.value()), pixels * tl::pixel_size(view_, width_, height_),
-                                         h, kMaxAdaptivePieces);
+        auto st = tl::rasterize_adaptive(ifs_, start, px * unit, h, kMaxAdaptivePieces);
         if (!st.ok()) return failure(st.error());
         hist_ = std::move(h);
         val o = val::object();
@@ -492,6 +502,7 @@ public:
         o.set("pieces", double(st.value().pieces));
         o.set("minLevel", st.value().min_level);
         o.set("maxLevel", st.value().max_level);
+        o.set("pixels", px);
         return o;
     }
     // Tone-map the histogram, upload it as the texture, draw the quad.

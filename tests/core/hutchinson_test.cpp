@@ -323,3 +323,23 @@ TEST(Adaptive, CapAndBadInputErrors) {
     EXPECT_TRUE(std::isnan(polygon_diameter({Vec2(0, 0), Vec2(std::nan(""), 0), Vec2(3, 4)})));
     EXPECT_EQ(polygon_diameter({Vec2(0, 0), Vec2(1, 0), Vec2(3, 4)}), 5.0);
 }
+
+TEST(Adaptive, CountingMatchesDrawing) {
+    // count_adaptive walks the same pieces as rasterize_adaptive without drawing them (the page uses it
+    // to find a size under the cap before drawing)
+    Ifs fern = library("classic.ifs", "fern");
+    auto b = attractor_bounds(fern, 200000);
+    ASSERT_TRUE(b.ok());
+    const Bounds2 view = frame_view(b.value(), 256, 256, 0.05);
+    const double s = pixel_size(view, 256, 256);
+    Histogram h = Histogram::make(256, 256, view);
+    auto drawn = rasterize_adaptive(fern, rect_polygon(b.value()), s, h);
+    auto counted = count_adaptive(fern, rect_polygon(b.value()), s);
+    ASSERT_TRUE(drawn.ok() && counted.ok());
+    EXPECT_EQ(counted->pieces, drawn->pieces);
+    EXPECT_EQ(counted->min_level, drawn->min_level);
+    EXPECT_EQ(counted->max_level, drawn->max_level);
+    auto over = count_adaptive(fern, rect_polygon(b.value()), s, drawn->pieces - 1);
+    ASSERT_FALSE(over.ok());
+    EXPECT_NE(over.error().find("needs more than"), std::string::npos) << over.error();
+}

@@ -253,8 +253,8 @@ export async function mount(container, { core, params }) {
       // the chosen largest piece, or (when that needs more pieces than the cap, as the maple's
       // overlapping maps do at 1 px) the next size up to 32 px that fits, with a note saying so
       const want = Number(ui.piece.value);
-      let r = null, px = want;
-      for (; px <= 32; px *= 2) { r = lab.showAdaptive(px); if (r.ok || !/needs more than/.test(r.error)) break; }
+      const r = lab.showAdaptive(want, true);
+      const px = r.ok ? r.pixels : want;
       if (!r.ok) {
         showMessage(`${r.error}. Still showing the previous picture.`);
         ui.message.dataset.from = 'adaptive';
