@@ -29,13 +29,11 @@ struct Face {
 };
 
 using Key = std::array<int64_t, 12>;                     // the four quantized corners, sorted
-struct KeyHash {
-    size_t operator()(const Key& k) const {
-        uint64_t h = 1469598103934665603ULL;
-        for (int64_t v : k) { h ^= uint64_t(v); h *= 1099511628211ULL; }
-        return size_t(h);
-    }
-};
+uint64_t key_hash(const Key& k) {                        // 64 bits also in wasm (size_t is 32 there)
+    uint64_t h = 1469598103934665603ULL;
+    for (int64_t v : k) { h ^= uint64_t(v); h *= 1099511628211ULL; }
+    return h;
+}
 
 Key face_key(const Face& f, double q) {
     std::array<std::array<int64_t, 3>, 4> p;
@@ -237,7 +235,7 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
         piece_faces(o, e, float(std::max(0, pc.first)), k, min_area, out, total);
         return true;
     };
-    std::vector<Face> local, other_local;
+    std::vector<Face> local;
     for (size_t k = 0; k < pieces.size(); ++k)
         if (faces_of(k, local)) m.faces_total += 6;
     // ---- 2. shared faces: the same four corners, opposite outward directions. One pass hashes every
@@ -249,32 +247,47 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
         hk.reserve(pieces.size() * 6);
         for (size_t k = 0; k < pieces.size(); ++k) {
             if (!faces_of(k, local)) continue;
-            for (const Face& f : local) hk.push_back({KeyHash()(face_key(f, q)), uint32_t(k * 6 + size_t(f.slot))});
+            for (const Face& f : local) hk.push_back({key_hash(face_key(f, q)), uint32_t(k * 6 + size_t(f.slot))});
         }
         std::sort(hk.begin(), hk.end(), [](const Hashed& x, const Hashed& y) {
             return x.hash != y.hash ? x.hash < y.hash : x.id < y.id;
         });
-        auto face_by_id = [&](uint32_t id, std::vector<Face>& buf) -> const Face* {
+        auto face_by_id = [&](uint32_t id, std::vector<Face>& buf) -> Face {
             faces_of(id / 6, buf);
             for (const Face& f : buf)
-                if (f.slot == int(id % 6)) return &f;
-            return nullptr;
+                if (f.slot == int(id % 6)) return f;
+            return Face{};
         };
+        struct Member { Key key; uint32_t id; Face face; };
+        std::vector<Member> run;
         for (size_t i = 0; i < hk.size();) {
             size_t j = i + 1;
             while (j < hk.size() && hk[j].hash == hk[i].hash) ++j;
-            // in index order, as a first-come table would: a face pairs with the earliest unpaired one
-            // of the same corners whose outward direction is opposite and that bounds another piece
-            int64_t first = int64_t(i);
-            for (size_t t = i + 1; t < j; ++t) {
-                if (first < 0) { first = int64_t(t); continue; }
-                const Face* a = face_by_id(hk[size_t(first)].id, local);
-                const Face* b = face_by_id(hk[t].id, other_local);
-                if (!a || !b || face_key(*a, q) != face_key(*b, q)) continue;   // a hash collision
-                if (a->piece != b->piece && glm::dot(a->outward, b->outward) < 0) {
-                    hidden[hk[size_t(first)].id] = hidden[hk[t].id] = 1;
-                    m.faces_hidden += 2;
-                    first = -1;                           // a third copy (overlapping pieces) stays visible
+            if (j - i >= 2) {
+                // the run's faces by their full key (a hash collision splits it), each key in index
+                // order, as a first-come table would: a face pairs with the earliest unpaired one of the
+                // same corners whose outward direction is opposite and that bounds another piece
+                run.clear();
+                for (size_t t = i; t < j; ++t) {
+                    Face f = face_by_id(hk[t].id, local);
+                    run.push_back({face_key(f, q), hk[t].id, f});
+                }
+                std::stable_sort(run.begin(), run.end(), [](const Member& x, const Member& y) { return x.key < y.key; });
+                for (size_t a = 0; a < run.size();) {
+                    size_t b = a + 1;
+                    while (b < run.size() && run[b].key == run[a].key) ++b;
+                    int64_t first = int64_t(a);
+                    for (size_t t = a + 1; t < b; ++t) {
+                        if (first < 0) { first = int64_t(t); continue; }
+                        const Member& x = run[size_t(first)];
+                        const Member& y = run[t];
+                        if (x.face.piece != y.face.piece && glm::dot(x.face.outward, y.face.outward) < 0) {
+                            hidden[x.id] = hidden[y.id] = 1;
+                            m.faces_hidden += 2;
+                            first = -1;                   // a third copy (overlapping pieces) stays visible
+                        }
+                    }
+                    a = b;
                 }
             }
             i = j;

@@ -22,6 +22,9 @@ labTest('Menger sponge as cubes: non-blank, and the level changes the picture', 
   await level.focus();
   await page.keyboard.press('ArrowRight');
   await page.waitForFunction(() => /level 4: 160,000 cubes/.test(document.getElementById('ifs3d-status').textContent));
+  // the wasm build finds the same 336,384 visible faces as the native unit test, merged into the same
+  // 191,328 quads (a 32-bit hash once left 26 shared pairs in place here)
+  assert.match(await status(page), /level 4: 160,000 cubes as one mesh of 382,656 visible triangles/);
   await page.waitForTimeout(300);
   const l4 = await canvasPixels(page, '#ifs3d-canvas');
   assert.ok(pixelStats(l4).nonBackground > 0.1);

@@ -159,7 +159,10 @@ export async function mount(container, { core, params }) {
     const warn = (info.warnings || []).filter(Boolean);
     showMessage(warn.length ? warn.join('; ') : '', 'warning');
     ui.level.max = String(levelMax());
-    if (Number(ui.level.value) > levelMax()) ui.level.value = String(levelMax());
+    // each entry opens at its deepest level that stays interactive at full detail (at most 20,000
+    // cubes: Menger 3, tetrahedron and 3D fern 7); the slider goes further
+    const m = e.rows.length / 13;
+    ui.level.value = String(m <= 1 ? 3 : Math.min(levelMax(), Math.floor(Math.log(20000) / Math.log(m) + 1e-9)));
     updateLevelOut();
     rebuild();
     const h = new URLSearchParams(location.hash.replace(/^#/, ''));
