@@ -34,6 +34,22 @@ double diameter(const Polygon& p) {  // independent of polygon_diameter(): the f
         for (const Vec2& v : p) d = std::max(d, std::hypot(u.x - v.x, u.y - v.y));
     return d;
 }
+// The fern framed at 256² as the adaptive tests use it: its box, the view and one pixel's size.
+struct FramedFern {
+    Ifs fern;
+    Bounds2 box, view;
+    double pixel = 0;
+};
+FramedFern framed_fern(uint64_t bound_points) {
+    FramedFern f;
+    f.fern = library("classic.ifs", "fern");
+    auto b = attractor_bounds(f.fern, bound_points);
+    EXPECT_TRUE(b.ok());
+    f.box = b.value();
+    f.view = frame_view(f.box, 256, 256, 0.05);
+    f.pixel = pixel_size(f.view, 256, 256);
+    return f;
+}
 }  // namespace
 
 TEST(PieceCount, PowersAndTheCap) {
@@ -188,13 +204,12 @@ TEST(Adaptive, EveryLibraryEntryAgreesWithTheChaosGame) {
 }
 
 TEST(Adaptive, FernPiecesAreAtMostTheSizeAndCoverTheAttractor) {
-    Ifs fern = library("classic.ifs", "fern");
-    auto b = attractor_bounds(fern, 400000);
-    ASSERT_TRUE(b.ok());
-    const Bounds2 view = frame_view(b.value(), 256, 256, 0.05);
-    const double s = pixel_size(view, 256, 256);
+    const FramedFern ff = framed_fern(400000);
+    const Ifs& fern = ff.fern;
+    const Bounds2 view = ff.view;
+    const double s = ff.pixel;
     EXPECT_NEAR(s, view.width() / 256, 1e-15);
-    auto l = hutchinson_adaptive(fern, rect_polygon(b.value()), s);
+    auto l = hutchinson_adaptive(fern, rect_polygon(ff.box), s);
     ASSERT_TRUE(l.ok()) << l.error();
     const Level& lv = l.value();
     ASSERT_GT(lv.pieces.size(), 1000u);
@@ -224,7 +239,7 @@ TEST(Adaptive, FernPiecesAreAtMostTheSizeAndCoverTheAttractor) {
     // chaos game hits is covered (the engine's float points may land a hair outside).
     auto chaos = coverage_mask(fern, 256, 256, view, 256 * 256 * 60);
     ASSERT_TRUE(chaos.ok());
-    auto det = deterministic_mask_adaptive(fern, rect_polygon(b.value()), s, 256, 256, view);
+    auto det = deterministic_mask_adaptive(fern, rect_polygon(ff.box), s, 256, 256, view);
     ASSERT_TRUE(det.ok()) << det.error();
     size_t missed = 0;
     for (size_t i = 0; i < chaos->on.size(); ++i) missed += chaos->on[i] && !det->on[i];
@@ -234,7 +249,7 @@ TEST(Adaptive, FernPiecesAreAtMostTheSizeAndCoverTheAttractor) {
     rasterize_level(lv, h);
     EXPECT_EQ(mask_from_histogram(h).on, det->on);
     Histogram h2 = Histogram::make(256, 256, view, 4);
-    auto st = rasterize_adaptive(fern, rect_polygon(b.value()), s, h2);
+    auto st = rasterize_adaptive(fern, rect_polygon(ff.box), s, h2);
     ASSERT_TRUE(st.ok()) << st.error();
     EXPECT_EQ(st->pieces, lv.pieces.size());
     EXPECT_EQ(st->min_level, shallow);
@@ -327,19 +342,17 @@ TEST(Adaptive, CapAndBadInputErrors) {
 TEST(Adaptive, CountingMatchesDrawing) {
     // count_adaptive walks the same pieces as rasterize_adaptive without drawing them (the page uses it
     // to find a size under the cap before drawing)
-    Ifs fern = library("classic.ifs", "fern");
-    auto b = attractor_bounds(fern, 200000);
-    ASSERT_TRUE(b.ok());
-    const Bounds2 view = frame_view(b.value(), 256, 256, 0.05);
-    const double s = pixel_size(view, 256, 256);
-    Histogram h = Histogram::make(256, 256, view);
-    auto drawn = rasterize_adaptive(fern, rect_polygon(b.value()), s, h);
-    auto counted = count_adaptive(fern, rect_polygon(b.value()), s);
+    const FramedFern ff = framed_fern(200000);
+    const Ifs& fern = ff.fern;
+    const double s = ff.pixel;
+    Histogram h = Histogram::make(256, 256, ff.view);
+    auto drawn = rasterize_adaptive(fern, rect_polygon(ff.box), s, h);
+    auto counted = count_adaptive(fern, rect_polygon(ff.box), s);
     ASSERT_TRUE(drawn.ok() && counted.ok());
     EXPECT_EQ(counted->pieces, drawn->pieces);
     EXPECT_EQ(counted->min_level, drawn->min_level);
     EXPECT_EQ(counted->max_level, drawn->max_level);
-    auto over = count_adaptive(fern, rect_polygon(b.value()), s, drawn->pieces - 1);
+    auto over = count_adaptive(fern, rect_polygon(ff.box), s, drawn->pieces - 1);
     ASSERT_FALSE(over.ok());
     EXPECT_NE(over.error().find("needs more than"), std::string::npos) << over.error();
 }
