@@ -479,8 +479,10 @@ void ChaosEngine::run_impl(Histogram& h, uint64_t n) {
         if (compact && low_.size() != px) low_.assign(px, 0);
         run_simd2<PerMap>(h, steps, groups, plotted, outside, runaway, compact ? low_.data() : nullptr);
         if (compact) {
-            for (size_t i = 0; i < px; ++i) counts[i] += low_[i];   // counts >= 2^32 are not reached here
-            std::fill(low_.begin(), low_.end(), uint16_t(0));
+            for (size_t i = 0; i < px; ++i) {   // one pass: add in and clear (counts >= 2^32 are not reached here)
+                counts[i] += low_[i];
+                low_[i] = 0;
+            }
         }
         k0 = groups * 8;
     }

@@ -52,8 +52,7 @@ double quad_area(const std::array<glm::dvec3, 4>& c) {  // a parallelogram (or r
 
 // The six faces of the parallelepiped o + u0 e0 + u1 e1 + u2 e2, u in [0,1]³, oriented outward.
 void piece_faces(const glm::dvec3& o, const glm::dvec3 e[3], float colour, size_t piece, double min_area,
-                 std::vector<Face>& out,
-                 size_t& faces_total) {
+                 std::vector<Face>& out) {
     const glm::dvec3 centre = o + 0.5 * (e[0] + e[1] + e[2]);
     for (int a = 0; a < 3; ++a) {
         const glm::dvec3 eb = e[(a + 1) % 3], ec = e[(a + 2) % 3];
@@ -61,7 +60,6 @@ void piece_faces(const glm::dvec3& o, const glm::dvec3 e[3], float colour, size_
             Face f;
             const glm::dvec3 base = o + double(s) * e[a];
             f.c = {base, base + eb, base + eb + ec, base + ec};
-            ++faces_total;
             if (quad_area(f.c) <= min_area) continue;       // a flat piece: this face has no area
             const glm::dvec3 fc = 0.25 * (f.c[0] + f.c[1] + f.c[2] + f.c[3]);
             glm::dvec3 n = glm::cross(f.c[1] - f.c[0], f.c[3] - f.c[0]);
@@ -108,6 +106,14 @@ bool axis_rect(const Face& f, double eps, AxisRect& r) {
     return true;
 }
 
+// One quad (corners counter-clockwise seen from outside) as 4 vertices and 2 triangles.
+void emit_quad(const std::array<glm::dvec3, 4>& c, float colour, CubeMesh& m) {
+    const uint32_t base = uint32_t(m.vertex_count());
+    for (const auto& p : c) m.vertices.insert(m.vertices.end(), {float(p.x), float(p.y), float(p.z), colour});
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    ++m.quads;
+}
+
 void emit_rect(int axis, int side, double plane, double u0, double u1, double v0, double v1, float colour,
                CubeMesh& m) {
     const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
@@ -120,17 +126,7 @@ void emit_rect(int axis, int side, double plane, double u0, double u1, double v0
     }
     // (u, v, axis) is a right-handed cyclic frame: u × v = +axis, so this order faces +axis.
     if (side == 0) std::swap(c[1], c[3]);
-    const uint32_t base = uint32_t(m.vertex_count());
-    for (const auto& p : c) m.vertices.insert(m.vertices.end(), {float(p.x), float(p.y), float(p.z), colour});
-    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    ++m.quads;
-}
-
-void emit_face(const Face& f, CubeMesh& m) {
-    const uint32_t base = uint32_t(m.vertex_count());
-    for (const auto& p : f.c) m.vertices.insert(m.vertices.end(), {float(p.x), float(p.y), float(p.z), f.colour});
-    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    ++m.quads;
+    emit_quad(c, colour, m);
 }
 
 // Merge one group of coplanar, same-side, same-colour axis rectangles when they are cells of one grid;
@@ -231,13 +227,10 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
         for (int d = 0; d < 3; ++d)
             if (!std::isfinite(o[d]) || !std::isfinite(e[0][d]) || !std::isfinite(e[1][d]) || !std::isfinite(e[2][d]))
                 return false;
-        size_t total = 0;
-        piece_faces(o, e, float(std::max(0, pc.first)), k, min_area, out, total);
+        piece_faces(o, e, float(std::max(0, pc.first)), k, min_area, out);
         return true;
     };
     std::vector<Face> local;
-    for (size_t k = 0; k < pieces.size(); ++k)
-        if (faces_of(k, local)) m.faces_total += 6;
     // ---- 2. shared faces: the same four corners, opposite outward directions. One pass hashes every
     // face (16 bytes each), a sort brings equal corner sets together, equal keys are then checked.
     std::vector<char> hidden(pieces.size() * 6, 0);
@@ -306,6 +299,7 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
     std::vector<Face> other;
     for (size_t k = 0; k < pieces.size(); ++k) {
         if (!faces_of(k, local)) continue;
+        m.faces_total += 6;                               // every finite piece, flat faces included
         for (const Face& f : local) {
             if (hidden[k * 6 + size_t(f.slot)]) continue;
             ++m.faces_visible;
@@ -353,7 +347,7 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
     }
     if (!other.empty()) {
         CubeMeshGroup& g = group_for(-1, 0);
-        for (const Face& f : other) emit_face(f, m);
+        for (const Face& f : other) emit_quad(f.c, f.colour, m);
         g.quads = m.quads - g.first_quad;
     }
     return m;

@@ -39,7 +39,7 @@ struct CubeMesh {
     std::vector<float> vertices;                         // x, y, z, colour index (first map) per vertex
     std::vector<uint32_t> indices;                       // triangles, counter-clockwise seen from outside
     size_t pieces = 0;                                   // boxes the mesh stands for
-    size_t faces_total = 0;                              // 6 per non-degenerate piece
+    size_t faces_total = 0;                              // 6 per piece with finite numbers (flat ones too)
     size_t faces_hidden = 0;                             // faces shared exactly by two pieces (removed)
     size_t faces_visible = 0;                            // faces_total - faces_hidden - degenerate ones
     size_t quads = 0;                                    // quads emitted after merging (== triangles / 2)

@@ -47,7 +47,7 @@ struct IfsMap {
 Mat3 to_mat3(const IfsMap& map);                         // 2D homogeneous [a b e; c d f; 0 0 1]
 IfsMap map_from_mat3(const Mat3& m, double p = 1);       // inverse of to_mat3 (ignores a projective row)
 glm::dmat4 to_mat4(const IfsMap& map);                   // 3D homogeneous (GLM column-major), 2D maps as z-identity
-glm::mat4 to_mat4f(const IfsMap& map);                   // same in float, e.g. for instanced cube draws
+glm::mat4 to_mat4f(const IfsMap& map);                   // same in float (GL uniforms)
 IfsMap map_from_mat4(const glm::dmat4& m, double p = 1); // inverse of to_mat4
 IfsMap compose(const IfsMap& first, const IfsMap& then); // "first `first`, then `then`" (then ∘ first), p = product
 

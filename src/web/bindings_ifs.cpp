@@ -472,29 +472,17 @@ public:
         return o;
     }
     // Adaptive deterministic algorithm: every image of the attractor's bounding box split until it
-    // is at most `pixels` pixels across, rasterized into the (cleared) histogram. (The box contains
-    // the attractor, so the pieces cover it; a unit square far from it would only sample it.) With
-    // `coarser` a size whose piece count passes the cap is doubled (up to 32 px) until one fits, found
-    // by counting before drawing. { ok, pieces, minLevel, maxLevel, pixels (the size used), error }.
-    // The previous picture stays on error (the cap, a map that does not contract).
+    // is at most `pixels` pixels across, rasterized into the (cleared) histogram. With `coarser` a size
+    // whose piece count passes the cap is doubled (up to 32 px) until one fits.
+    // { ok, pieces, minLevel, maxLevel, pixels (the size used), cap, error }. The previous picture
+    // stays on error (the cap, a map that does not contract).
     val showAdaptive(double pixels, bool coarser) {
         if (!has_ifs_) return failure("no IFS");
         if (!(pixels >= 0.25 && pixels <= 64)) return failure("the piece size must be between 0.25 and 64 pixels");
         fit();
-        auto box = tl::attractor_bounds(ifs_, 100000);
-        if (!box.ok()) return failure(box.error());
-        const tl::Polygon start = tl::rect_polygon(box.value());
-        const double unit = tl::pixel_size(view_, width_, height_);
-        double px = pixels;
-        if (coarser) {
-            for (;; px *= 2) {
-                auto n = tl::count_adaptive(ifs_, start, px * unit, kMaxAdaptivePieces);
-                if (n.ok()) break;
-                if (px * 2 > 32 || n.error().find("needs more than") == std::string::npos) return failure(n.error());
-            }
-        }
         tl::Histogram h = tl::Histogram::make(width_, height_, view_, std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
-        auto st = tl::rasterize_adaptive(ifs_, start, px * unit, h, kMaxAdaptivePieces);
+        double used = 0;
+        auto st = rasterize_adaptive_view(h, pixels, coarser ? 32.0 : pixels, used);
         if (!st.ok()) return failure(st.error());
         hist_ = std::move(h);
         val o = val::object();
@@ -502,7 +490,8 @@ public:
         o.set("pieces", double(st.value().pieces));
         o.set("minLevel", st.value().min_level);
         o.set("maxLevel", st.value().max_level);
-        o.set("pixels", px);
+        o.set("pixels", used);
+        o.set("cap", double(kMaxAdaptivePieces));
         return o;
     }
     // Tone-map the histogram, upload it as the texture, draw the quad.
@@ -573,11 +562,9 @@ public:
             auto lv = tl::hutchinson_level(ifs_, shape, level, kMax2dPieces);
             if (!lv.ok()) return failure(lv.error());
             tl::rasterize_level(lv.value(), hist);
-        } else if (adaptive_pixels > 0) {   // the adaptive algorithm at the export's own pixel size
-            auto box = tl::attractor_bounds(ifs_, 100000);
-            if (!box.ok()) return failure(box.error());
-            auto st = tl::rasterize_adaptive(ifs_, tl::rect_polygon(box.value()),
-                                             adaptive_pixels * tl::pixel_size(hist.view, w, h), hist, kMaxAdaptivePieces);
+        } else if (adaptive_pixels > 0) {   // the adaptive algorithm in export pixels, coarser only if the cap says so
+            double used = 0;
+            auto st = rasterize_adaptive_view(hist, adaptive_pixels, 64.0, used);
             if (!st.ok()) return failure(st.error());
         } else {
             tl::ChaosOptions opt;
@@ -597,6 +584,25 @@ public:
     }
 
 private:
+    // The adaptive algorithm from the attractor's bounding box (it contains the attractor, so the
+    // pieces cover it; a unit square far from it would only sample it) into h, pieces at most
+    // `pixels` of h's pixels across. While the piece count passes the cap and the size is below
+    // `max_pixels`, the size doubles: found by counting (count_adaptive) before anything is drawn.
+    // `used` receives the size drawn with.
+    tl::Result<tl::AdaptiveStats> rasterize_adaptive_view(tl::Histogram& h, double pixels, double max_pixels,
+                                                          double& used) {
+        auto box = tl::attractor_bounds(ifs_, 100000);
+        if (!box.ok()) return tl::Result<tl::AdaptiveStats>::fail(box.error());
+        const tl::Polygon start = tl::rect_polygon(box.value());
+        const double unit = tl::pixel_size(h.view, h.width, h.height);
+        used = pixels;
+        while (used * 2 <= max_pixels) {
+            auto n = tl::count_adaptive(ifs_, start, used * unit, kMaxAdaptivePieces);
+            if (n.ok() || n.error().find("needs more than") == std::string::npos) break;
+            used *= 2;
+        }
+        return tl::rasterize_adaptive(ifs_, start, used * unit, h, kMaxAdaptivePieces);
+    }
     void fit() {
         int w = 1, h = 1;
         renderer_.fit(w, h);

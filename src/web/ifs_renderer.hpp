@@ -70,7 +70,6 @@ public:
     // Draw with column-major float matrices (GLM layout).
     void draw(const float* view, const float* proj);
     int point_count() const { return point_count_; }
-    int mesh_triangles() const { return mesh_[active_].index_count / 3; }
 
 private:
     GlContext ctx_;

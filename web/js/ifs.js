@@ -22,7 +22,6 @@ const DEFAULT_POINTS = 5e6;
 const MAX_POINTS = 1e9;              // typed counts above this are capped (with a message)
 const PREVIEW_POINTS = 300000;       // points per frame while dragging (live preview)
 const MAX_LEVEL_PIECES = 300000;     // deterministic 2D cap (same as the binding)
-const MAX_ADAPTIVE_PIECES = 3000000; // adaptive deterministic cap (kMaxAdaptivePieces in the binding)
 const COEFFS = ['a', 'b', 'c', 'd', 'e', 'f', 'p'];
 const fmtInt = (n) => Math.round(n).toLocaleString('en-US');
 const fmtNum = (x) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : String(x));
@@ -254,14 +253,13 @@ export async function mount(container, { core, params }) {
       // overlapping maps do at 1 px) the next size up to 32 px that fits, with a note saying so
       const want = Number(ui.piece.value);
       const r = lab.showAdaptive(want, true);
-      const px = r.ok ? r.pixels : want;
       if (!r.ok) {
         showMessage(`${r.error}. Still showing the previous picture.`);
         ui.message.dataset.from = 'adaptive';
       } else {
-        adaptive = { ...r, px };
-        if (px !== want) {
-          showMessage(`Pieces of at most ${want} px would need more than ${fmtInt(MAX_ADAPTIVE_PIECES)} of them (these maps overlap), so this is drawn with pieces of at most ${px} px.`, 'warning');
+        adaptive = r;
+        if (r.pixels !== want) {
+          showMessage(`Pieces of at most ${want} px would need more than ${fmtInt(r.cap)} of them (these maps overlap), so this is drawn with pieces of at most ${r.pixels} px.`, 'warning');
           ui.message.dataset.from = 'adaptive';
         } else if (ui.message.dataset.from === 'adaptive') showMessage('');
       }
@@ -277,7 +275,7 @@ export async function mount(container, { core, params }) {
     updateStatus();
   }
   let levelPieces = 0;
-  let adaptive = null;                                     // the last adaptive result { pieces, minLevel, maxLevel }
+  let adaptive = null;                                     // the last adaptive result { pieces, minLevel, maxLevel, pixels, cap }
 
   // Idle refinement: the remaining points on the worker pool (every core), merged as they arrive.
   function refine(g) {
@@ -321,7 +319,7 @@ export async function mount(container, { core, params }) {
     if (!good) { ui.status.textContent = ''; return; }
     if (algo === 'adaptive') {
       ui.status.textContent = adaptive
-        ? `Adaptive: ${fmtInt(adaptive.pieces)} images of the attractor's bounding box, each split until it is at most ${adaptive.px} px across (${adaptive.minLevel === adaptive.maxLevel
+        ? `Adaptive: ${fmtInt(adaptive.pieces)} images of the attractor's bounding box, each split until it is at most ${adaptive.pixels} px across (${adaptive.minLevel === adaptive.maxLevel
           ? `all at level ${adaptive.minLevel}: every map shrinks alike`
           : `levels ${adaptive.minLevel} to ${adaptive.maxLevel}: deep where a map shrinks slowly`}).`
         : '';
@@ -552,15 +550,9 @@ export async function mount(container, { core, params }) {
     const h = Math.max(16, Math.round((w * lab.height()) / lab.width()));
     const area = (w * h) / Math.max(1, lab.width() * lab.height());
     const pts = Math.min(5e7, Math.max(2e6, targetPoints * area));
-    let r;
-    if (algo === 'adaptive') {   // the picture's piece size in export pixels, coarser only when the cap says so
-      for (let px = adaptive ? adaptive.px : Number(ui.piece.value); px <= 64; px *= 2) {
-        r = lab.exportImage(w, h, pts, -1, ui.start.value, px);
-        if (r.ok || !/needs more than/.test(r.error)) break;
-      }
-    } else {
-      r = lab.exportImage(w, h, pts, algo === 'det' ? Number(ui.level.value) : -1, ui.start.value, 0);
-    }
+    // adaptive: the picture's piece size in export pixels (the core goes coarser only when the cap says so)
+    const r = lab.exportImage(w, h, pts, algo === 'det' ? Number(ui.level.value) : -1, ui.start.value,
+      algo === 'adaptive' ? (adaptive ? adaptive.pixels : Number(ui.piece.value)) : 0);
     if (!r.ok) { showMessage(r.error); return; }
     const cv = document.createElement('canvas');
     cv.width = r.width; cv.height = r.height;

@@ -7,6 +7,7 @@ import { loadLibrary, addImported, allEntries, findEntry, displayName } from './
 
 const POINT_CHOICES = [10000, 50000, 200000, 500000, 1000000, 2000000];
 const MAX_CUBES = 400000;
+const INTERACTIVE_CUBES = 20000;   // an entry opens at the deepest level with at most this many (kCoarseAbove in the binding)
 const fmtInt = (n) => Math.round(n).toLocaleString('en-US');
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 
@@ -106,10 +107,12 @@ export async function mount(container, { core, params }) {
     ui.status.dataset.show = show;
   }
 
-  function levelMax() {
+  // the deepest level k (at most 8) with m^k <= limit cubes
+  function deepestLevel(limit) {
     const m = entry ? entry.rows.length / 13 : 1;
-    return m <= 1 ? 8 : Math.min(8, Math.floor(Math.log(MAX_CUBES) / Math.log(m) + 1e-9));
+    return m <= 1 ? 8 : Math.min(8, Math.floor(Math.log(limit) / Math.log(m) + 1e-9));
   }
+  function levelMax() { return deepestLevel(MAX_CUBES); }
   function updateLevelOut() {
     const m = entry ? entry.rows.length / 13 : 1;
     const k = Number(ui.level.value);
@@ -159,10 +162,9 @@ export async function mount(container, { core, params }) {
     const warn = (info.warnings || []).filter(Boolean);
     showMessage(warn.length ? warn.join('; ') : '', 'warning');
     ui.level.max = String(levelMax());
-    // each entry opens at its deepest level that stays interactive at full detail (at most 20,000
-    // cubes: Menger 3, tetrahedron and 3D fern 7); the slider goes further
-    const m = e.rows.length / 13;
-    ui.level.value = String(m <= 1 ? 3 : Math.min(levelMax(), Math.floor(Math.log(20000) / Math.log(m) + 1e-9)));
+    // each entry opens at its deepest level that stays interactive at full detail (Menger 3,
+    // tetrahedron and 3D fern 7); the slider goes further
+    ui.level.value = String(e.rows.length / 13 <= 1 ? 3 : deepestLevel(INTERACTIVE_CUBES));
     updateLevelOut();
     rebuild();
     const h = new URLSearchParams(location.hash.replace(/^#/, ''));
