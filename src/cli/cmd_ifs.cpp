@@ -82,6 +82,22 @@ struct RenderArgs {
     double gamma = 2.2, brightness = 1.0, yaw = 30, pitch = 20;
 };
 
+// --start NAME as a 2D polygon: the unit square, the triangle, or "box" (the given attractor bounds,
+// grown by 1e-3 where the attractor is flat). False for any other name.
+bool start_polygon(const std::string& name, Bounds2 box, Polygon& out) {
+    if (name == "square") out = unit_square();
+    else if (name == "triangle") out = unit_triangle();
+    else if (name == "box") {
+        if (!(box.width() > 0)) { box.xmin -= 1e-3; box.xmax += 1e-3; }
+        if (!(box.height() > 0)) { box.ymin -= 1e-3; box.ymax += 1e-3; }
+        out = rect_polygon(box);
+    } else {
+        return false;
+    }
+    return true;
+}
+std::string bad_start(const std::string& name) { return "--start '" + name + "': expected box, square or triangle"; }
+
 // ---- render, 3D shaded ------------------------------------------------------------------------------------
 // A 3D IFS as a picture a student can read: chaos-game points kept by a depth buffer (nearest point per
 // pixel), lit from the upper left with normals from the depth buffer's slopes, coloured by map; or, with
@@ -303,14 +319,8 @@ int render(const RenderArgs& a) {
         // piece_px pixels across. The view frames the attractor as the chaos game does (same view).
         auto bb = attractor_bounds(ifs, 400000, a.seed);
         if (!bb) return bad(bb.error());
-        Bounds2 b = bb.value();
-        if (!(b.width() > 0)) { b.xmin -= 1e-3; b.xmax += 1e-3; }
-        if (!(b.height() > 0)) { b.ymin -= 1e-3; b.ymax += 1e-3; }
         Polygon start;
-        if (a.start == "square") start = unit_square();
-        else if (a.start == "triangle") start = unit_triangle();
-        else if (a.start == "box") start = rect_polygon(b);
-        else return bad("--start '" + a.start + "': expected box, square or triangle");
+        if (!start_polygon(a.start, bb.value(), start)) return bad(bad_start(a.start));
         if (!have_bounds) view = frame_view(bb.value(), W, H, 0.04);
         h = Histogram::make(W, H, view, planes);
         const double size = piece_px * pixel_size(view, W, H);
@@ -332,17 +342,14 @@ int render(const RenderArgs& a) {
         auto pieces = level_pieces(ifs, a.deterministic);
         if (!pieces) return bad(pieces.error());
         if (ifs.dim == 2) {
-            Polygon start;
-            if (a.start == "square") start = unit_square();
-            else if (a.start == "triangle") start = unit_triangle();
-            else if (a.start == "box") {
+            Bounds2 box{0, 1, 0, 1};                      // only "box" needs the attractor's
+            if (a.start == "box") {
                 auto bb = attractor_bounds(ifs, 200000, a.seed);
                 if (!bb) return bad(bb.error());
-                Bounds2 b = bb.value();
-                if (!(b.width() > 0)) { b.xmin -= 1e-3; b.xmax += 1e-3; }
-                if (!(b.height() > 0)) { b.ymin -= 1e-3; b.ymax += 1e-3; }
-                start = rect_polygon(b);
-            } else return bad("--start '" + a.start + "': expected box, square or triangle");
+                box = bb.value();
+            }
+            Polygon start;
+            if (!start_polygon(a.start, box, start)) return bad(bad_start(a.start));
             for (const auto& p : pieces.value()) {
                 Polygon poly;
                 for (const auto& q : start) poly.push_back(p.map.apply(q));
