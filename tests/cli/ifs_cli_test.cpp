@@ -50,6 +50,20 @@ bool lit(const Png& p, int x, int y) {
     const uint8_t* q = &p.rgba[(size_t(y) * size_t(p.w) + size_t(x)) * 4];
     return (q[0] | q[1] | q[2]) != 0;
 }
+// Inked pixels (red channel < 200) of two ink-on-paper renders of one size: both, either.
+struct Overlap {
+    size_t inter = 0, uni = 0;
+    double iou() const { return uni ? double(inter) / double(uni) : 1.0; }
+};
+Overlap ink_overlap(const Png& a, const Png& b) {
+    Overlap o;
+    for (size_t i = 0; i < size_t(a.w) * size_t(a.h) && i * 4 < b.rgba.size(); ++i) {
+        const bool ia = a.rgba[i * 4] < 200, ib = b.rgba[i * 4] < 200;
+        o.inter += ia && ib;
+        o.uni += ia || ib;
+    }
+    return o;
+}
 size_t lit_count(const Png& p) {
     size_t n = 0;
     for (int y = 0; y < p.h; ++y)
@@ -107,15 +121,9 @@ TEST(CliRender, DeterministicLevelsAndAgreementWithChaos) {
     Png a = load_png(d), b = load_png(c);
     ASSERT_EQ(a.w, 128);
     ASSERT_EQ(b.w, 128);
-    auto inked = [](const Png& p, int x, int y) { return p.rgba[(size_t(y) * 128 + size_t(x)) * 4] < 200; };
-    size_t inter = 0, uni = 0;
-    for (int y = 0; y < 128; ++y)
-        for (int x = 0; x < 128; ++x) {
-            inter += inked(a, x, y) && inked(b, x, y);
-            uni += inked(a, x, y) || inked(b, x, y);
-        }
-    ASSERT_GT(uni, 1000u);
-    EXPECT_GE(double(inter) / double(uni), 0.85);
+    const Overlap o = ink_overlap(a, b);
+    ASSERT_GT(o.uni, 1000u);
+    EXPECT_GE(o.iou(), 0.85);
     // the piece cap says what to do
     auto big = run_cli({"render", kLib, "--entry", "carpet", "--out", tmp("x.png"), "--deterministic", "12"});
     EXPECT_EQ(big.code, 2);
@@ -147,15 +155,9 @@ TEST(CliRender, AdaptiveFernAgreesWithChaos) {
     Png a = load_png(d), b = load_png(c);
     ASSERT_EQ(a.w, 256);
     ASSERT_EQ(b.w, 256);
-    auto inked = [](const Png& p, int x, int y) { return p.rgba[(size_t(y) * 256 + size_t(x)) * 4] < 200; };
-    size_t inter = 0, uni = 0;
-    for (int y = 0; y < 256; ++y)
-        for (int x = 0; x < 256; ++x) {
-            inter += inked(a, x, y) && inked(b, x, y);
-            uni += inked(a, x, y) || inked(b, x, y);
-        }
-    ASSERT_GT(uni, 5000u);
-    EXPECT_GE(double(inter) / double(uni), 0.9) << inter << " / " << uni;
+    const Overlap o = ink_overlap(a, b);
+    ASSERT_GT(o.uni, 5000u);
+    EXPECT_GE(o.iou(), 0.9) << o.inter << " / " << o.uni;
     // a finer --piece-size makes more pieces
     auto fine = run_cli({"render", kLib, "--entry", "fern", "--out", tmp("fern_fine.png"), "--size", "128", "--adaptive",
                          "--piece-size", "0.5"});
