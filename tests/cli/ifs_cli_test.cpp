@@ -345,6 +345,36 @@ TEST(CliPoints, ReferencePointsAreReproducible) {
     EXPECT_EQ(k["source"], "engine");
 }
 
+TEST(CliPoints, EngineHistogramFingerprint) {
+    // `points --engine --histogram N`: the engine's run() into an N² histogram (the wasm parity test
+    // compares it with the browser's); every point is accounted for, the same seed repeats
+    auto a = run_cli({"points", kLib, "--entry", "fern", "--engine", "--n", "600000", "--seed", "5", "--histogram", "1024"});
+    auto b = run_cli({"points", kLib, "--entry", "fern", "--engine", "--n", "600000", "--seed", "5", "--histogram", "1024"});
+    auto c = run_cli({"points", kLib, "--entry", "fern", "--engine", "--n", "600000", "--seed", "6", "--histogram", "1024"});
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_EQ(a.out, b.out);
+    auto j = nlohmann::json::parse(a.out, nullptr, false), k = nlohmann::json::parse(c.out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded());
+    EXPECT_EQ(j["fingerprint"].get<std::string>().size(), 16u);
+    EXPECT_NE(j["fingerprint"], k["fingerprint"]);
+    EXPECT_EQ(j["plotted"].get<uint64_t>() + j["outside"].get<uint64_t>() + j["runaway"].get<uint64_t>(), 600000u);
+    EXPECT_EQ(j["view"].size(), 4u);
+    EXPECT_EQ(j["size"], 1024);
+    // bad values: a message naming the option, exit 2
+    struct Bad { std::vector<std::string> args; const char* says; };
+    for (const Bad& x : {Bad{{"points", kLib, "--entry", "fern", "--histogram", "256"}, "--histogram needs --engine"},
+                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "8"}, "--histogram 8: 16..4096"},
+                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "5000"}, "--histogram 5000: 16..4096"},
+                         Bad{{"points", kLib3, "--entry", "menger", "--engine", "--histogram", "256"}, "2D entries only"},
+                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "256", "--n", "300000000"},
+                             "at most 200,000,000"}}) {
+        auto r = run_cli(x.args);
+        EXPECT_EQ(r.code, 2) << x.says;
+        EXPECT_NE(r.err.find(x.says), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+}
+
 // ---- golden images ---------------------------------------------------------------------------------------
 // tests/data/golden/<entry>-128.png are `render --size 128 --points 400000 --seed 1` (2D in ink on paper,
 // the Menger sponge shaded) made by this engine. Regenerate them with the commands in golden_args()
