@@ -523,13 +523,13 @@ int bench(bool json, uint64_t points, int reps, int walkers) {
     };
     // Warm-up (caches, page faults of the histogram), then alternate the two loops `reps` times.
     run_one_walker(fern, h, points / 4, 99);
-    eng.value().run(h, points / 4);
+    (void)eng.value().run(h, points / 4);  // warm-up: the count is not needed
     std::vector<double> one, engine;
     for (int r = 0; r < reps; ++r) {
         h.clear();
         one.push_back(time_mpts([&] { run_one_walker(fern, h, points, uint64_t(r) + 1); }));
         h.clear();
-        engine.push_back(time_mpts([&] { eng.value().run(h, points); }));
+        engine.push_back(time_mpts([&] { (void)eng.value().run(h, points); }));
     }
     auto median = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
