@@ -522,12 +522,12 @@ int bench(bool json, uint64_t points, int reps, int walkers) {
         return double(points) / s / 1e6;
     };
     // Warm-up (caches, page faults of the histogram), then alternate the two loops `reps` times.
-    run_one_walker(fern, h, points / 4, 99);
+    (void)run_one_walker(fern, h, points / 4, 99);
     (void)eng.value().run(h, points / 4);  // warm-up: the count is not needed
     std::vector<double> one, engine;
     for (int r = 0; r < reps; ++r) {
         h.clear();
-        one.push_back(time_mpts([&] { run_one_walker(fern, h, points, uint64_t(r) + 1); }));
+        one.push_back(time_mpts([&] { (void)run_one_walker(fern, h, points, uint64_t(r) + 1); }));
         h.clear();
         engine.push_back(time_mpts([&] { (void)eng.value().run(h, points); }));
     }
