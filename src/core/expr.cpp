@@ -74,6 +74,7 @@ struct Token {
     char op = 0;           // operators: one of ( ) [ ] , ; * / + - ^
     double value = 0;      // numbers
     int col = 1;           // 1-based column of the first character
+    int width = 1;         // length in characters
     bool space_before = false, space_after = false;
 };
 
@@ -115,6 +116,7 @@ LexResult lex(const std::string& s) {
             }
             t.type = Tok::Num;
             t.text = s.substr(i, j - i);
+            t.width = static_cast<int>(j - i);
             t.value = parse_decimal(t.text);
             if (!std::isfinite(t.value)) {
                 r.error = "column " + std::to_string(col) + ": the number " + t.text + " is too large";
@@ -131,6 +133,7 @@ LexResult lex(const std::string& s) {
             while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
             t.type = Tok::Ident;
             t.text = t.name = s.substr(i, j - i);
+            t.width = static_cast<int>(j - i);
             col += static_cast<int>(j - i);
             i = j;
             push(t);
@@ -174,34 +177,16 @@ LexResult lex(const std::string& s) {
     return r;
 }
 
-// ---- 3. Syntax tree --------------------------------------------------------------------------------
-struct Num {
-    enum Op { Lit, Pi, Neg, Add, Sub, Mul, Div, Pow, Call, Rad, Deg } op = Lit;
-    double value = 0;          // Lit
-    std::string fn;            // Call
-    std::vector<Num> kids;
-    int col = 1;               // column of the operator / literal / function name
-};
-
+// ---- 3. Syntax tree (the types are public: expr.hpp) -------------------------------------------
 // `out` becomes the binary node (out op rhs), placed at the operator's column `col`.
-void make_binary(Num& out, Num::Op op, int col, Num rhs) {
-    Num n;
+void make_binary(NumExpr& out, NumExpr::Op op, int col, NumExpr rhs) {
+    NumExpr n;
     n.op = op;
     n.col = col;
     n.kids.push_back(std::move(out));
     n.kids.push_back(std::move(rhs));
     out = std::move(n);
 }
-
-struct Node {
-    enum Kind { Call, Inv, Product, Matrix, Power } kind = Call;
-    std::string name;          // Call: T, R, S, ...
-    std::vector<Num> args;     // Call arguments, or Matrix entries row by row
-    int rows = 0, cols = 0;    // Matrix shape (2x2, 2x3 or 3x3)
-    std::vector<Node> kids;    // Inv: 1, Product: >= 2, Power: 1
-    long power = 1;            // Power exponent
-    int col = 1;
-};
 
 // The transform names: accepted argument counts and how to write them.
 struct NameInfo { const char* name; std::vector<int> counts; const char* forms; const char* meaning; std::vector<bool> angle; };
@@ -259,7 +244,7 @@ std::string suggestion(const std::string& s) {
 // ---- 4. Parser -------------------------------------------------------------------------------------
 class Parser {
 public:
-    explicit Parser(std::vector<Token> toks) : t_(std::move(toks)) {}
+    Parser(std::vector<Token> toks, const ParseOptions& opt) : t_(std::move(toks)), opt_(opt) {}
 
     std::string error;
     int error_col = -1;
@@ -286,14 +271,14 @@ public:
 
     // ---- numbers ----
     // numexpr := sum [unit]; `angle`: a 'rad' suffix is allowed; `matrix`: whitespace separates entries.
-    bool numexpr(Num& out, bool angle, bool matrix, const std::string& where) {
+    bool numexpr(NumExpr& out, bool angle, bool matrix, const std::string& where) {
         if (!sum(out, angle, matrix, where)) return false;
         const Token& u = cur();
         if (u.type == Tok::Ident && (u.name == "rad" || u.name == "deg")) {
             if (u.name == "rad" && !angle)
                 return fail(u.col, "'rad' only goes after an angle (the angle of R or Rl, or inside sin, cos, tan)" + where);
-            Num n;
-            n.op = u.name == "rad" ? Num::Rad : Num::Deg;
+            NumExpr n;
+            n.op = u.name == "rad" ? NumExpr::Rad : NumExpr::Deg;
             n.col = u.col;
             n.kids.push_back(std::move(out));
             out = std::move(n);
@@ -302,43 +287,43 @@ public:
         return true;
     }
 
-    bool sum(Num& out, bool angle, bool matrix, const std::string& where) {
+    bool sum(NumExpr& out, bool angle, bool matrix, const std::string& where) {
         if (!term(out, angle, where)) return false;
         for (;;) {
             const Token& o = cur();
             if (o.type != Tok::Op || (o.op != '+' && o.op != '-')) return true;
             if (matrix && o.space_before && !o.space_after) return true;  // "[1 -2]": a new entry
             ++pos_;
-            Num rhs;
+            NumExpr rhs;
             if (!term(rhs, angle, where)) return false;
-            make_binary(out, o.op == '+' ? Num::Add : Num::Sub, o.col, std::move(rhs));
+            make_binary(out, o.op == '+' ? NumExpr::Add : NumExpr::Sub, o.col, std::move(rhs));
         }
     }
 
-    bool term(Num& out, bool angle, const std::string& where) {
+    bool term(NumExpr& out, bool angle, const std::string& where) {
         if (!unary(out, angle, where)) return false;
         for (;;) {
             const Token& o = cur();
             if (o.type != Tok::Op || (o.op != '*' && o.op != '/')) return true;
             ++pos_;
-            Num rhs;
+            NumExpr rhs;
             if (!unary(rhs, angle, where)) return false;
-            make_binary(out, o.op == '*' ? Num::Mul : Num::Div, o.col, std::move(rhs));
+            make_binary(out, o.op == '*' ? NumExpr::Mul : NumExpr::Div, o.col, std::move(rhs));
         }
     }
 
-    bool unary(Num& out, bool angle, const std::string& where) {
+    bool unary(NumExpr& out, bool angle, const std::string& where) {
         const Token& o = cur();
         if (o.type == Tok::Op && (o.op == '-' || o.op == '+')) {
             if (++depth_ > kMaxDepth) return fail(o.col, "nested too deeply (more than 100 levels)");
             ++pos_;
-            Num inner;
+            NumExpr inner;
             bool ok = unary(inner, angle, where);
             --depth_;
             if (!ok) return false;
             if (o.op == '+') { out = std::move(inner); return true; }
-            Num n;
-            n.op = Num::Neg;
+            NumExpr n;
+            n.op = NumExpr::Neg;
             n.col = o.col;
             n.kids.push_back(std::move(inner));
             out = std::move(n);
@@ -347,26 +332,26 @@ public:
         return power(out, angle, where);
     }
 
-    bool power(Num& out, bool angle, const std::string& where) {
+    bool power(NumExpr& out, bool angle, const std::string& where) {
         if (!atom(out, angle, where)) return false;
         const Token& o = cur();
         if (o.type == Tok::Op && o.op == '^') {
             if (++depth_ > kMaxDepth) return fail(o.col, "nested too deeply (more than 100 levels)");
             ++pos_;
-            Num rhs;
+            NumExpr rhs;
             bool ok = unary(rhs, angle, where);
             --depth_;
             if (!ok) return false;
-            make_binary(out, Num::Pow, o.col, std::move(rhs));
+            make_binary(out, NumExpr::Pow, o.col, std::move(rhs));
         }
         return true;
     }
 
-    bool atom(Num& out, bool angle, const std::string& where) {
+    bool atom(NumExpr& out, bool angle, const std::string& where) {
         const Token& t = cur();
         if (t.type == Tok::Num) {
-            out = Num{};
-            out.op = Num::Lit;
+            out = NumExpr{};
+            out.op = NumExpr::Lit;
             out.value = t.value;
             out.col = t.col;
             ++pos_;
@@ -386,14 +371,22 @@ public:
         }
         if (t.type == Tok::Ident) {
             if (t.name == "pi") {
-                out = Num{};
-                out.op = Num::Pi;
+                out = NumExpr{};
+                out.op = NumExpr::Pi;
                 out.col = t.col;
                 ++pos_;
                 return true;
             }
             if (t.name == "rad" || t.name == "deg")
                 return fail(t.col, "'" + t.text + "' must follow a number, as in pi/4 rad" + where);
+            if (is_param(t.name)) {
+                out = NumExpr{};
+                out.op = NumExpr::Param;
+                out.fn = t.name;
+                out.col = t.col;
+                ++pos_;
+                return true;
+            }
             const int ar = fn_arity(t.name);
             if (ar < 0) {
                 if (find_name(t.name) || t.name == "inv")
@@ -405,13 +398,13 @@ public:
                 return fail(cur().col, "expected '(' after " + t.name + ", as in " + t.name + (ar == 2 ? "(y, x)" : "(x)"));
             if (++depth_ > kMaxDepth) return fail(cur().col, "nested too deeply (more than 100 levels)");
             ++pos_;
-            out = Num{};
-            out.op = Num::Call;
+            out = NumExpr{};
+            out.op = NumExpr::Call;
             out.fn = t.name;
             out.col = t.col;
             const std::string w2 = " in the argument of " + t.name + (ar == 2 ? "(y, x)" : "(x)");
             for (int k = 0; k < ar; ++k) {
-                Num a;
+                NumExpr a;
                 if (!numexpr(a, fn_takes_angle(t.name), false, w2)) return false;
                 out.kids.push_back(std::move(a));
                 const bool last = k + 1 == ar;
@@ -442,10 +435,16 @@ public:
         return t.type == Tok::Ident || (t.type == Tok::Op && (t.op == '(' || t.op == '['));
     }
 
-    bool product(Node& out) {
-        Node first;
+    bool product(Expr& out) {
+        const int begin = cur().col;
+        if (!product_inner(out)) return false;
+        out.span = {begin, end_col()};
+        return true;
+    }
+    bool product_inner(Expr& out) {
+        Expr first;
         if (!postfix(first)) return false;
-        std::vector<Node> kids;
+        std::vector<Expr> kids;
         kids.push_back(std::move(first));
         for (;;) {
             const Token& t = cur();
@@ -456,19 +455,25 @@ public:
             } else if (!starts_factor(t)) {
                 break;
             }
-            Node n;
+            Expr n;
             if (!postfix(n)) return false;
             kids.push_back(std::move(n));
         }
         if (kids.size() == 1) { out = std::move(kids[0]); return true; }
-        out = Node{};
-        out.kind = Node::Product;
+        out = Expr{};
+        out.kind = Expr::Product;
         out.col = kids[0].col;
         out.kids = std::move(kids);
         return true;
     }
 
-    bool postfix(Node& out) {
+    bool postfix(Expr& out) {
+        const int begin = cur().col;
+        if (!postfix_inner(out)) return false;
+        out.span = {begin, end_col()};
+        return true;
+    }
+    bool postfix_inner(Expr& out) {
         if (!factor(out)) return false;
         const Token& c = cur();
         if (!(c.type == Tok::Op && c.op == '^')) return true;
@@ -479,8 +484,8 @@ public:
         if (n.type != Tok::Num || n.value != std::floor(n.value) || n.value > 1e6)
             return fail(n.col, "a transform can only be raised to a whole power up to 1000000, as in R(30)^3 or T(1, 2)^-1; found " +
                                    describe(n));
-        Node p;
-        p.kind = Node::Power;
+        Expr p;
+        p.kind = Expr::Power;
         p.col = c.col;
         p.power = static_cast<long>(n.value) * (neg ? -1 : 1);
         p.kids.push_back(std::move(out));
@@ -491,7 +496,13 @@ public:
         return true;
     }
 
-    bool factor(Node& out) {
+    bool factor(Expr& out) {
+        const int begin = cur().col;
+        if (!factor_inner(out)) return false;
+        out.span = {begin, end_col()};
+        return true;
+    }
+    bool factor_inner(Expr& out) {
         const Token& t = cur();
         if (t.type == Tok::Op && t.op == '(') {
             if (++depth_ > kMaxDepth) return fail(t.col, "nested too deeply (more than 100 levels)");
@@ -514,7 +525,7 @@ public:
                 if (++depth_ > kMaxDepth) return fail(cur().col, "nested too deeply (more than 100 levels)");
                 const int open = cur().col;
                 ++pos_;
-                Node inner;
+                Expr inner;
                 bool ok = product(inner);
                 --depth_;
                 if (!ok) return false;
@@ -522,22 +533,25 @@ public:
                     return fail(cur().col, "expected ')' to close inv( at column " + std::to_string(open) + ", found " +
                                                describe(cur()));
                 ++pos_;
-                out = Node{};
-                out.kind = Node::Inv;
+                out = Expr{};
+                out.kind = Expr::Inv;
                 out.col = t.col;
                 out.kids.push_back(std::move(inner));
                 return true;
             }
             const NameInfo* info = find_name(t.name);
             if (!info) {
+                if (is_param(t.name))
+                    return fail(t.col, "expected a transform, but '" + t.text + "' is a parameter (a number); numbers go "
+                                       "inside the parentheses, as in S(" + t.text + ")");
                 if (t.name == "pi" || fn_arity(t.name) >= 0)
                     return fail(t.col, "expected a transform, but '" + t.text + "' is a number; numbers go inside the "
                                        "parentheses, as in R(" + t.text + (t.name == "pi" ? "/4 rad)" : "(...))"));
                 return fail(t.col, "unknown transform '" + t.text + "'; known: " + kKnownTransforms + suggestion(t.name));
             }
             ++pos_;
-            out = Node{};
-            out.kind = Node::Call;
+            out = Expr{};
+            out.kind = Expr::Call;
             out.name = info->name;
             out.col = t.col;
             bool has_parens = cur().type == Tok::Op && cur().op == '(';
@@ -562,7 +576,7 @@ public:
                 for (;;) {
                     const size_t k = out.args.size();
                     const bool angle = k < info->angle.size() && info->angle[k];
-                    Num a;
+                    NumExpr a;
                     if (!numexpr(a, angle, false, where)) return false;
                     out.args.push_back(std::move(a));
                     const Token& sep = cur();
@@ -601,17 +615,17 @@ public:
         return s;
     }
 
-    bool matrix(Node& out) {
+    bool matrix(Expr& out) {
         const Token& open = cur();
         ++pos_;
-        out = Node{};
-        out.kind = Node::Matrix;
+        out = Expr{};
+        out.kind = Expr::Matrix;
         out.col = open.col;
         const std::string where = " in the matrix [a b c; d e f; g h i]";
         std::vector<int> row_len{0};
         int row_start_col = cur().col;
         for (;;) {
-            Num a;
+            NumExpr a;
             if (cur().type == Tok::Op && (cur().op == ']' || cur().op == ';') && row_len.back() == 0)
                 return fail(cur().col, "expected a number" + where + ", found " + describe(cur()));
             if (!numexpr(a, false, true, where)) return false;
@@ -645,14 +659,27 @@ public:
         return true;
     }
 
+    // The column just after the last token consumed (the end of a node's span).
+    int end_col() const { return pos_ == 0 ? 1 : t_[pos_ - 1].col + t_[pos_ - 1].width; }
+    bool is_param(const std::string& name) const {
+        return std::find(opt_.params.begin(), opt_.params.end(), name) != opt_.params.end();
+    }
+
 private:
     std::vector<Token> t_;
+    const ParseOptions& opt_;
     size_t pos_ = 0;
     int depth_ = 0;
 };
 
 // ---- 5. Evaluator ----------------------------------------------------------------------------------
-struct EvalError { std::string msg; int col = -1; };
+// The evaluation context: where the first error goes, and the parameters' values.
+struct EvalError {
+    std::string msg;
+    int col = -1;
+    Errc code = Errc::Domain;
+    const Params* values = nullptr;
+};
 
 std::string colmsg(int col, const std::string& m) { return "column " + std::to_string(col) + ": " + m; }
 
@@ -674,24 +701,33 @@ double ipow(double b, long n) {
     return inv ? 1.0 / r : r;
 }
 
-bool eval_num(const Num& n, double& out, EvalError& err) {
+bool eval_num(const NumExpr& n, double& out, EvalError& err) {
     auto bad = [&](int col, const std::string& m) { err.msg = colmsg(col, m); err.col = col; return false; };
     std::vector<double> k(n.kids.size());
     for (size_t i = 0; i < n.kids.size(); ++i)
         if (!eval_num(n.kids[i], k[i], err)) return false;
     double v = 0;
     switch (n.op) {
-        case Num::Lit: v = n.value; break;
-        case Num::Pi: v = kPi; break;
-        case Num::Neg: v = -k[0]; break;
-        case Num::Add: v = k[0] + k[1]; break;
-        case Num::Sub: v = k[0] - k[1]; break;
-        case Num::Mul: v = k[0] * k[1]; break;
-        case Num::Div:
+        case NumExpr::Lit: v = n.value; break;
+        case NumExpr::Pi: v = kPi; break;
+        case NumExpr::Param: {
+            auto it = err.values ? err.values->find(n.fn) : Params::const_iterator{};
+            if (!err.values || it == err.values->end()) {
+                err.code = Errc::NotFound;
+                return bad(n.col, "the parameter '" + n.fn + "' has no value");
+            }
+            v = it->second;
+            break;
+        }
+        case NumExpr::Neg: v = -k[0]; break;
+        case NumExpr::Add: v = k[0] + k[1]; break;
+        case NumExpr::Sub: v = k[0] - k[1]; break;
+        case NumExpr::Mul: v = k[0] * k[1]; break;
+        case NumExpr::Div:
             if (k[1] == 0) return bad(n.col, "division by zero");
             v = k[0] / k[1];
             break;
-        case Num::Pow: {
+        case NumExpr::Pow: {
             const double b = k[0], e = k[1];
             if (b == 0 && e < 0) return bad(n.col, "0 to a negative power (that is a division by zero)");
             if (e == std::floor(e) && std::fabs(e) <= 1024) v = ipow(b, static_cast<long>(e));
@@ -699,9 +735,9 @@ bool eval_num(const Num& n, double& out, EvalError& err) {
             else v = std::pow(b, e);
             break;
         }
-        case Num::Rad: v = k[0] * (180.0 / kPi); break;
-        case Num::Deg: v = k[0]; break;
-        case Num::Call: {
+        case NumExpr::Rad: v = k[0] * (180.0 / kPi); break;
+        case NumExpr::Deg: v = k[0]; break;
+        case NumExpr::Call: {
             const std::string& f = n.fn;
             const double x = k[0];
             if (f == "sqrt") {
@@ -736,9 +772,9 @@ bool finite_or(const Mat3& m, int col, EvalError& err) {
     return false;
 }
 
-bool eval_node(const Node& n, Mat3& out, EvalError& err) {
+bool eval_node(const Expr& n, Mat3& out, EvalError& err) {
     switch (n.kind) {
-        case Node::Call: {
+        case Expr::Call: {
             std::vector<double> a(n.args.size());
             for (size_t i = 0; i < a.size(); ++i)
                 if (!eval_num(n.args[i], a[i], err)) return false;
@@ -758,7 +794,7 @@ bool eval_node(const Node& n, Mat3& out, EvalError& err) {
             else out = identity();
             return finite_or(out, n.col, err);
         }
-        case Node::Matrix: {
+        case Expr::Matrix: {
             std::vector<double> a(n.args.size());
             for (size_t i = 0; i < a.size(); ++i)
                 if (!eval_num(n.args[i], a[i], err)) return false;
@@ -767,19 +803,20 @@ bool eval_node(const Node& n, Mat3& out, EvalError& err) {
             else out = affine(a[0], a[1], 0, a[2], a[3], 0);
             return true;
         }
-        case Node::Inv: {
+        case Expr::Inv: {
             Mat3 m;
             if (!eval_node(n.kids[0], m, err)) return false;
             auto r = inverse(m);
             if (!r) {
                 err.msg = colmsg(n.col, "inv(...): " + r.error());
                 err.col = n.col;
+                err.code = Errc::Singular;
                 return false;
             }
             out = r.value();
             return true;
         }
-        case Node::Product: {
+        case Expr::Product: {
             Mat3 acc;
             if (!eval_node(n.kids[0], acc, err)) return false;
             for (size_t i = 1; i < n.kids.size(); ++i) {
@@ -791,7 +828,7 @@ bool eval_node(const Node& n, Mat3& out, EvalError& err) {
             out = acc;
             return true;
         }
-        case Node::Power: {
+        case Expr::Power: {
             Mat3 b;
             if (!eval_node(n.kids[0], b, err)) return false;
             long e = n.power;
@@ -800,6 +837,7 @@ bool eval_node(const Node& n, Mat3& out, EvalError& err) {
                 if (!r) {
                     err.msg = colmsg(n.col, "^" + std::to_string(e) + ": " + r.error());
                     err.col = n.col;
+                    err.code = Errc::Singular;
                     return false;
                 }
                 b = r.value();
@@ -820,32 +858,33 @@ bool eval_node(const Node& n, Mat3& out, EvalError& err) {
 }
 
 // ---- 6. Printer ------------------------------------------------------------------------------------
-int prec(const Num& n) {
+int prec(const NumExpr& n) {
     switch (n.op) {
-        case Num::Rad: case Num::Deg: return 0;
-        case Num::Add: case Num::Sub: return 1;
-        case Num::Mul: case Num::Div: return 2;
-        case Num::Neg: return 3;
-        case Num::Pow: return 4;
+        case NumExpr::Rad: case NumExpr::Deg: return 0;
+        case NumExpr::Add: case NumExpr::Sub: return 1;
+        case NumExpr::Mul: case NumExpr::Div: return 2;
+        case NumExpr::Neg: return 3;
+        case NumExpr::Pow: return 4;
         default: return 5;
     }
 }
 
-std::string print_num(const Num& n) {
-    auto wrap = [](const Num& k, bool paren) { return paren ? "(" + print_num(k) + ")" : print_num(k); };
+std::string print_num(const NumExpr& n) {
+    auto wrap = [](const NumExpr& k, bool paren) { return paren ? "(" + print_num(k) + ")" : print_num(k); };
     switch (n.op) {
-        case Num::Lit: return format_number(n.value);
-        case Num::Pi: return "pi";
-        case Num::Neg: return "-" + wrap(n.kids[0], prec(n.kids[0]) < 3);
-        case Num::Add: case Num::Sub:
-            return wrap(n.kids[0], prec(n.kids[0]) < 1) + (n.op == Num::Add ? " + " : " - ") + wrap(n.kids[1], prec(n.kids[1]) <= 1);
-        case Num::Mul: case Num::Div:
-            return wrap(n.kids[0], prec(n.kids[0]) < 2) + (n.op == Num::Mul ? "*" : "/") + wrap(n.kids[1], prec(n.kids[1]) <= 2);
-        case Num::Pow:
+        case NumExpr::Lit: return format_number(n.value);
+        case NumExpr::Pi: return "pi";
+        case NumExpr::Param: return n.fn;
+        case NumExpr::Neg: return "-" + wrap(n.kids[0], prec(n.kids[0]) <= 3);  // -(-3), not --3
+        case NumExpr::Add: case NumExpr::Sub:
+            return wrap(n.kids[0], prec(n.kids[0]) < 1) + (n.op == NumExpr::Add ? " + " : " - ") + wrap(n.kids[1], prec(n.kids[1]) <= 1);
+        case NumExpr::Mul: case NumExpr::Div:
+            return wrap(n.kids[0], prec(n.kids[0]) < 2) + (n.op == NumExpr::Mul ? "*" : "/") + wrap(n.kids[1], prec(n.kids[1]) <= 2);
+        case NumExpr::Pow:
             return wrap(n.kids[0], prec(n.kids[0]) <= 4) + "^" + wrap(n.kids[1], prec(n.kids[1]) < 3);
-        case Num::Rad: case Num::Deg:
-            return wrap(n.kids[0], prec(n.kids[0]) < 1) + (n.op == Num::Rad ? " rad" : " deg");
-        case Num::Call: {
+        case NumExpr::Rad: case NumExpr::Deg:
+            return wrap(n.kids[0], prec(n.kids[0]) < 1) + (n.op == NumExpr::Rad ? " rad" : " deg");
+        case NumExpr::Call: {
             std::string s = n.fn + "(";
             for (size_t i = 0; i < n.kids.size(); ++i) s += (i ? ", " : "") + print_num(n.kids[i]);
             return s + ")";
@@ -854,24 +893,24 @@ std::string print_num(const Num& n) {
     return "";
 }
 
-std::string print_node(const Node& n) {
+std::string print_node(const Expr& n) {
     switch (n.kind) {
-        case Node::Call: {
+        case Expr::Call: {
             if (n.args.empty()) return n.name;
             std::string s = n.name + "(";
             for (size_t i = 0; i < n.args.size(); ++i) s += (i ? ", " : "") + print_num(n.args[i]);
             return s + ")";
         }
-        case Node::Inv: return "inv(" + print_node(n.kids[0]) + ")";
-        case Node::Product: {
+        case Expr::Inv: return "inv(" + print_node(n.kids[0]) + ")";
+        case Expr::Product: {
             std::string s;
             for (size_t i = 0; i < n.kids.size(); ++i) {
-                const Node& k = n.kids[i];
-                s += (i ? " " : "") + (k.kind == Node::Product ? "(" + print_node(k) + ")" : print_node(k));
+                const Expr& k = n.kids[i];
+                s += (i ? " " : "") + (k.kind == Expr::Product ? "(" + print_node(k) + ")" : print_node(k));
             }
             return s;
         }
-        case Node::Matrix: {
+        case Expr::Matrix: {
             std::vector<std::string> e;
             bool spaced = false;
             for (const auto& a : n.args) {
@@ -885,9 +924,9 @@ std::string print_node(const Node& n) {
             }
             return s + "]";
         }
-        case Node::Power: {
-            const Node& k = n.kids[0];
-            const bool paren = k.kind == Node::Product || k.kind == Node::Power;
+        case Expr::Power: {
+            const Expr& k = n.kids[0];
+            const bool paren = k.kind == Expr::Product || k.kind == Expr::Power;
             return (paren ? "(" + print_node(k) + ")" : print_node(k)) + "^" + std::to_string(n.power);
         }
     }
@@ -895,10 +934,10 @@ std::string print_node(const Node& n) {
 }
 
 // Parses a whole transform expression into `out`; on failure fills msg/col.
-bool parse_transform(const std::string& text, Node& out, std::string& msg, int& col) {
+bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr& out, std::string& msg, int& col) {
     LexResult lx = lex(text);
     if (!lx.error.empty()) { msg = lx.error; col = lx.error_col; return false; }
-    Parser p(std::move(lx.tokens));
+    Parser p(std::move(lx.tokens), opt);
     if (!p.product(out)) { msg = p.error; col = p.error_col; return false; }
     if (!p.at_end()) {
         const Token& t = p.cur();
@@ -910,6 +949,39 @@ bool parse_transform(const std::string& text, Node& out, std::string& msg, int& 
         return false;
     }
     return true;
+}
+
+bool parse_number_tree(const std::string& text, const ParseOptions& opt, NumExpr& n, std::string& msg, int& col) {
+    LexResult lx = lex(text);
+    if (!lx.error.empty()) { msg = lx.error; col = lx.error_col; return false; }
+    Parser p(std::move(lx.tokens), opt);
+    if (p.at_end()) { msg = "column 1: empty: expected a number such as 2, 1/2, sqrt(2)/2 or cos(45)"; col = 1; return false; }
+    if (!p.numexpr(n, false, false, "")) { msg = p.error; col = p.error_col; return false; }
+    if (!p.at_end()) {
+        const Token& t = p.cur();
+        p.fail(t.col, "unexpected " + p.describe(t) + " after the number" + p.implicit_hint(t));
+        msg = p.error;
+        col = p.error_col;
+        return false;
+    }
+    return true;
+}
+
+// Substitution: the first missing parameter's name goes to `missing`.
+void subst_num(NumExpr& n, const Params& values, std::string& missing) {
+    if (n.op == NumExpr::Param) {
+        auto it = values.find(n.fn);
+        if (it == values.end()) { if (missing.empty()) missing = n.fn; return; }
+        const int col = n.col;
+        n = number_literal(it->second);
+        n.col = col;
+        return;
+    }
+    for (auto& k : n.kids) subst_num(k, values, missing);
+}
+void subst_expr(Expr& e, const Params& values, std::string& missing) {
+    for (auto& a : e.args) subst_num(a, values, missing);
+    for (auto& k : e.kids) subst_expr(k, values, missing);
 }
 
 }  // namespace
@@ -930,44 +1002,132 @@ std::string format_number(double v) {
     return g_format(v, p);
 }
 
-Result<Mat3> eval_transform(const std::string& text) {
-    Node n;
+Result<Expr> parse_transform(const std::string& text, const ParseOptions& opt) {
+    Expr n;
     std::string msg;
     int col = -1;
-    if (!parse_transform(text, n, msg, col)) return Result<Mat3>::fail(msg, col);
+    if (!parse_transform_tree(text, opt, n, msg, col)) return Result<Expr>::fail(Errc::Syntax, msg, col);
+    return n;
+}
+
+Result<NumExpr> parse_number(const std::string& text, const ParseOptions& opt) {
+    NumExpr n;
+    std::string msg;
+    int col = -1;
+    if (!parse_number_tree(text, opt, n, msg, col)) return Result<NumExpr>::fail(Errc::Syntax, msg, col);
+    return n;
+}
+
+Result<Expr> substitute(const Expr& e, const Params& values) {
+    Expr out = e;
+    std::string missing;
+    subst_expr(out, values, missing);
+    if (!missing.empty()) return Result<Expr>::fail(Errc::NotFound, "the parameter '" + missing + "' has no value");
+    return out;
+}
+
+Result<NumExpr> substitute(const NumExpr& n, const Params& values) {
+    NumExpr out = n;
+    std::string missing;
+    subst_num(out, values, missing);
+    if (!missing.empty()) return Result<NumExpr>::fail(Errc::NotFound, "the parameter '" + missing + "' has no value");
+    return out;
+}
+
+Result<Mat3> evaluate(const Expr& e, const Params& values) {
     Mat3 m;
     EvalError err;
-    if (!eval_node(n, m, err)) return Result<Mat3>::fail(err.msg, err.col);
+    err.values = &values;
+    if (!eval_node(e, m, err)) return Result<Mat3>::fail(err.code, err.msg, err.col);
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
             if (at(m, r, c) == 0) set(m, r, c, 0.0);  // never -0
     return m;
 }
 
-Result<double> eval_number(const std::string& text) {
-    LexResult lx = lex(text);
-    if (!lx.error.empty()) return Result<double>::fail(lx.error, lx.error_col);
-    Parser p(std::move(lx.tokens));
-    Num n;
-    if (p.at_end()) return Result<double>::fail("column 1: empty: expected a number such as 2, 1/2, sqrt(2)/2 or cos(45)", 1);
-    if (!p.numexpr(n, false, false, "")) return Result<double>::fail(p.error, p.error_col);
-    if (!p.at_end()) {
-        const Token& t = p.cur();
-        p.fail(t.col, "unexpected " + p.describe(t) + " after the number" + p.implicit_hint(t));
-        return Result<double>::fail(p.error, p.error_col);
-    }
+Result<double> evaluate(const NumExpr& n, const Params& values) {
     double v = 0;
     EvalError err;
-    if (!eval_num(n, v, err)) return Result<double>::fail(err.msg, err.col);
+    err.values = &values;
+    if (!eval_num(n, v, err)) return Result<double>::fail(err.code, err.msg, err.col);
     return v + 0.0;
 }
 
+std::string print(const Expr& e) { return print_node(e); }
+std::string print(const NumExpr& n) { return print_num(n); }
+
+std::vector<Expr> factors(const Expr& e) {
+    if (e.kind == Expr::Product) return e.kids;
+    return {e};
+}
+
+Expr product_of(std::vector<Expr> fs) {
+    if (fs.empty()) {
+        Expr i;
+        i.kind = Expr::Call;
+        i.name = "I";
+        return i;
+    }
+    if (fs.size() == 1) return std::move(fs[0]);
+    Expr p;
+    p.kind = Expr::Product;
+    p.kids = std::move(fs);
+    return p;
+}
+
+Expr inverse_node(Expr e) {
+    Expr n;
+    n.kind = Expr::Inv;
+    n.kids.push_back(std::move(e));
+    return n;
+}
+
+NumExpr number_literal(double v) {
+    NumExpr lit;
+    lit.op = NumExpr::Lit;
+    lit.value = std::fabs(v);
+    if (!(v < 0)) { lit.value = v + 0.0; return lit; }
+    NumExpr neg;
+    neg.op = NumExpr::Neg;
+    neg.kids.push_back(lit);
+    return neg;
+}
+
+Expr matrix_literal(const Mat3& m) {
+    Expr e;
+    e.kind = Expr::Matrix;
+    e.rows = e.cols = 3;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) e.args.push_back(number_literal(at(m, r, c)));
+    return e;
+}
+
+void walk(const NumExpr& n, ExprVisitor& v) {
+    v.number(n);
+    for (const auto& k : n.kids) walk(k, v);
+}
+
+void walk(const Expr& e, ExprVisitor& v) {
+    v.transform(e);
+    for (const auto& a : e.args) walk(a, v);
+    for (const auto& k : e.kids) walk(k, v);
+}
+
+Result<Mat3> eval_transform(const std::string& text) {
+    auto e = parse_transform(text);
+    if (!e) return Result<Mat3>(e.err());
+    return evaluate(*e);
+}
+
+Result<double> eval_number(const std::string& text) {
+    auto n = parse_number(text);
+    if (!n) return Result<double>(n.err());
+    return evaluate(*n);
+}
+
 std::string normalize_transform(const std::string& text) {
-    Node n;
-    std::string msg;
-    int col = -1;
-    if (!parse_transform(text, n, msg, col)) return "";
-    return print_node(n);
+    auto e = parse_transform(text);
+    return e ? print(*e) : "";
 }
 
 }  // namespace tl

@@ -19,18 +19,90 @@
 // Evaluation never yields NaN or Inf (division by zero, sqrt(-1), overflow, inv of a singular matrix are errors).
 // The full language reference is in the README ("The transform expression language").
 #pragma once
+#include <map>
 #include <string>
+#include <vector>
 
 #include "result.hpp"
 #include "transform2d.hpp"
 
 namespace tl {
 
+// Values of named parameters (a worksheet variant's numbers: "tx" -> 3).
+using Params = std::map<std::string, double>;
+
+// ---- The syntax tree ---------------------------------------------------------------------------
+// One tree serves everything that reads an expression: evaluation, printing, the worksheet checker's
+// mistakes (rewrites of the tree), parameter substitution. Columns are 1-based, in characters.
+
+// A number: arithmetic over literals, pi, functions and (in worksheet files) parameter slots.
+struct NumExpr {
+    enum Op { Lit, Pi, Param, Neg, Add, Sub, Mul, Div, Pow, Call, Rad, Deg } op = Lit;
+    double value = 0;                // Lit
+    std::string fn;                  // Call: the function ("sqrt", "cos", ...); Param: the parameter's name
+    std::vector<NumExpr> kids;       // operands / arguments
+    int col = 1;                     // column of the operator / literal / name
+};
+
+struct Span { int begin = 1, end = 1; };   // columns [begin, end) of a node in its source text
+
+// A transform: a named call T(3, 1), a matrix literal, inv(E), E^n, or a product of factors.
+struct Expr {
+    enum Kind { Call, Inv, Product, Matrix, Power } kind = Call;
+    std::string name;                // Call: T, R, S, H, Hx, Hy, Rx, Ry, Rl, M, I
+    std::vector<NumExpr> args;       // Call arguments, or Matrix entries row by row
+    int rows = 0, cols = 0;          // Matrix shape (2x2, 2x3 or 3x3)
+    std::vector<Expr> kids;          // Inv: 1, Product: >= 2 (leftmost first), Power: 1
+    long power = 1;                  // Power: the whole exponent
+    int col = 1;                     // column where the node starts
+    Span span;                       // the node's source text
+};
+
+struct ParseOptions {
+    std::vector<std::string> params; // names read as parameter slots (worksheet files); none elsewhere
+};
+
+// Parse without evaluating. Errors carry Errc::Syntax and the column.
+Result<Expr> parse_transform(const std::string& text, const ParseOptions& opt = {});
+Result<NumExpr> parse_number(const std::string& text, const ParseOptions& opt = {});
+
+// Parameter slots replaced by their values (a negative value as -(|v|), so printing keeps its sign
+// under ^). Fails naming a parameter that has no value.
+Result<Expr> substitute(const Expr& e, const Params& values);
+Result<NumExpr> substitute(const NumExpr& n, const Params& values);
+
+// Evaluation: never NaN or Inf (division by zero, sqrt(-1), overflow, inv of a singular matrix are
+// errors with the column). A parameter slot is looked up in `values` (an error when absent).
+Result<Mat3> evaluate(const Expr& e, const Params& values = {});
+Result<double> evaluate(const NumExpr& n, const Params& values = {});
+
+// The canonical spelling: "T(3,1)S(2.0)" -> "T(3, 1) S(2)"; parse(print(x)) gives the same tree, so
+// evaluating it gives the same bits; parameter slots print as their names.
+std::string print(const Expr& e);
+std::string print(const NumExpr& n);
+
+// Building and taking apart (for rewrites): the top-level factors, leftmost first (one factor when e is
+// not a product), and their product (the identity I for none, the factor itself for one).
+std::vector<Expr> factors(const Expr& e);
+Expr product_of(std::vector<Expr> fs);
+Expr inverse_node(Expr e);                     // inv(e)
+Expr matrix_literal(const Mat3& m);            // [a b c; d e f; g h i] with literal entries
+NumExpr number_literal(double v);              // v, negative values as -(|v|)
+
+// Visitor: every transform node, pre-order (a node before its kids), then every number node of it.
+struct ExprVisitor {
+    virtual ~ExprVisitor() = default;
+    virtual void transform(const Expr&) {}
+    virtual void number(const NumExpr&) {}
+};
+void walk(const Expr& e, ExprVisitor& v);
+void walk(const NumExpr& n, ExprVisitor& v);
+
+// ---- Text in, value out (parse + evaluate) -----------------------------------------------------
 Result<Mat3> eval_transform(const std::string& text);   // a whole transform expression
 Result<double> eval_number(const std::string& text);    // one number cell: "1/2", "sqrt(2)/2", "cos(45)"
-// Canonical spelling: "T(3,1)S(2.0)" -> "T(3, 1) S(2)"; keeps pi, rad and the grouping that matters, so
-// eval(normalize(x)) == eval(x) bit for bit and normalize is idempotent. Empty when x does not parse
-// (an expression that parses but fails to evaluate, e.g. S(1/0), still has a canonical spelling).
+// print(parse(text)); empty when the text does not parse (an expression that parses but fails to
+// evaluate, e.g. S(1/0), still has a canonical spelling). Idempotent.
 std::string normalize_transform(const std::string& text);
 std::string format_number(double v);                     // shortest round-tripping decimal, "-0" printed as "0"
 // printf's %.*g with '.' as the decimal point whatever the locale and the exponent as e5 / e-5 ("1e+06" ->

@@ -360,3 +360,79 @@ TEST(Expr, NumberCellErrors) {
     expect_num_error("(1+2", 5, "expected ')' to close the '(' at column 1");
     expect_num_error("sqrt(-1)", 1, "sqrt of a negative number (-1)");
 }
+
+// ---- the public syntax tree ------------------------------------------------------------------------
+TEST(ExprTree, FactorsCarryNamesArgumentsAndSpans) {
+    auto e = tl::parse_transform("T(3,1)  S(2, 2)^2");
+    ASSERT_TRUE(e.ok()) << e.error();
+    auto fs = tl::factors(*e);
+    ASSERT_EQ(fs.size(), 2u);
+    EXPECT_EQ(fs[0].kind, tl::Expr::Call);
+    EXPECT_EQ(fs[0].name, "T");
+    ASSERT_EQ(fs[0].args.size(), 2u);
+    EXPECT_EQ(fs[0].args[0].value, 3);
+    EXPECT_EQ(fs[0].span.begin, 1);
+    EXPECT_EQ(fs[0].span.end, 7);     // "T(3,1)" is columns 1..6
+    EXPECT_EQ(fs[1].kind, tl::Expr::Power);
+    EXPECT_EQ(fs[1].span.begin, 9);
+    EXPECT_EQ(fs[1].span.end, 18);    // "S(2, 2)^2"
+    EXPECT_EQ(e->span.end, 18);
+}
+
+TEST(ExprTree, ParameterSlotsAreSubstitutedOnTheTreeNotTheText) {
+    tl::ParseOptions opt{{"tx", "a"}};
+    auto e = tl::parse_transform("T(tx, a^2) R(-a)", opt);
+    ASSERT_TRUE(e.ok()) << e.error();
+    EXPECT_EQ(tl::print(*e), "T(tx, a^2) R(-a)");
+    auto s = tl::substitute(*e, {{"tx", 3}, {"a", -3}});
+    ASSERT_TRUE(s.ok());
+    // a negative value keeps its sign under ^ and after a unary minus
+    EXPECT_EQ(tl::print(*s), "T(3, (-3)^2) R(-(-3))");
+    auto m = tl::evaluate(*s);
+    ASSERT_TRUE(m.ok()) << m.error();
+    EXPECT_DOUBLE_EQ(tl::at(*m, 1, 2), 9);
+    // evaluating with the values directly gives the same bits
+    auto m2 = tl::evaluate(*e, {{"tx", 3}, {"a", -3}});
+    ASSERT_TRUE(m2.ok());
+    EXPECT_EQ(*m, *m2);
+    // a missing value is an error naming the parameter, with its own code
+    auto bad = tl::evaluate(*e, {{"tx", 3}});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.code(), tl::Errc::NotFound);
+    EXPECT_NE(bad.error().find("'a'"), std::string::npos);
+    EXPECT_FALSE(tl::substitute(*e, {{"tx", 1}}).ok());
+}
+
+TEST(ExprTree, ParametersAreNotNamesElsewhereAndNotTransforms) {
+    EXPECT_FALSE(tl::parse_transform("T(tx, 1)").ok());                    // no params declared
+    auto e = tl::parse_transform("tx T(1, 1)", tl::ParseOptions{{"tx"}});
+    ASSERT_FALSE(e.ok());
+    EXPECT_EQ(e.code(), tl::Errc::Syntax);
+    EXPECT_EQ(e.column(), 1);
+    EXPECT_NE(e.error().find("is a parameter"), std::string::npos);
+}
+
+TEST(ExprTree, VisitorSeesEveryNodeAndBuildersRoundTrip) {
+    auto e = tl::parse_transform("inv(T(1,2)) [1 0 0; 0 1 0; 0 0 1] R(30)^-1");
+    ASSERT_TRUE(e.ok());
+    struct Count : tl::ExprVisitor {
+        int calls = 0, inv = 0, pow = 0, lits = 0;
+        void transform(const tl::Expr& x) override {
+            calls += x.kind == tl::Expr::Call;
+            inv += x.kind == tl::Expr::Inv;
+            pow += x.kind == tl::Expr::Power;
+        }
+        void number(const tl::NumExpr& n) override { lits += n.op == tl::NumExpr::Lit; }
+    } c;
+    tl::walk(*e, c);
+    EXPECT_EQ(c.calls, 2);
+    EXPECT_EQ(c.inv, 1);
+    EXPECT_EQ(c.pow, 1);
+    EXPECT_EQ(c.lits, 12);
+    const tl::Mat3 m = tl::rotate(tl::Angle::deg(-30)) * tl::translate(2, -1);
+    auto back = tl::evaluate(tl::matrix_literal(m));
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(*back, m);
+    auto prod = tl::product_of({tl::inverse_node(*tl::parse_transform("T(1,0)")), *tl::parse_transform("S(2)")});
+    EXPECT_EQ(tl::print(prod), "inv(T(1, 0)) S(2)");
+}
