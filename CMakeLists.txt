@@ -26,7 +26,7 @@ if(NOT EXISTS "${TL_SYSINC}/glm/glm.hpp")
 endif()
 
 # ---- core: pure C++ on GLM, no GL, no emscripten -------------------------------------------------
-file(GLOB TL_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/core/*.cpp")
+file(GLOB_RECURSE TL_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/core/*.cpp")
 add_library(tlcore STATIC ${TL_CORE_SOURCES})
 target_include_directories(tlcore PUBLIC "${CMAKE_SOURCE_DIR}/src/core")
 target_include_directories(tlcore SYSTEM PUBLIC "${TL_SYSINC}")

@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "checker.hpp"
+#include "worksheet/api.hpp"
 #include "commands.hpp"
-#include "worksheet.hpp"
+#include "worksheet/validate.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -48,7 +48,7 @@ std::pair<std::string, std::string> validate_file(const fs::path& p, int variant
     tl::ws::Loaded l = tl::ws::load_worksheet(text);
     std::vector<tl::ws::Problem> problems = l.problems;
     if (l.ok()) problems = tl::ws::validate_worksheet(l.ws, text, variants);
-    for (const auto& pr : problems) report(file, pr.line, pr.message, c);
+    for (const auto& pr : problems) report(file, pr.line, tl::ws::problem_text(pr), c);
     json entry = {{"file", file}, {"ok", problems.empty()}, {"problems", problems.size()}};
     if (l.ok()) {
         entry["id"] = l.ws.id;

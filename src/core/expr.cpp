@@ -876,10 +876,13 @@ std::string print_num(const NumExpr& n) {
         case NumExpr::Pi: return "pi";
         case NumExpr::Param: return n.fn;
         case NumExpr::Neg: return "-" + wrap(n.kids[0], prec(n.kids[0]) <= 3);  // -(-3), not --3
+        // a negative right operand is parenthesized for the reader: a - (-2), 1/(-2)
         case NumExpr::Add: case NumExpr::Sub:
-            return wrap(n.kids[0], prec(n.kids[0]) < 1) + (n.op == NumExpr::Add ? " + " : " - ") + wrap(n.kids[1], prec(n.kids[1]) <= 1);
+            return wrap(n.kids[0], prec(n.kids[0]) < 1) + (n.op == NumExpr::Add ? " + " : " - ") +
+                   wrap(n.kids[1], prec(n.kids[1]) <= 1 || n.kids[1].op == NumExpr::Neg);
         case NumExpr::Mul: case NumExpr::Div:
-            return wrap(n.kids[0], prec(n.kids[0]) < 2) + (n.op == NumExpr::Mul ? "*" : "/") + wrap(n.kids[1], prec(n.kids[1]) <= 2);
+            return wrap(n.kids[0], prec(n.kids[0]) < 2) + (n.op == NumExpr::Mul ? "*" : "/") +
+                   wrap(n.kids[1], prec(n.kids[1]) <= 2 || n.kids[1].op == NumExpr::Neg);
         case NumExpr::Pow:
             return wrap(n.kids[0], prec(n.kids[0]) <= 4) + "^" + wrap(n.kids[1], prec(n.kids[1]) < 3);
         case NumExpr::Rad: case NumExpr::Deg:

@@ -15,8 +15,18 @@ namespace {
 // values ("90", not "9e+01") and "-0" as "0": the expression language's own formatter.
 std::string fmt(double v) { return format_number(v); }
 
-bool ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool ident_char(char c) { return ident_start(c) || (c >= '0' && c <= '9'); }
+}  // namespace
+
+Result<double> eval_over(const std::string& text, const Params& values) {
+    ParseOptions slots;
+    for (const auto& kv : values) slots.params.push_back(kv.first);
+    auto n = parse_number(text, slots);
+    if (!n) return Result<double>(n.err());
+    return evaluate(*n, values);
+}
+
+namespace {
+
 
 std::uint64_t hash_string(const std::string& s) {
     std::uint64_t h = 1469598103934665603ull;  // FNV-1a
@@ -85,9 +95,7 @@ std::string check_spec(const ParamSpec& s, const Params& earlier) {
     if (!s.expr.empty()) {
         if (s.is_range || !s.choices.empty())
             return "parameter '" + s.name + "': a derived parameter (\"expr\") cannot also have a range or choices";
-        auto v = substitute_expr(s.expr, earlier);
-        if (!v) return "parameter '" + s.name + "': " + v.error();
-        auto n = eval_number(*v);
+        auto n = eval_over(s.expr, earlier);
         if (!n) return "parameter '" + s.name + "': cannot evaluate \"" + s.expr + "\": " + n.error();
         return "";
     }
@@ -111,10 +119,7 @@ Result<bool> eval_constraint(const std::string& text, const Params& params) {
         auto pos = text.find(op);
         if (pos == std::string::npos) continue;
         std::string l = text.substr(0, pos), r = text.substr(pos + std::string(op).size());
-        auto ls = substitute_expr(l, params), rs = substitute_expr(r, params);
-        if (!ls) return Result<bool>::fail(ls.error());
-        if (!rs) return Result<bool>::fail(rs.error());
-        auto lv = eval_number(*ls), rv = eval_number(*rs);
+        auto lv = eval_over(l, params), rv = eval_over(r, params);
         if (!lv) return Result<bool>::fail("constraint \"" + text + "\": left side: " + lv.error());
         if (!rv) return Result<bool>::fail("constraint \"" + text + "\": right side: " + rv.error());
         double a = *lv, b = *rv, eps = 1e-9 * (1 + std::fabs(a) + std::fabs(b));
@@ -130,16 +135,14 @@ Result<bool> eval_constraint(const std::string& text, const Params& params) {
 }
 
 Result<Params> generate_params(const std::vector<ParamSpec>& specs, const std::vector<Constraint>& constraints,
-                               std::uint32_t variant, const std::string& salt) {
+                               std::uint32_t variant, const std::string& salt, int* failed_constraint) {
     if (variant < 1) return Result<Params>::fail("variant numbers start at 1");
     // Variant 1: the lecture's numbers.
     auto lecture_values = [&]() -> Result<Params> {
         Params p;
         for (const auto& s : specs) {
             if (!s.expr.empty()) {
-                auto e = substitute_expr(s.expr, p);
-                if (!e) return Result<Params>::fail(e.error());
-                auto v = eval_number(*e);
+                auto v = eval_over(s.expr, p);
                 if (!v) return Result<Params>::fail("parameter '" + s.name + "': " + v.error());
                 p[s.name] = *v;
             } else if (s.has_lecture) {
@@ -153,8 +156,10 @@ Result<Params> generate_params(const std::vector<ParamSpec>& specs, const std::v
         return p;
     };
     auto meets = [&](const Params& p, std::string* why) {
-        for (const auto& c : constraints) {
+        for (std::size_t k = 0; k < constraints.size(); ++k) {
+            const auto& c = constraints[k];
             auto ok = eval_constraint(c.text, p);
+            if (failed_constraint && (!ok || !*ok)) *failed_constraint = static_cast<int>(k);
             if (!ok) { if (why) *why = ok.error(); return false; }
             if (!*ok) { if (why) *why = "constraint \"" + c.text + "\" does not hold"; return false; }
         }
@@ -184,8 +189,7 @@ Result<Params> generate_params(const std::vector<ParamSpec>& specs, const std::v
         for (std::size_t i = 0; i < specs.size() && !bad; ++i) {
             const auto& s = specs[i];
             if (!s.expr.empty()) {
-                auto e = substitute_expr(s.expr, p);
-                auto v = e ? eval_number(*e) : Result<double>::fail(e.error());
+                auto v = eval_over(s.expr, p);
                 if (!v || !std::isfinite(*v)) { bad = true; why = "parameter '" + s.name + "' cannot be evaluated"; break; }
                 p[s.name] = *v;
             } else {
@@ -214,9 +218,7 @@ Result<std::string> substitute_text(const std::string& text, const Params& param
         while (!inner.empty() && inner.front() == ' ') inner.erase(inner.begin());
         while (!inner.empty() && inner.back() == ' ') inner.pop_back();
         if (!inner.empty() && inner[0] == '=') {
-            auto e = substitute_expr(inner.substr(1), params);
-            if (!e) return e;
-            auto v = eval_number(*e);
+            auto v = eval_over(inner.substr(1), params);
             if (!v) return Result<std::string>::fail("{{" + inner + "}}: " + v.error());
             out += fmt(*v);
         } else if (inner.rfind("matrix:", 0) == 0 || inner.rfind("expr:", 0) == 0) {
@@ -228,43 +230,6 @@ Result<std::string> substitute_text(const std::string& text, const Params& param
             out += fmt(it->second);
         }
         i = close + 2;
-    }
-    return out;
-}
-
-Result<std::string> substitute_expr(const std::string& text, const Params& params) {
-    std::string out;
-    auto put = [&](double v) {
-        std::string s = fmt(v);
-        out += (v < 0) ? "(" + s + ")" : s;
-    };
-    std::size_t i = 0;
-    while (i < text.size()) {
-        char c = text[i];
-        if (c == '{' && i + 1 < text.size() && text[i + 1] == '{') {
-            auto close = text.find("}}", i + 2);
-            if (close == std::string::npos) return Result<std::string>::fail("\"{{\" without a closing \"}}\"");
-            std::string name = text.substr(i + 2, close - i - 2);
-            while (!name.empty() && name.front() == ' ') name.erase(name.begin());
-            while (!name.empty() && name.back() == ' ') name.pop_back();
-            auto it = params.find(name);
-            if (it == params.end()) return Result<std::string>::fail("unknown parameter {{" + name + "}}");
-            put(it->second);
-            i = close + 2;
-            continue;
-        }
-        if (ident_start(c) && (i == 0 || !(ident_char(text[i - 1]) || text[i - 1] == '.'))) {
-            std::size_t j = i;
-            while (j < text.size() && ident_char(text[j])) ++j;
-            std::string word = text.substr(i, j - i);
-            auto it = params.find(word);
-            if (it != params.end()) put(it->second);
-            else out += word;
-            i = j;
-            continue;
-        }
-        out += c;
-        ++i;
     }
     return out;
 }

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "expr.hpp"
 #include "result.hpp"
 
 namespace tl::ws {
@@ -46,13 +47,14 @@ struct Constraint {
     int line = 0;                     // line in the worksheet file
 };
 
-using Params = std::map<std::string, double>;  // name -> value, one variant
+using Params = tl::Params;  // name -> value, one variant (expr.hpp)
 
 // ---- 2. Generation --------------------------------------------------------------------------
 // The values of one variant (variant >= 1; 1 = the lecture's numbers). `salt` is the worksheet id
 // so two worksheets with the same variant number differ. Error when the constraints cannot be met.
 Result<Params> generate_params(const std::vector<ParamSpec>& specs, const std::vector<Constraint>& constraints,
-                               std::uint32_t variant, const std::string& salt = "");
+                               std::uint32_t variant, const std::string& salt = "",
+                               int* failed_constraint = nullptr);   // the index of the last constraint that failed
 
 // Number of distinct values a free (non-derived) parameter can take (1 for a fixed value).
 std::size_t value_count(const ParamSpec& spec);
@@ -71,9 +73,8 @@ std::uint64_t splitmix64(std::uint64_t& state);
 // the worksheet layer (they become MathML segments). Unknown names are reported as errors.
 Result<std::string> substitute_text(const std::string& text, const Params& params);
 
-// Expressions: bare parameter names (and {{name}}) replaced by their values, negative values in
-// parentheses: "T(tx,ty) S(sx,sy)" with tx=-3 -> "T((-3),1) S(2,2)".
-Result<std::string> substitute_expr(const std::string& text, const Params& params);
+// Arithmetic over the params ("2*tx + 1"): parsed with the params as slots, evaluated on the tree.
+Result<double> eval_over(const std::string& text, const Params& values);
 
 // Words reserved by the expression language (T, R, S, pi, sqrt, cos, rad, inv, ...).
 bool is_reserved_name(const std::string& name);

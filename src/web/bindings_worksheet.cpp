@@ -3,7 +3,7 @@
 // Design: the player keeps the worksheet file's text (fetched from worksheets/<file>) and passes it
 // back on every call; the core parses it each time (files are a few KB, parsing takes well under a
 // millisecond) so no C++ object lifetimes cross into JavaScript and nothing can leak. Everything is
-// JSON strings in and out, exactly the ws_* API documented in src/core/worksheet.hpp and checker.hpp:
+// JSON strings in and out, exactly the ws_* API documented in src/core/worksheet/api.hpp (verdicts: verdict.hpp):
 //
 //   wsLoad(text)                                   -> {"ok":true,"id","title","section","steps"} | {"ok":false,"errors":[{line,message}]}
 //   wsInstantiate(text, variant)                   -> the variant (texts substituted, figures, no answers)
@@ -21,8 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "checker.hpp"
-#include "worksheet.hpp"
+#include "worksheet/api.hpp"
 
 namespace {
 

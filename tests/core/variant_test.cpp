@@ -148,9 +148,16 @@ TEST(Variant, Constraints) {
 TEST(Variant, Substitution) {
     Params p = {{"tx", -3}, {"ty", 1}, {"s", 0.5}};
     EXPECT_EQ(*substitute_text("move by ({{tx}}, {{ ty }}) and {{= 2*tx}}", p), "move by (-3, 1) and -6");
-    EXPECT_EQ(*substitute_expr("T(tx,ty) S(s)", p), "T((-3),1) S(0.5)");
-    EXPECT_EQ(*substitute_expr("T(-tx, {{ty}})", p), "T(-(-3), 1)");
-    EXPECT_EQ(*substitute_expr("T(txx, 1e5)", p), "T(txx, 1e5)");  // whole words only
+    // expressions: parameters are slots of the tree, substituted there (never into the text)
+    auto sub = [&](const std::string& text) {
+        auto e = tl::parse_transform(text, tl::ParseOptions{{"tx", "ty", "s"}});
+        EXPECT_TRUE(e.ok()) << e.error();
+        return tl::print(*tl::substitute(*e, p));
+    };
+    EXPECT_EQ(sub("T(tx,ty) S(s)"), "T(-3, 1) S(0.5)");
+    EXPECT_EQ(sub("T(-tx, ty)"), "T(-(-3), 1)");
+    EXPECT_FALSE(tl::parse_transform("T(txx, 1e5)", tl::ParseOptions{{"tx"}}).ok());  // whole names only
+    EXPECT_DOUBLE_EQ(*eval_over("2*tx + s", p), -5.5);
     EXPECT_FALSE(substitute_text("{{tz}}", p).ok());
     EXPECT_FALSE(substitute_text("{{tx", p).ok());
     EXPECT_EQ(*substitute_text("{{matrix: T(tx,ty)}}", p), "{{matrix: T(tx,ty)}}");  // left to the worksheet layer
@@ -160,7 +167,7 @@ TEST(Variant, SubstitutedNumbersReadAsStudentsWriteThem) {
     // Whole angles print as "90", never in exponent form ("9e+01").
     Params p = {{"a", 90}, {"b", 120}, {"c", 30}, {"d", -0.0}, {"e", 0.125}};
     EXPECT_EQ(*substitute_text("R({{a}}) R({{b}}) R({{c}}) {{d}} {{e}}", p), "R(90) R(120) R(30) 0 0.125");
-    EXPECT_EQ(*substitute_expr("R(a)", p), "R(90)");
+    EXPECT_EQ(tl::print(*tl::substitute(*tl::parse_transform("R(a)", tl::ParseOptions{{"a"}}), p)), "R(90)");
 }
 
 TEST(Variant, Splitmix64IsStable) {

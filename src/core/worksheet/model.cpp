@@ -1,21 +1,21 @@
-// worksheet.cpp — loading, schema validation with line numbers, instantiation (see worksheet.hpp).
+// model.cpp — loading a worksheet file: the schema checked with every problem and its line, every
+// expression parsed once into a tree (see model.hpp).
 //
 // Section index
 //   1. Kinds and tolerances
 //   2. line_of: a light structural scan of the JSON text (nlohmann gives no value positions)
-//   3. Schema: reading the model with every problem collected
-//   4. Rendering texts (params, {{= …}}, {{matrix: …}}, {{expr: …}}), MathML
-//   5. Instantiation and hints
-//   6. String API
-#include "worksheet.hpp"
+//   3. Schema: reading the model with every problem collected; answers typed as they are read
+#include "worksheet/model.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
 
-#include "checker.hpp"
 #include "expr.hpp"
+#include "worksheet/mistakes.hpp"
+#include "worksheet/policy.hpp"
+#include "worksheet/render.hpp"
 
 namespace tl::ws {
 using nlohmann::json;
@@ -142,12 +142,11 @@ struct ErrorSax : nlohmann::json_sax<json> {
     bool end_array() override { return true; }
     bool parse_error(std::size_t pos, const std::string& last_token, const nlohmann::detail::exception& ex) override {
         position = pos;
-        std::string what = ex.what();
-        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while parsing …"
-        auto colon = what.find(": ");
-        message = colon == std::string::npos ? what : what.substr(colon + 2);
-        if (!last_token.empty() && last_token.size() < 40 && message.find(last_token) == std::string::npos)
-            message += " (near '" + last_token + "')";
+        // our own words, from the token (the library's message text is not parsed)
+        (void)ex;
+        if (last_token.empty()) message = "syntax error: the text ended too early";
+        else if (last_token.size() < 40) message = "syntax error near '" + last_token + "'";
+        else message = "syntax error";
         return false;
     }
 };
@@ -162,24 +161,12 @@ int line_of(const std::string& json_text, const std::string& pointer) {
 }
 
 // ---- 3. Schema ---------------------------------------------------------------------------------------
-// Declared in checker.hpp; defined here beside the schema that checks mistake ids.
-const std::vector<std::string>& mistake_ids() {
-    static const std::vector<std::string> ids = {"transpose",      "reversed_order", "inverse",        "degrees_radians",
-                                                 "wrong_direction", "row_vector",     "homogeneous_row", "sign_error",
-                                                 "missing_factor",  "scaled",         "direction_point", "no_divide"};
-    return ids;
-}
-bool is_builtin_mistake(const std::string& id) {
-    for (const auto& m : mistake_ids())
-        if (m == id) return true;
-    return false;
-}
-
 namespace {
 
 struct Reader {
     const std::string& text;
     std::vector<Problem>& problems;
+    ParseOptions slots;              // the worksheet's parameter names (set once "params" is read)
 
     int line(const std::string& ptr) const {
         // the nearest existing ancestor's line when the member itself is missing
@@ -260,8 +247,35 @@ struct Reader {
         }
         return true;
     }
-    // A coordinate list: numbers or arithmetic strings ("tx", "1/2").
-    bool get_coords(const json& v, const std::string& ptr, std::vector<std::string>& out, std::size_t n_lo,
+    // A transform expression, parsed with the parameter slots. True when present and it parses.
+    bool get_expr(const json& o, const std::string& key, const std::string& ptr, std::optional<Expr>& out,
+                  bool required) {
+        std::string text;
+        if (!get_string(o, key, ptr, text, required)) return false;
+        return parse_expr(text, ptr + "/" + key, out);
+    }
+    bool parse_expr(const std::string& text, const std::string& ptr, std::optional<Expr>& out) {
+        auto e = parse_transform(text, slots);
+        if (!e) { fail(ptr, "\"" + text + "\": " + e.error()); return false; }
+        out = std::move(*e);
+        return true;
+    }
+    // A number: a JSON number or an arithmetic string over the parameters ("tx", "1/2").
+    bool get_num(const json& v, const std::string& ptr, NumExpr& out) {
+        if (v.is_number()) {
+            const double d = v.get<double>();
+            if (!std::isfinite(d)) { fail(ptr, "must be finite"); return false; }
+            out = number_literal(d);
+            return true;
+        }
+        if (!v.is_string()) { fail(ptr, "must be a number or an arithmetic string"); return false; }
+        auto n = parse_number(v.get<std::string>(), slots);
+        if (!n) { fail(ptr, "\"" + v.get<std::string>() + "\": " + n.error()); return false; }
+        out = std::move(*n);
+        return true;
+    }
+    // A coordinate list of n_lo..n_hi numbers.
+    bool get_coords(const json& v, const std::string& ptr, std::vector<NumExpr>& out, std::size_t n_lo,
                     std::size_t n_hi) {
         if (!v.is_array() || v.size() < n_lo || v.size() > n_hi) {
             fail(ptr, n_lo == n_hi ? "must be a list of " + std::to_string(n_lo) + " numbers"
@@ -270,16 +284,9 @@ struct Reader {
             return false;
         }
         for (std::size_t k = 0; k < v.size(); ++k) {
-            if (v[k].is_number()) {
-                char buf[40];
-                std::snprintf(buf, sizeof buf, "%.17g", v[k].get<double>());
-                out.push_back(buf);
-            } else if (v[k].is_string()) {
-                out.push_back(v[k].get<std::string>());
-            } else {
-                fail(ptr + "/" + std::to_string(k), "must be a number or an arithmetic string");
-                return false;
-            }
+            NumExpr n;
+            if (!get_num(v[k], ptr + "/" + std::to_string(k), n)) return false;
+            out.push_back(std::move(n));
         }
         return true;
     }
@@ -300,7 +307,6 @@ bool valid_id(const std::string& id) {
     return true;
 }
 
-const std::vector<std::string>& builtin_ids() { return mistake_ids(); }
 
 void read_params(Reader& rd, const json& doc, Worksheet& ws) {
     auto it = doc.find("params");
@@ -358,9 +364,12 @@ void read_params(Reader& rd, const json& doc, Worksheet& ws) {
 }
 
 void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
-    AnswerSpec& an = st.answer;
-    an.line = rd.line(ptr);
-    if (a.is_string()) { an.expr = a.get<std::string>(); return; }
+    st.answer_line = rd.line(ptr);
+    if (a.is_string()) {
+        std::optional<Expr> e;
+        if (rd.parse_expr(a.get<std::string>(), ptr, e)) st.answer = TransformAnswer{std::move(*e)};
+        return;
+    }
     if (!a.is_object()) { rd.fail(ptr, "\"answer\" must be an object such as {\"expr\": \"T(tx,ty) S(sx,sy)\"}"); return; }
     rd.unknown_keys(a, ptr, {"expr", "inverse", "solve", "apply", "to", "classify", "preserves", "invertible", "correct",
                              "factors", "maps"});
@@ -373,39 +382,54 @@ void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
         return;
     }
     if (forms > 1) { rd.fail(ptr, "\"answer\" must have exactly one of expr, inverse, solve, apply, classify, preserves, invertible, correct, maps"); return; }
-    rd.get_string(a, "expr", ptr, an.expr, false);
-    rd.get_string(a, "inverse", ptr, an.inverse_of, false);
-    rd.get_string(a, "apply", ptr, an.apply, false);
-    rd.get_string(a, "classify", ptr, an.classify, false);
-    rd.get_string(a, "preserves", ptr, an.preserves, false);
-    rd.get_string(a, "invertible", ptr, an.invertible, false);
-    rd.get_strings(a, "correct", ptr, an.correct);
-    rd.get_strings(a, "factors", ptr, an.factors);
-    rd.get_strings(a, "maps", ptr, an.ifs_maps);
-    if (a.contains("solve")) {
+    std::optional<Expr> e;
+    if (form == "expr") {
+        if (rd.get_expr(a, "expr", ptr, e, true)) st.answer = TransformAnswer{std::move(*e)};
+    } else if (form == "inverse") {
+        if (rd.get_expr(a, "inverse", ptr, e, true)) st.answer = InverseAnswer{std::move(*e)};
+    } else if (form == "classify" || form == "preserves" || form == "invertible") {
+        if (rd.get_expr(a, form, ptr, e, true))
+            st.answer = ClassAnswer{form == "classify" ? ClassAnswer::Class : form == "preserves" ? ClassAnswer::Preserves
+                                                                                                 : ClassAnswer::Invertible,
+                                    std::move(*e)};
+    } else if (form == "correct") {
+        ChoiceAnswer c;
+        rd.get_strings(a, "correct", ptr, c.correct);
+        if (c.correct.empty() && a["correct"].is_array()) rd.fail(ptr + "/correct", "\"correct\" must list at least one option id");
+        st.answer = std::move(c);
+    } else if (form == "maps") {
+        std::vector<std::string> texts;
+        IfsAnswer f;
+        if (rd.get_strings(a, "maps", ptr, texts))
+            for (std::size_t k = 0; k < texts.size(); ++k)
+                if (rd.parse_expr(texts[k], ptr + "/maps/" + std::to_string(k), e)) f.maps.push_back(std::move(*e));
+        st.answer = std::move(f);
+    } else if (form == "solve") {
         const json& s = a["solve"];
+        SolveAnswer sv;
         if (!s.is_object() || !s.contains("from") || !s.contains("to") || !s["from"].is_array() || !s["to"].is_array()) {
             rd.fail(ptr + "/solve", "\"solve\" must be {\"from\": [[x,y], …], \"to\": [[u,v], …]} with 3 or 4 pairs");
         } else if (s["from"].size() != s["to"].size() || (s["from"].size() != 3 && s["from"].size() != 4)) {
             rd.fail(ptr + "/solve", "\"solve\" needs 3 (affine) or 4 (projective) points in both \"from\" and \"to\"");
         } else {
             for (const char* side : {"from", "to"})
-                for (std::size_t k = 0; k < s[side].size(); ++k) {
-                    std::vector<std::string> c;
-                    if (!rd.get_coords(s[side][k], ptr + "/solve/" + side + "/" + std::to_string(k), c, 2, 2)) continue;
-                    auto& dst = std::string(side) == "from" ? an.solve_from : an.solve_to;
-                    dst.insert(dst.end(), c.begin(), c.end());
-                }
+                for (std::size_t k = 0; k < s[side].size(); ++k)
+                    rd.get_coords(s[side][k], ptr + "/solve/" + side + "/" + std::to_string(k),
+                                  std::string(side) == "from" ? sv.from : sv.to, 2, 2);
         }
-    }
-    if (a.contains("apply")) {
+        st.answer = std::move(sv);
+    } else if (form == "apply") {
+        ImageAnswer im;
+        if (rd.get_expr(a, "apply", ptr, e, true)) im.by = std::move(*e);
         if (!a.contains("to")) rd.fail(ptr, "\"apply\" needs \"to\": the point [x, y] (or [x, y, w])");
-        else rd.get_coords(a["to"], ptr + "/to", an.apply_to, 2, 3);
-    } else if (a.contains("to")) {
-        rd.fail(ptr + "/to", "\"to\" belongs with \"apply\"");
+        else rd.get_coords(a["to"], ptr + "/to", im.to, 2, 3);
+        st.answer = std::move(im);
     }
-    if (a.contains("correct") && an.correct.empty() && a["correct"].is_array())
-        rd.fail(ptr + "/correct", "\"correct\" must list at least one option id");
+    if (form != "apply" && a.contains("to")) rd.fail(ptr + "/to", "\"to\" belongs with \"apply\"");
+    std::vector<std::string> factor_texts;
+    if (rd.get_strings(a, "factors", ptr, factor_texts))
+        for (std::size_t k = 0; k < factor_texts.size(); ++k)
+            if (rd.parse_expr(factor_texts[k], ptr + "/factors/" + std::to_string(k), e)) st.factors.push_back(std::move(*e));
     // which forms fit which kind
     auto need = [&](std::initializer_list<const char*> ok) {
         for (const char* k : ok)
@@ -425,6 +449,43 @@ void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
     }
 }
 
+// "answer_policy": "numbers" | "expression" | {"forbid": [...]} | {"allow": [...]}
+void read_policy(Reader& rd, const json& s, const std::string& ptr, Step& st) {
+    st.policy = default_policy(st);
+    auto it = s.find("answer_policy");
+    if (it == s.end()) return;
+    const std::string pp = ptr + "/answer_policy";
+    const bool matrix_like = st.kind == StepKind::Matrix || st.kind == StepKind::Expression;
+    if (!matrix_like) { rd.fail(pp, "\"answer_policy\" applies to matrix and expression steps"); return; }
+    AnswerPolicy pol;
+    pol.from_file = true;
+    if (it->is_string()) {
+        const std::string m = it->get<std::string>();
+        if (m == "numbers") pol.mode = AnswerPolicy::Numbers;
+        else if (m == "expression") pol.mode = AnswerPolicy::Expression;
+        else { rd.fail(pp, "\"answer_policy\" is \"numbers\", \"expression\", {\"forbid\": […]} or {\"allow\": […]}"); return; }
+    } else if (it->is_object()) {
+        rd.unknown_keys(*it, pp, {"forbid", "allow"});
+        rd.get_strings(*it, "forbid", pp, pol.forbid);
+        rd.get_strings(*it, "allow", pp, pol.allow);
+        if (!pol.forbid.empty() && !pol.allow.empty()) rd.fail(pp, "give \"forbid\" or \"allow\", not both");
+        for (const auto* list : {&pol.forbid, &pol.allow})
+            for (const auto& item : *list) {
+                bool known = false;
+                for (const auto& k : policy_items()) known = known || k == item;
+                if (!known) {
+                    std::string names;
+                    for (const auto& k : policy_items()) names += (names.empty() ? "" : ", ") + k;
+                    rd.fail(pp, "unknown item \"" + item + "\" (known: " + names + ")");
+                }
+            }
+    } else {
+        rd.fail(pp, "\"answer_policy\" is \"numbers\", \"expression\", {\"forbid\": […]} or {\"allow\": […]}");
+        return;
+    }
+    st.policy = pol;
+}
+
 void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
     std::string ptr = "/steps/" + std::to_string(index);
     if (!s.is_object()) { rd.fail(ptr, "a step must be an object {\"kind\": …, \"prompt\": …}"); return; }
@@ -432,7 +493,8 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
     st.line = rd.line(ptr);
     rd.unknown_keys(s, ptr, {"id", "kind", "title", "prompt", "hints", "tries", "explanation", "figure", "answer",
                              "accept", "projective", "multiple", "homogeneous", "size", "tolerance", "options",
-                             "mistakes", "other_way", "threshold", "min_maps", "max_maps"});
+                             "mistakes", "other_way", "threshold", "min_maps", "max_maps", "answer_policy",
+                             "shortcuts"});
     std::string kind;
     if (!rd.get_string(s, "kind", ptr, kind, true)) return;
     if (!parse_kind(kind, st.kind)) {
@@ -463,8 +525,22 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
         const json& f = s["figure"];
         if (!f.is_object() || !f.contains("figure") || !f["figure"].is_string())
             rd.fail(ptr + "/figure", "\"figure\" must be an object naming the figure: {\"figure\": \"compose\", …}");
-        else
+        else {
             st.figure = f;
+            // its expressions parse now (render.cpp substitutes them on the tree)
+            for (auto it = f.begin(); it != f.end(); ++it) {
+                if (it.key() == "figure") continue;
+                const std::string fp = ptr + "/figure/" + it.key();
+                if (is_figure_expression(f["figure"].get<std::string>(), it.key())) {
+                    std::optional<Expr> e;
+                    if (!it->is_string()) rd.fail(fp, "must be a transform expression (a string)");
+                    else rd.parse_expr(it->get<std::string>(), fp, e);
+                } else if (it.key() == "mark") {
+                    std::vector<NumExpr> c;
+                    rd.get_coords(*it, fp, c, 2, 2);
+                }
+            }
+        }
     } else if (st.kind == StepKind::Explore || st.kind == StepKind::Manipulate) {
         rd.fail(ptr, "an " + kind + " step needs a \"figure\": {\"figure\": \"…\", …}");
     }
@@ -498,6 +574,24 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
     } else if (st.kind != StepKind::Explore) {
         rd.fail(ptr, "missing \"answer\" (how the core computes it, e.g. {\"expr\": \"T(tx,ty) S(sx,sy)\"})");
     }
+    read_policy(rd, s, ptr, st);
+    // a numbers-only step offers the matrix form only
+    if (st.policy.mode == AnswerPolicy::Numbers && st.kind == StepKind::Matrix) {
+        if (s.contains("accept") && std::find(st.accept.begin(), st.accept.end(), "expression") != st.accept.end())
+            rd.fail(ptr + "/accept", "this step asks for numbers (\"answer_policy\": \"numbers\"), so it cannot accept an expression");
+        st.accept = {"matrix"};
+    }
+    {
+        std::vector<std::string> texts;
+        if (rd.get_strings(s, "shortcuts", ptr, texts)) {
+            if (st.kind != StepKind::Matrix && st.kind != StepKind::Expression)
+                rd.fail(ptr + "/shortcuts", "\"shortcuts\" apply to matrix and expression steps");
+            for (std::size_t k = 0; k < texts.size(); ++k) {
+                std::optional<Expr> e;
+                if (rd.parse_expr(texts[k], ptr + "/shortcuts/" + std::to_string(k), e)) st.shortcuts.push_back(std::move(*e));
+            }
+        }
+    }
     // choice options
     if (s.contains("options")) {
         const json& o = s["options"];
@@ -520,15 +614,16 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
     } else if (st.kind == StepKind::Choice) {
         rd.fail(ptr, "a choice step needs \"options\": [{\"id\": …, \"label\": …}, …]");
     }
-    if (st.kind == StepKind::Choice && !st.answer.correct.empty()) {
-        for (std::size_t k = 0; k < st.answer.correct.size(); ++k) {
+    const auto* choice = std::get_if<ChoiceAnswer>(&st.answer);
+    if (st.kind == StepKind::Choice && choice && !choice->correct.empty()) {
+        for (std::size_t k = 0; k < choice->correct.size(); ++k) {
             bool known = false;
-            for (const auto& op : st.options) known = known || op.id == st.answer.correct[k];
+            for (const auto& op : st.options) known = known || op.id == choice->correct[k];
             if (!known && !st.options.empty())
                 rd.fail(ptr + "/answer/correct/" + std::to_string(k),
-                        "\"" + st.answer.correct[k] + "\" is not the id of an option");
+                        "\"" + choice->correct[k] + "\" is not the id of an option");
         }
-        if (!st.multiple && st.answer.correct.size() > 1)
+        if (!st.multiple && choice->correct.size() > 1)
             rd.fail(ptr + "/answer/correct", "a single-choice step has one right option (set \"multiple\": true)");
     }
     // mistakes
@@ -544,17 +639,17 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
                 else if (m[k].is_object()) {
                     rd.unknown_keys(m[k], mptr, {"id", "answer", "message"});
                     if (!rd.get_string(m[k], "id", mptr, mk.id, true)) continue;
-                    rd.get_string(m[k], "answer", mptr, mk.answer, false);
+                    rd.get_expr(m[k], "answer", mptr, mk.answer, false);
                     rd.get_string(m[k], "message", mptr, mk.message, false);
                 } else {
                     rd.fail(mptr, "a mistake is an id (\"transpose\") or {\"id\": …, \"answer\": …, \"message\": …}");
                     continue;
                 }
                 bool builtin = false;
-                for (const auto& b : builtin_ids()) builtin = builtin || b == mk.id;
-                if (!builtin && (mk.answer.empty() || mk.message.empty())) {
+                for (const auto& b : mistake_ids()) builtin = builtin || b == mk.id;
+                if (!builtin && (!mk.answer || mk.message.empty())) {
                     std::string list;
-                    for (const auto& b : builtin_ids()) list += (list.empty() ? "" : ", ") + b;
+                    for (const auto& b : mistake_ids()) list += (list.empty() ? "" : ", ") + b;
                     rd.fail(mptr, "unknown mistake \"" + mk.id + "\": use a built-in id (" + list +
                                       ") or give \"answer\" and \"message\" for your own");
                     continue;
@@ -575,6 +670,19 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
 }
 
 }  // namespace
+
+ParseOptions param_slots(const Worksheet& ws) {
+    ParseOptions o;
+    for (const auto& p : ws.params) o.params.push_back(p.name);
+    return o;
+}
+
+std::string problem_text(const Problem& p) {
+    std::string v;
+    for (int n : p.variants) v += (v.empty() ? "" : ", ") + std::to_string(n);
+    if (!v.empty()) v = (p.variants.size() == 1 ? "variant " : "variants ") + v + ": ";
+    return p.where + v + p.message;
+}
 
 Loaded load_worksheet(const std::string& json_text) {
     Loaded out;
@@ -603,6 +711,7 @@ Loaded load_worksheet(const std::string& json_text) {
     rd.get_int(doc, "hint_after", "", ws.hint_after, 0, 100);
     rd.get_int(doc, "solution_after", "", ws.solution_after, 0, 100);
     read_params(rd, doc, ws);
+    rd.slots = param_slots(ws);
     if (doc.contains("constraints")) {
         const json& c = doc["constraints"];
         if (!c.is_array()) rd.fail("/constraints", "\"constraints\" must be an array of strings like \"sx != sy\"");
@@ -626,310 +735,6 @@ Loaded load_worksheet(const std::string& json_text) {
         }
     }
     return out;
-}
-
-// ---- 4. Rendering texts -----------------------------------------------------------------------------
-namespace {
-
-std::string fmt_display(double v) {
-    if (std::fabs(v) < 5e-13) return "0";
-    double r = std::round(v);
-    char buf[40];
-    if (std::fabs(v - r) < 1e-9 * (1 + std::fabs(v))) std::snprintf(buf, sizeof buf, "%.0f", r);
-    else {
-        std::snprintf(buf, sizeof buf, "%.4f", v);
-        std::string s = buf;
-        while (!s.empty() && s.back() == '0') s.pop_back();
-        if (!s.empty() && s.back() == '.') s.pop_back();
-        return s;
-    }
-    return buf;
-}
-
-}  // namespace
-
-// "T((-3),1)" -> "T(-3, 1)": tidy a substituted expression for display (declared in worksheet.hpp).
-std::string tidy_expr(const std::string& e) {
-    std::string out;
-    for (std::size_t i = 0; i < e.size(); ++i) {
-        char c = e[i];
-        if (c == '(' && i + 1 < e.size() && e[i + 1] == '-') {
-            // a parenthesized negative number right after '(' or ',' is shown bare
-            std::size_t j = i + 2;
-            while (j < e.size() && (std::isdigit(static_cast<unsigned char>(e[j])) || e[j] == '.' || e[j] == 'e')) ++j;
-            char prev = out.empty() ? '(' : out.back();
-            if (j < e.size() && e[j] == ')' && j > i + 2 && (prev == '(' || prev == ',' || prev == ' ')) {
-                out += e.substr(i + 1, j - i - 1);
-                i = j;
-                continue;
-            }
-        }
-        out += c;
-        if (c == ',' && i + 1 < e.size() && e[i + 1] != ' ') out += ' ';
-    }
-    return out;
-}
-
-namespace {
-
-std::string plain_matrix(const std::vector<std::vector<double>>& rows) {
-    std::string s = "[";
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-        if (r) s += "; ";
-        for (std::size_t c = 0; c < rows[r].size(); ++c) s += (c ? " " : "") + fmt_display(rows[r][c]);
-    }
-    return s + "]";
-}
-
-}  // namespace
-
-std::vector<std::vector<double>> matrix_rows(const Mat3& m) {
-    std::vector<std::vector<double>> rows(3, std::vector<double>(3));
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            double v = at(m, r, c);
-            rows[r][c] = (std::fabs(v) < 1e-15) ? 0.0 : v;  // no -0 or 1e-17 noise in the UI
-        }
-    return rows;
-}
-
-std::string mathml_matrix(const std::vector<std::vector<double>>& rows) {
-    std::string s = "<math display=\"inline\"><mrow><mo>[</mo><mtable>";
-    for (const auto& row : rows) {
-        s += "<mtr>";
-        for (double v : row) {
-            std::string t = fmt_display(v);
-            if (!t.empty() && t[0] == '-') s += "<mtd><mrow><mo>\xE2\x88\x92</mo><mn>" + t.substr(1) + "</mn></mrow></mtd>";
-            else s += "<mtd><mn>" + t + "</mn></mtd>";
-        }
-        s += "</mtr>";
-    }
-    return s + "</mtable><mo>]</mo></mrow></math>";
-}
-
-json render_text(const std::string& text, const Params& params, std::string* error) {
-    json segs = json::array();
-    std::string pending;
-    auto flush = [&]() {
-        if (pending.empty()) return;
-        auto t = substitute_text(pending, params);
-        if (!t) { if (error && error->empty()) *error = t.error(); segs.push_back({{"text", pending}}); }
-        else segs.push_back({{"text", *t}});
-        pending.clear();
-    };
-    std::size_t i = 0;
-    while (i < text.size()) {
-        auto open = text.find("{{", i);
-        if (open == std::string::npos) { pending += text.substr(i); break; }
-        auto close = text.find("}}", open + 2);
-        if (close == std::string::npos) { pending += text.substr(i); break; }
-        std::string inner = text.substr(open + 2, close - open - 2);
-        std::size_t lead = inner.find_first_not_of(' ');
-        inner = lead == std::string::npos ? "" : inner.substr(lead);
-        bool is_matrix = inner.rfind("matrix:", 0) == 0, is_expr = inner.rfind("expr:", 0) == 0;
-        if (!is_matrix && !is_expr) {
-            pending += text.substr(i, close + 2 - i);
-            i = close + 2;
-            continue;
-        }
-        pending += text.substr(i, open - i);
-        flush();
-        std::string body = inner.substr(is_matrix ? 7 : 5);
-        auto sub = substitute_expr(body, params);
-        if (!sub) {
-            if (error && error->empty()) *error = sub.error();
-            segs.push_back({{"text", body}});
-        } else if (is_expr) {
-            std::string e = *sub;
-            std::size_t a = e.find_first_not_of(' '), b = e.find_last_not_of(' ');
-            e = a == std::string::npos ? "" : e.substr(a, b - a + 1);
-            segs.push_back({{"text", tidy_expr(e)}, {"code", true}});
-        } else {
-            auto m = eval_transform(*sub);
-            if (!m) {
-                if (error && error->empty()) *error = "{{matrix:" + body + "}}: " + m.error();
-                segs.push_back({{"text", body}});
-            } else {
-                auto rows = matrix_rows(*m);
-                segs.push_back({{"matrix", rows}, {"mathml", mathml_matrix(rows)}, {"text", plain_matrix(rows)}});
-            }
-        }
-        i = close + 2;
-    }
-    flush();
-    return segs;
-}
-
-namespace {
-std::string plain_of(const json& segs) {
-    std::string s;
-    for (const auto& g : segs) s += g.value("text", "");
-    return s;
-}
-}  // namespace
-
-// ---- 5. Instantiation and hints ------------------------------------------------------------------------
-Result<Params> variant_params(const Worksheet& ws, std::uint32_t variant) {
-    return generate_params(ws.params, ws.constraints, variant, ws.id);
-}
-
-namespace {
-
-json substitute_figure(const json& fig, const Params& params, std::string* error) {
-    if (fig.is_string()) {
-        auto s = substitute_expr(fig.get<std::string>(), params);
-        if (!s) { if (error && error->empty()) *error = s.error(); return fig; }
-        return tidy_expr(*s);
-    }
-    if (fig.is_array()) {
-        json out = json::array();
-        for (const auto& v : fig) out.push_back(substitute_figure(v, params, error));
-        return out;
-    }
-    if (fig.is_object()) {
-        json out = json::object();
-        for (auto it = fig.begin(); it != fig.end(); ++it)
-            out[it.key()] = it.key() == "figure" ? it.value() : substitute_figure(it.value(), params, error);
-        return out;
-    }
-    return fig;
-}
-
-json error_json(const std::string& msg) { return {{"ok", false}, {"errors", json::array({{{"line", 0}, {"message", msg}}})}}; }
-
-}  // namespace
-
-json instantiate(const Worksheet& ws, std::uint32_t variant) {
-    auto params = variant_params(ws, variant);
-    if (!params) return error_json(params.error());
-    const Params& p = *params;
-    json out;
-    out["ok"] = true;
-    out["id"] = ws.id;
-    out["title"] = ws.title;
-    out["section"] = ws.section;
-    out["variant"] = variant;
-    out["params"] = json::object();
-    for (const auto& kv : p) out["params"][kv.first] = kv.second;
-    std::string err;
-    out["intro"] = render_text(ws.intro, p, &err);
-    out["hint_after"] = ws.hint_after;
-    out["solution_after"] = ws.solution_after;
-    out["steps"] = json::array();
-    for (std::size_t k = 0; k < ws.steps.size(); ++k) {
-        const Step& s = ws.steps[k];
-        json j;
-        j["index"] = k;
-        j["id"] = s.id;
-        j["kind"] = kind_name(s.kind);
-        j["title"] = plain_of(render_text(s.title, p, &err));
-        j["prompt"] = render_text(s.prompt, p, &err);
-        j["prompt_text"] = plain_of(j["prompt"]);
-        j["hints"] = s.hints.size();
-        if (!s.figure.is_null()) j["figure"] = substitute_figure(s.figure, p, &err);
-        if (!s.tries.empty()) {
-            j["tries"] = json::array();
-            for (const auto& t : s.tries) j["tries"].push_back(plain_of(render_text(t, p, &err)));
-        }
-        switch (s.kind) {
-            case StepKind::Matrix:
-            case StepKind::Expression:
-            case StepKind::Manipulate:
-                j["size"] = s.size;
-                j["accept"] = s.accept;
-                j["projective"] = s.projective;
-                if (s.kind == StepKind::Manipulate && !s.answer.expr.empty()) {
-                    auto e = substitute_expr(s.answer.expr, p);
-                    auto m = e ? eval_transform(*e) : Result<Mat3>::fail(e.error());
-                    if (m) j["target_matrix"] = matrix_rows(*m);
-                    else if (err.empty()) err = m.error();
-                }
-                break;
-            case StepKind::Point: {
-                j["homogeneous"] = s.homogeneous;
-                j["dims"] = s.homogeneous ? 3 : 2;
-                json from = json::array();
-                for (const auto& c : s.answer.apply_to) {
-                    auto e = substitute_expr(c, p);
-                    auto v = e ? eval_number(*e) : Result<double>::fail(e.error());
-                    from.push_back(v ? *v : 0.0);
-                }
-                j["from"] = from;
-                break;
-            }
-            case StepKind::Choice: {
-                j["multiple"] = s.multiple;
-                j["options"] = json::array();
-                for (const auto& op : s.options) {
-                    json seg = render_text(op.label, p, &err);
-                    j["options"].push_back({{"id", op.id}, {"label", seg}, {"label_text", plain_of(seg)}});
-                }
-                break;
-            }
-            case StepKind::Ifs: {
-                j["min_maps"] = s.min_maps;
-                j["max_maps"] = s.max_maps;
-                j["threshold"] = s.threshold;
-                j["target_maps"] = json::array();
-                for (const auto& m : s.answer.ifs_maps) {
-                    auto e = substitute_expr(m, p);
-                    auto mm = e ? eval_transform(*e) : Result<Mat3>::fail(e.error());
-                    if (mm) j["target_maps"].push_back(matrix_rows(*mm));
-                    else if (err.empty()) err = mm.error();
-                }
-                break;
-            }
-            case StepKind::Explore: break;
-        }
-        out["steps"].push_back(j);
-    }
-    if (!err.empty()) return error_json(err);
-    return out;
-}
-
-json hints(const Worksheet& ws, std::uint32_t variant, int step) {
-    if (step < 0 || step >= static_cast<int>(ws.steps.size()))
-        return {{"ok", false}, {"error", "no step " + std::to_string(step) + " (0-based) in " + ws.id}};
-    auto params = variant_params(ws, variant);
-    if (!params) return {{"ok", false}, {"error", params.error()}};
-    json h = json::array(), segs = json::array();
-    std::string err;
-    for (const auto& t : ws.steps[step].hints) {
-        json s = render_text(t, *params, &err);
-        segs.push_back(s);
-        h.push_back(plain_of(s));
-    }
-    if (!err.empty()) return {{"ok", false}, {"error", err}};
-    return {{"ok", true}, {"hints", h}, {"hint_segments", segs}};
-}
-
-// ---- 6. String API -------------------------------------------------------------------------------------
-namespace {
-json problems_json(const std::vector<Problem>& ps) {
-    json a = json::array();
-    for (const auto& p : ps) a.push_back({{"line", p.line}, {"message", p.message}});
-    return a;
-}
-}  // namespace
-
-std::string ws_load(const std::string& json_text) {
-    Loaded l = load_worksheet(json_text);
-    if (!l.ok()) return json{{"ok", false}, {"errors", problems_json(l.problems)}}.dump(-1, ' ', false, json::error_handler_t::replace);
-    return json{{"ok", true}, {"id", l.ws.id}, {"title", l.ws.title}, {"section", l.ws.section},
-                {"steps", l.ws.steps.size()}}
-        .dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-std::string ws_instantiate(const std::string& json_text, std::uint32_t variant) {
-    Loaded l = load_worksheet(json_text);
-    if (!l.ok()) return json{{"ok", false}, {"errors", problems_json(l.problems)}}.dump(-1, ' ', false, json::error_handler_t::replace);
-    return instantiate(l.ws, variant).dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-std::string ws_hints(const std::string& json_text, std::uint32_t variant, int step) {
-    Loaded l = load_worksheet(json_text);
-    if (!l.ok()) return json{{"ok", false}, {"errors", problems_json(l.problems)}}.dump(-1, ' ', false, json::error_handler_t::replace);
-    return hints(l.ws, variant, step).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace tl::ws

@@ -15,7 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "checker.hpp"
+#include "worksheet/api.hpp"
+#include "worksheet/model.hpp"
 
 namespace {
 using nlohmann::json;
@@ -38,7 +39,36 @@ json project(const json& v) {
     for (const char* k : kFields)
         if (v.contains(k)) p[k] = v[k];
     if (v.contains("overlap")) p["overlap"] = std::round(v["overlap"].get<double>() * 100) / 100;
+    if (p.contains("diagnosis") && p["diagnosis"].is_object())  // what the student reads of it
+    {
+        json d = {{"id", v["diagnosis"]["id"]}, {"message", v["diagnosis"]["message"]}};
+        if (v["diagnosis"].contains("map")) d["map"] = v["diagnosis"]["map"];
+        p["diagnosis"] = d;
+    }
     return p;
+}
+
+// The deliberate changes (issue 8, "steps say what a student may use"): an answer the step's policy
+// refuses, or an answer in a form the step does not take, is refused with a reason and is not a wrong
+// attempt (so it earns no offer of a hint). Nothing else may differ.
+bool deliberately_changed(const json& g, const json& now, bool inverse_step) {
+    // an inverse step's reference is now written with primitives (S(1/2, 1/2) T(-3, -1), not inv(S(2, 2))
+    // inv(T(3, 1))) so that it obeys the step's own policy: mistake messages that quote it changed
+    if (inverse_step && g["verdict"]["diagnosis"].is_object() && now["diagnosis"].is_object()) {
+        json a = g["verdict"], b = project(now);
+        a["diagnosis"].erase("message");
+        b["diagnosis"].erase("message");
+        if (a == b) return true;
+    }
+    // a direction is the same only up to a positive factor: its negative is now the opposite direction
+    if (now["diagnosis"].is_object() && now["diagnosis"]["id"] == "opposite_direction")
+        return g["verdict"]["correct"].get<bool>() && !now["correct"].get<bool>();
+    if (now.value("status", "") != "refused" || now.value("counts_as_attempt", true)) return false;
+    if (now["offer_hint"].get<bool>() || now["offer_solution"].get<bool>()) return false;
+    const json& before = g["verdict"];
+    const std::string rule = now["refusal"].value("rule", "");
+    if (rule == "form") return before["message"] == now["message"];           // same message, offers gone
+    return g["answer"].contains("expression") && (rule == "numbers" || rule == "forbid" || rule == "allow");
 }
 
 TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
@@ -46,8 +76,9 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
     std::ifstream golden(std::string(TL_SOURCE_DIR) + "/tests/data/golden/verdicts.jsonl");
     ASSERT_TRUE(golden.good());
     std::map<std::string, std::string> texts;
+    std::map<std::string, tl::ws::Worksheet> loaded;
     std::string line;
-    int n = 0, mismatches = 0;
+    int n = 0, mismatches = 0, deliberate = 0;
     while (std::getline(golden, line)) {
         if (line.empty()) continue;
         json g = json::parse(line);
@@ -56,8 +87,16 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
         ASSERT_FALSE(texts[sheet].empty()) << sheet;
         std::string out = tl::ws::ws_check(texts[sheet], g["variant"].get<std::uint32_t>(), g["step"].get<int>(),
                                            g["answer"].dump(), g["attempts"].get<int>());
-        json got = project(json::parse(out));
+        const json full = json::parse(out);
+        json got = project(full);
         ++n;
+        if (!loaded.count(sheet)) loaded[sheet] = tl::ws::load_worksheet(texts[sheet]).ws;
+        const auto& step = loaded[sheet].steps.at(g["step"].get<std::size_t>());
+        const bool inverse_step = std::holds_alternative<tl::ws::InverseAnswer>(step.answer);
+        if (got != g["verdict"] && deliberately_changed(g, full, inverse_step)) {
+            ++deliberate;
+            continue;
+        }
         if (got != g["verdict"]) {
             if (++mismatches <= 12)
                 ADD_FAILURE() << sheet << " variant " << g["variant"] << " step " << g["step"] << " (" << g["label"]
@@ -66,6 +105,11 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
         }
     }
     EXPECT_EQ(n, 3140);
+    // 171 = 25 mistake messages on inverse steps that quote the reference (now written with primitives),
+    // two negated directions (now the opposite direction), the expression answers the new answer policies refuse (ref-expr, listed-expr and bad-expr on
+    // the "write the matrix" and "invert" steps) plus the wrong-form answers now no longer counted as
+    // wrong attempts (their offers of a hint and a solution went)
+    EXPECT_EQ(deliberate, 171);
     EXPECT_EQ(mismatches, 0) << mismatches << " of " << n << " verdicts changed";
 }
 

@@ -1,0 +1,57 @@
+// ws_test_util.hpp — helpers shared by the worksheet engine's tests: one-step worksheets loaded through
+// the real schema reader, answers as JSON, the lecture's composition example.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "expr.hpp"
+#include "worksheet/check.hpp"
+#include "worksheet/model.hpp"
+#include "worksheet/render.hpp"
+
+namespace tl::ws::test {
+using nlohmann::json;
+
+
+// A one-step worksheet around `step` (a JSON object), loaded through the real schema reader.
+inline Worksheet one_step(const json& step, const json& params = json::array()) {
+    json doc = {{"id", "t"}, {"title", "t"}, {"section", "t"}, {"params", params}, {"steps", json::array({step})}};
+    Loaded l = load_worksheet(doc.dump(2));
+    EXPECT_TRUE(l.ok()) << (l.problems.empty() ? "" : l.problems[0].message);
+    return l.ws;
+}
+
+inline json matrix_step(const std::string& answer_expr, const json& extra = json::object()) {
+    json s = {{"kind", "matrix"}, {"title", "m"}, {"prompt", "p"}, {"answer", {{"expr", answer_expr}}}};
+    for (auto it = extra.begin(); it != extra.end(); ++it) s[it.key()] = it.value();
+    return s;
+}
+
+inline json cells(const std::vector<std::vector<std::string>>& rows) { return {{"cells", rows}}; }
+inline json of_expr(const std::string& e) {  // the matrix of an expression, as numeric cells
+    auto m = eval_transform(e);
+    EXPECT_TRUE(m.ok()) << m.error();
+    return {{"matrix", matrix_rows(*m)}};
+}
+inline std::string diag(const json& r) { return r["diagnosis"].is_object() ? r["diagnosis"]["id"].get<std::string>() : ""; }
+inline std::string diag_msg(const json& r) { return r["diagnosis"].is_object() ? r["diagnosis"]["message"].get<std::string>() : ""; }
+
+// The lecture's composition example as a worksheet (scale (2,2), then translate (3,1)).
+// extra: more members of the step, e.g. {"answer_policy": "expression"} to take expressions too.
+inline Worksheet lecture_ts(const json& extra = json::object()) {
+    return one_step(matrix_step("T(tx,ty) S(sx,sy)", extra),
+                    json::array({{{"name", "sx"}, {"lecture", 2}}, {{"name", "sy"}, {"lecture", 2}},
+                                 {{"name", "tx"}, {"lecture", 3}}, {{"name", "ty"}, {"lecture", 1}}}));
+}
+
+inline Worksheet point_ws(const std::string& expr, const json& to, bool homogeneous = false) {
+    json s = {{"kind", "point"}, {"title", "p"}, {"prompt", "p"}, {"answer", {{"apply", expr}, {"to", to}}},
+              {"homogeneous", homogeneous}};
+    return one_step(s);
+}
+
+}  // namespace tl::ws::test
