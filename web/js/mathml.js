@@ -7,25 +7,17 @@
 //       label  : optional left-hand side, e.g. 'T·S', 'M⁻¹', 'S': letters become <mi>, '·' '=' '×' <mo>,
 //                a trailing '⁻¹' becomes <msup>, digits after a letter (M1) become a subscript.
 //       digits : decimals shown (trailing zeros trimmed, -0 shown as 0; integers exact).
-//   formatEntry(x, digits = 4)                           -> the string used for one entry
+//   formatEntry(x, digits = 4)                           -> the string used for one entry (display.js)
 //   labelToMathML(label)                                 -> the inner MathML of a label (no <math>)
 //   pointToMathML([x, y], { label, digits })             -> '(x, y)' as <math>
 //   escapeXml(text)                                      -> text safe inside markup
-// Every function returns a string for innerHTML; numbers are never NaN in the output ('?' if not finite).
+// Every function returns a string for innerHTML; numbers are formatted by display.js (never NaN).
+import { formatEntry, matrixRows } from './display.js';
+
+export { formatEntry };
 
 export function escapeXml(text) {
   return String(text).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' }[c]));
-}
-
-// One matrix entry: integers exactly, otherwise `digits` decimals with trailing zeros trimmed.
-export function formatEntry(x, digits = 4) {
-  if (typeof x !== 'number' || !Number.isFinite(x)) return '?';
-  if (Math.abs(x - Math.round(x)) < 1e-12 && Math.abs(x) < 1e15) return String(Math.round(x) === 0 ? 0 : Math.round(x));
-  let s = x.toFixed(digits);
-  if (s.includes('.')) s = s.replace(/0+$/, '').replace(/\.$/, '');
-  if (/^-0(\.0*)?$/.test(s) || s === '-0') s = '0';
-  if (Math.abs(x) >= 1e6 || (Math.abs(x) < Math.pow(10, -digits) && x !== 0)) s = x.toPrecision(digits).replace(/\.?0+e/, 'e');
-  return s;
 }
 
 function mn(x, digits) {
@@ -66,17 +58,9 @@ export function labelToMathML(label) {
   return out.join('');
 }
 
-function toRows(rows, size) {
-  if (Array.isArray(rows) && rows.length && Array.isArray(rows[0])) return rows;
-  const n = size || Math.round(Math.sqrt(rows.length));
-  const out = [];
-  for (let r = 0; r < rows.length / n; r++) out.push(rows.slice(r * n, r * n + n));
-  return out;
-}
-
 // The matrix in brackets, with an optional "label =" in front.
 export function matrixToMathML(rows, { label = '', digits = 4, display = 'block', size } = {}) {
-  const grid = toRows(rows, size);
+  const grid = matrixRows(rows, size);
   const body = grid.map((row) => `<mtr>${row.map((x) => `<mtd>${mn(x, digits)}</mtd>`).join('')}</mtr>`).join('');
   const matrix = `<mrow><mo>[</mo><mtable>${body}</mtable><mo>]</mo></mrow>`;
   const lhs = label ? `${labelToMathML(label)}<mo>=</mo>` : '';

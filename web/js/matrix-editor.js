@@ -38,17 +38,15 @@
 // Escape restores the value the cell had when it was focused. A bad cell gets aria-invalid, a red outline and a message
 // ("Row 1, column 2: …") directly under its column; the matrix keeps its last valid state. A bad expression
 // shows its message under the input with a caret at the column the core names.
+import { formatCell } from './display.js';
+
 let editorCount = 0;
 
 // A value shown in a cell: short exact spellings as they are, long ones to 5 significant digits
 // (the exact value is kept until the cell is edited).
 function cellText(core, v) {
   if (Object.is(v, -0)) v = 0;
-  let s = core && core.formatNumber ? core.formatNumber(v) : String(v);
-  if (s.length > 8) {
-    s = Number(v.toPrecision(5)).toString();
-  }
-  return s;
+  return formatCell(v, core && core.formatNumber && Number.isFinite(v) ? core.formatNumber(v) : '');
 }
 
 // "column 5: expected …" from the core is about the character position in the text; in a matrix cell

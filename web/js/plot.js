@@ -167,12 +167,6 @@ export function mapPoints(core, M, flat) {
   }
   return out;
 }
-// A coordinate for labels: integers exact, otherwise up to 2 decimals; never NaN (shows '∞').
-export function fmt(x, digits = 2) {
-  if (!Number.isFinite(x)) return '∞';
-  const r = Math.round(x);
-  if (Math.abs(x - r) < 1e-9) return String(r === 0 ? 0 : r);
-  const s = x.toFixed(digits).replace(/0+$/, '').replace(/\.$/, '');
-  return s === '-0' ? '0' : s;
-}
-export function fmtPoint(p) { return p.atInfinity ? `∞ (direction ${fmt(p.dx)}, ${fmt(p.dy)})` : `(${fmt(p.x)}, ${fmt(p.y)})`; }
+// Labels' numbers come from display.js (the old names stay for the figures that import them here):
+// fmt(x, digits = 2) a coordinate, up to 2 decimals; fmtPoint(p) "(x, y)" or "∞ (direction dx, dy)".
+export { formatCoordinate as fmt, formatPoint as fmtPoint } from './display.js';
