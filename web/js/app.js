@@ -13,7 +13,7 @@ const FIGURES = {
   ifs: './ifs.js',
   ifs3d: './ifs3d.js',
 };
-const WORKSHEETS = './worksheet-player.js';
+const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 
 const view = document.getElementById('view');
@@ -22,8 +22,8 @@ let current = null;
 
 export const embed = new URLSearchParams(location.search).get('embed') === '1';
 if (embed) document.documentElement.classList.add('embed');
-// In an iframe: post {type: "transformlab:resize", height} to the parent (see worksheet-embed.js).
-if (embed) import('./worksheet-embed.js').then((m) => m.startResizeMessages());
+// In an iframe: post {type: "transformlab:resize", height} to the parent (see worksheet/embed.js).
+if (embed) import('./worksheet/embed.js').then((m) => m.startResizeMessages());
 
 export function parseHash(hash = location.hash) {
   return new URLSearchParams(hash.replace(/^#/, ''));

@@ -1,4 +1,4 @@
-// worksheet-embed.js — talking to the page that embeds the lab in an iframe (?embed=1).
+// embed.js — talking to the page that embeds the lab in an iframe (?embed=1).
 //
 // Messages posted to window.parent (targetOrigin '*': the lab is static and sends nothing secret,
 // and it cannot know which course site embeds it; a parent should check event.source / origin):
@@ -6,7 +6,8 @@
 //                                                                      on load and whenever it changes
 //   { type: "transformlab:progress", worksheet, step, correct, attempts }   after every Check
 //       worksheet: id ("composition"); step: 1-based step number; correct: boolean;
-//       attempts: checks so far on that step (this variant)
+//       attempts: checks so far on that step (this variant) that counted (answers the core refused
+//       or could not read are not attempts and post nothing)
 // Also: embedSnippet(url) — the <iframe> code offered by the "Copy embed code" button.
 
 const inFrame = (() => { try { return window.parent && window.parent !== window; } catch (e) { return true; } })();

@@ -1,4 +1,4 @@
-// worksheet-print.js — the paper version of a worksheet, for pair work (shown only by @media print).
+// print.js — the paper version of a worksheet, for pair work (shown only by @media print).
 //
 //   buildPrintView(section, ws, { renderSegments, images })   every step: prompt, "try this" list, figure slot,
 //        and the empty answer space of its kind (an empty n×n grid, a point's brackets, ruled lines, boxes)

@@ -1,4 +1,4 @@
-// worksheet-progress.js — a student's progress on the worksheets, kept in localStorage.
+// progress.js — a student's progress on the worksheets, kept in localStorage.
 //
 // One localStorage key per worksheet: "transformlab.progress.<id>", holding (schema 1):
 //   { "schema": 1, "worksheet": "composition", "seed": 1, "step": 0, "updated": "<ISO time>",

@@ -1,0 +1,14 @@
+// figures.js — the figures a step may name (`"figure": {"figure": "compose", …}`), as module URLs
+// (resolved against this file, so any worksheet module can import() them).
+const at = (path) => new URL(path, import.meta.url).href;
+
+export const STEP_FIGURES = {
+  compose: at('../compose.js'),
+  invert: at('../invert.js'),
+  classify: at('../classify.js'),
+  transform: at('../worksheet-transform.js'),
+  manipulate: at('../worksheet-transform.js'),
+  ifs: at('../ifs.js'),
+  'ifs-target': at('../ifs.js'),
+  ifs3d: at('../ifs3d.js'),
+};

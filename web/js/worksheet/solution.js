@@ -1,0 +1,74 @@
+// solution.js — the worked solution of a step (wsSolution's answer): the answer matrix, the
+// explanation, each product entry by entry, the equations of a solve step, the point computation.
+//
+// Section index
+//   1. renderSolution(box, res)
+//   2. matrixInner(): a matrix's MathML without its <math> wrapper (to build equations)
+import { h, vh, renderSegments } from './dom.js';
+import { matrixToMathML, pointToMathML, escapeXml } from '../mathml.js';
+import { formatValue } from '../display.js';
+
+// ---- 1. The worked solution ----------------------------------------------------------------------------
+// The worked solution: answer matrix, explanation, each product entry by entry, the point computation.
+export function renderSolution(box, res) {
+  const ans = res.answer || {};
+  if (ans.mathml || ans.matrix) {
+    const p = h('div', { class: 'ws-sol-answer' });
+    p.innerHTML = ans.mathml || matrixToMathML(ans.matrix, {});
+    box.append(p);
+  }
+  if (ans.expression) box.append(h('p', {}, 'As an expression: ', h('code', { text: ans.expression })));
+  if (ans.point) box.append(h('p', {}, 'The image point: ', h('span', { class: 'ws-math', html: pointToMathML(ans.point, {}) })));
+  if (ans.choice) box.append(h('p', { text: `The right answer${ans.choice.length > 1 ? 's' : ''}: ${(ans.labels || ans.choice).join(', ')}` }));
+  if (ans.maps) { const ul = h('ul'); ans.maps.forEach((m) => ul.append(h('li', {}, h('code', { text: typeof m === 'string' ? m : JSON.stringify(m) })))); box.append(ul); }
+  if (res.summary) box.append(h('p', { text: res.summary }));
+  if (res.text && res.text.length) box.append(renderSegments(h('p', { class: 'ws-sol-text' }), res.text));
+  if (Array.isArray(res.equations) && res.equations.length) {
+    box.append(h('p', { text: 'Each point pair gives two equations in the unknown entries a … f (or a … h):' }));
+    const ol = h('ol', { class: 'ws-equations' });
+    for (const e of res.equations) ol.append(h('li', {}, h('code', { text: e })));
+    box.append(ol);
+  }
+  for (const prod of res.products || []) {
+    const fig = h('figure', { class: 'ws-product' });
+    const eq = h('div', { class: 'ws-product-eq' });
+    eq.innerHTML = `<math display="block"><mrow>${matrixInner(prod.left)}<mo>·</mo>${matrixInner(prod.right)}<mo>=</mo>${matrixInner(prod.result)}</mrow></math>`;
+    fig.append(h('figcaption', {}, `${prod.left_label} · ${prod.right_label}: `, h('span', { text: 'the right factor is applied first. Entry (i, j) is row i of the left matrix times column j of the right one.' })), eq);
+    const n = prod.result ? prod.result.length : 3;
+    const table = h('table', { class: 'ws-entries' });
+    table.append(h('caption', { text: 'Entry by entry' }));
+    const thead = h('tr', {}, h('th', { scope: 'col' }, vh('row')));
+    for (let c = 0; c < n; c++) thead.append(h('th', { scope: 'col', text: `column ${c + 1}` }));
+    table.append(h('thead', {}, thead));
+    const tbody = h('tbody');
+    for (let r = 0; r < n; r++) {
+      const tr = h('tr', {}, h('th', { scope: 'row', text: `row ${r + 1}` }));
+      for (let c = 0; c < n; c++) {
+        const e = (prod.entries || []).find((x) => x.row === r && x.col === c);
+        tr.append(h('td', { text: e ? e.text : '' }));
+      }
+      tbody.append(tr);
+    }
+    table.append(tbody);
+    fig.append(table);
+    box.append(fig);
+  }
+  const pt = res.point;
+  if (pt && pt.matrix) {
+    const fig = h('figure', { class: 'ws-product' });
+    const eq = h('div');
+    const col = (v) => `<mrow><mo>[</mo><mtable>${v.map((x) => `<mtr><mtd><mn>${escapeXml(formatValue(x))}</mn></mtd></mtr>`).join('')}</mtable><mo>]</mo></mrow>`;
+    eq.innerHTML = `<math display="block"><mrow>${matrixInner(pt.matrix)}<mo>·</mo>${col(pt.from || [])}<mo>=</mo>${col(pt.result || [])}</mrow></math>`;
+    fig.append(h('figcaption', { text: 'The point in homogeneous coordinates (w = 1), multiplied by the matrix:' }), eq);
+    const ol = h('ol', { class: 'ws-point-entries' });
+    for (const e of pt.entries || []) ol.append(h('li', { text: e.text || '' }));
+    fig.append(ol);
+    box.append(fig);
+  }
+}
+
+// ---- 2. Matrices inside equations -----------------------------------------------------------------------
+function matrixInner(rows) {
+  const m = matrixToMathML(rows || [[0]], {});
+  return m.replace(/^<math[^>]*><mrow>/, '').replace(/<\/mrow><\/math>$/, '');
+}
