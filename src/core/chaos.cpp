@@ -571,17 +571,34 @@ std::vector<float> ChaosEngine::sample(size_t n) {
 }
 
 // ---- 5. Reference loops --------------------------------------------------------------------------------
+namespace {
+// What a single walker needs: the cumulative probabilities, its start point, the escape radius.
+struct Walk {
+    std::vector<double> cum;
+    glm::dvec3 start{0.0};
+    double escape = 0;
+};
+Walk prepare_walk(const Ifs& ifs) {
+    Walk w;
+    const auto probs = probabilities(ifs).value();
+    w.cum.resize(probs.size());
+    double acc = 0;
+    for (size_t i = 0; i < probs.size(); ++i) w.cum[i] = (acc += probs[i]);
+    w.start = start_point(ifs, probs);
+    w.escape = auto_escape(ifs);
+    return w;
+}
+}  // namespace
+
 Result<uint64_t> run_one_walker(const Ifs& ifs, Histogram& h, uint64_t n, uint64_t seed, int burn_in) {
     using R = Result<uint64_t>;
     const std::string err = validation_error(ifs);
     if (!err.empty()) return R::fail(err);
     if (h.width <= 0 || h.height <= 0 || !h.view.valid()) return R::fail("the histogram has no pixels or no valid view");
-    auto probs = probabilities(ifs).value();
-    std::vector<double> cum(probs.size());
-    double acc = 0;
-    for (size_t i = 0; i < probs.size(); ++i) cum[i] = (acc += probs[i]);
-    const glm::dvec3 s0 = start_point(ifs, probs);
-    const double esc = auto_escape(ifs);
+    const Walk w = prepare_walk(ifs);
+    const auto& cum = w.cum;
+    const glm::dvec3 s0 = w.start;
+    const double esc = w.escape;
     Pcg32 rng(seed, 0);
     double x = s0.x, y = s0.y, z = s0.z;
     const size_t nm = ifs.maps.size();
@@ -629,12 +646,10 @@ Result<std::vector<double>> chaos_points(const Ifs& ifs, uint64_t seed, size_t n
     using R = Result<std::vector<double>>;
     const std::string err = validation_error(ifs);
     if (!err.empty()) return R::fail(err);
-    auto probs = probabilities(ifs).value();
-    std::vector<double> cum(probs.size());
-    double acc = 0;
-    for (size_t i = 0; i < probs.size(); ++i) cum[i] = (acc += probs[i]);
-    const glm::dvec3 s0 = start_point(ifs, probs);
-    const double esc = auto_escape(ifs);
+    const Walk w = prepare_walk(ifs);
+    const auto& cum = w.cum;
+    const glm::dvec3 s0 = w.start;
+    const double esc = w.escape;
     Pcg32 rng(seed, 0);
     glm::dvec3 p = s0;
     auto stepd = [&]() { p = ifs.maps[pick_cumulative(cum, rng.next_double())].apply(p); };

@@ -357,18 +357,7 @@ public:
             ++pos_;
             return true;
         }
-        if (t.type == Tok::Op && t.op == '(') {
-            if (++depth_ > kMaxDepth) return fail(t.col, "nested too deeply (more than 100 levels)");
-            ++pos_;
-            bool ok = numexpr(out, angle, false, where);
-            --depth_;
-            if (!ok) return false;
-            if (!(cur().type == Tok::Op && cur().op == ')'))
-                return fail(cur().col, "expected ')' to close the '(' at column " + std::to_string(t.col) + ", found " +
-                                           describe(cur()));
-            ++pos_;
-            return true;
-        }
+        if (t.type == Tok::Op && t.op == '(') return parenthesized(t, [&] { return numexpr(out, angle, false, where); });
         if (t.type == Tok::Ident) {
             if (t.name == "pi") {
                 out = NumExpr{};
@@ -435,12 +424,7 @@ public:
         return t.type == Tok::Ident || (t.type == Tok::Op && (t.op == '(' || t.op == '['));
     }
 
-    bool product(Expr& out) {
-        const int begin = cur().col;
-        if (!product_inner(out)) return false;
-        out.span = {begin, end_col()};
-        return true;
-    }
+    bool product(Expr& out) { return spanned(out, [&] { return product_inner(out); }); }
     bool product_inner(Expr& out) {
         Expr first;
         if (!postfix(first)) return false;
@@ -467,12 +451,7 @@ public:
         return true;
     }
 
-    bool postfix(Expr& out) {
-        const int begin = cur().col;
-        if (!postfix_inner(out)) return false;
-        out.span = {begin, end_col()};
-        return true;
-    }
+    bool postfix(Expr& out) { return spanned(out, [&] { return postfix_inner(out); }); }
     bool postfix_inner(Expr& out) {
         if (!factor(out)) return false;
         const Token& c = cur();
@@ -496,26 +475,10 @@ public:
         return true;
     }
 
-    bool factor(Expr& out) {
-        const int begin = cur().col;
-        if (!factor_inner(out)) return false;
-        out.span = {begin, end_col()};
-        return true;
-    }
+    bool factor(Expr& out) { return spanned(out, [&] { return factor_inner(out); }); }
     bool factor_inner(Expr& out) {
         const Token& t = cur();
-        if (t.type == Tok::Op && t.op == '(') {
-            if (++depth_ > kMaxDepth) return fail(t.col, "nested too deeply (more than 100 levels)");
-            ++pos_;
-            bool ok = product(out);
-            --depth_;
-            if (!ok) return false;
-            if (!(cur().type == Tok::Op && cur().op == ')'))
-                return fail(cur().col, "expected ')' to close the '(' at column " + std::to_string(t.col) + ", found " +
-                                           describe(cur()));
-            ++pos_;
-            return true;
-        }
+        if (t.type == Tok::Op && t.op == '(') return parenthesized(t, [&] { return product(out); });
         if (t.type == Tok::Op && t.op == '[') return matrix(out);
         if (t.type == Tok::Ident) {
             if (t.name == "inv") {
@@ -659,6 +622,28 @@ public:
         return true;
     }
 
+    // "(" inner ")" where `open` is the '(' token: nesting counted, the ')' required.
+    template <class F>
+    bool parenthesized(const Token& open, F&& inner) {
+        if (++depth_ > kMaxDepth) return fail(open.col, "nested too deeply (more than 100 levels)");
+        ++pos_;
+        const bool ok = inner();
+        --depth_;
+        if (!ok) return false;
+        if (!(cur().type == Tok::Op && cur().op == ')'))
+            return fail(cur().col, "expected ')' to close the '(' at column " + std::to_string(open.col) + ", found " +
+                                       describe(cur()));
+        ++pos_;
+        return true;
+    }
+    // Parses with `inner` and records the source span of what it read.
+    template <class F>
+    bool spanned(Expr& out, F&& inner) {
+        const int begin = cur().col;
+        if (!inner()) return false;
+        out.span = {begin, end_col()};
+        return true;
+    }
     // The column just after the last token consumed (the end of a node's span).
     int end_col() const { return pos_ == 0 ? 1 : t_[pos_ - 1].col + t_[pos_ - 1].width; }
     bool is_param(const std::string& name) const {
@@ -1005,37 +990,38 @@ std::string format_number(double v) {
     return g_format(v, p);
 }
 
+namespace {
+template <class Tree, class Parse>
+Result<Tree> parsed(const std::string& text, const ParseOptions& opt, Parse&& parse) {
+    Tree n;
+    std::string msg;
+    int col = -1;
+    if (!parse(text, opt, n, msg, col)) return Result<Tree>::fail(Errc::Syntax, msg, col);
+    return n;
+}
+}  // namespace
+
 Result<Expr> parse_transform(const std::string& text, const ParseOptions& opt) {
-    Expr n;
-    std::string msg;
-    int col = -1;
-    if (!parse_transform_tree(text, opt, n, msg, col)) return Result<Expr>::fail(Errc::Syntax, msg, col);
-    return n;
+    return parsed<Expr>(text, opt, parse_transform_tree);
 }
-
 Result<NumExpr> parse_number(const std::string& text, const ParseOptions& opt) {
-    NumExpr n;
-    std::string msg;
-    int col = -1;
-    if (!parse_number_tree(text, opt, n, msg, col)) return Result<NumExpr>::fail(Errc::Syntax, msg, col);
-    return n;
+    return parsed<NumExpr>(text, opt, parse_number_tree);
 }
 
-Result<Expr> substitute(const Expr& e, const Params& values) {
-    Expr out = e;
+namespace {
+// The tree with its parameter slots replaced (the first missing one is the error).
+template <class Tree, class Subst>
+Result<Tree> substituted(const Tree& t, const Params& values, Subst&& subst) {
+    Tree out = t;
     std::string missing;
-    subst_expr(out, values, missing);
-    if (!missing.empty()) return Result<Expr>::fail(Errc::NotFound, "the parameter '" + missing + "' has no value");
+    subst(out, values, missing);
+    if (!missing.empty()) return Result<Tree>::fail(Errc::NotFound, "the parameter '" + missing + "' has no value");
     return out;
 }
+}  // namespace
 
-Result<NumExpr> substitute(const NumExpr& n, const Params& values) {
-    NumExpr out = n;
-    std::string missing;
-    subst_num(out, values, missing);
-    if (!missing.empty()) return Result<NumExpr>::fail(Errc::NotFound, "the parameter '" + missing + "' has no value");
-    return out;
-}
+Result<Expr> substitute(const Expr& e, const Params& values) { return substituted(e, values, subst_expr); }
+Result<NumExpr> substitute(const NumExpr& n, const Params& values) { return substituted(n, values, subst_num); }
 
 Result<Mat3> evaluate(const Expr& e, const Params& values) {
     Mat3 m;

@@ -23,11 +23,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string trim(const std::string& s) {
-    std::size_t a = s.find_first_not_of(" \t\n"), b = s.find_last_not_of(" \t\n");
-    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
 std::string rendered(const std::string& text, const Params& p) {
     if (text.empty()) return "";
     std::string s;
@@ -117,7 +112,7 @@ Verdict check_matrix(const Step& step, const Reference& ref, const Params& p, co
             if (step.policy.mode == AnswerPolicy::Numbers) return refused("expression", *refuse_expression(step, Expr{}));
             return refused("expression", {"form", "matrix", "This step asks for a matrix.", -1});
         }
-        const std::string t = trim(answer["expression"].get<std::string>());
+        const std::string t = trimmed(answer["expression"].get<std::string>());
         if (t.empty()) return input_error("expression", "the expression is empty");
         auto e = parse_transform(t);
         if (!e) return input_error("expression", e.error(), e.column());
@@ -186,7 +181,7 @@ Verdict check_point(const Step& step, const Reference& ref, const Params& p, con
         const int col = static_cast<int>(i);
         if (pt[i].is_number()) g[col] = pt[i].get<double>();
         else if (pt[i].is_string()) {
-            auto n = eval_number(trim(pt[i].get<std::string>()));
+            auto n = eval_number(trimmed(pt[i].get<std::string>()));
             if (!n) errors.push_back({0, col, std::string(names[i]) + ": " + n.error()});
             else g[col] = *n;
         } else {

@@ -8,11 +8,12 @@
 namespace tl::ws {
 using nlohmann::json;
 
-namespace {
-std::string trim(const std::string& s) {
+std::string trimmed(const std::string& s) {
     std::size_t a = s.find_first_not_of(" \t\n"), b = s.find_last_not_of(" \t\n");
     return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
+
+namespace {
 std::string cell_name(int r, int c) { return "row " + std::to_string(r + 1) + ", column " + std::to_string(c + 1); }
 }  // namespace
 
@@ -74,7 +75,7 @@ ReadCells read_cells(const json& cells) {
             double v = 0;
             if (cell.is_number()) v = cell.get<double>();
             else if (cell.is_string()) {
-                std::string t = trim(cell.get<std::string>());
+                std::string t = trimmed(cell.get<std::string>());
                 if (t.empty()) { out.errors.push_back({r, c, cell_name(r, c) + " is empty"}); continue; }
                 auto n = eval_number(t);
                 if (!n) { out.errors.push_back({r, c, cell_name(r, c) + ": " + n.error()}); continue; }

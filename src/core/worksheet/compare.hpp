@@ -13,6 +13,9 @@
 
 namespace tl::ws {
 
+// Typed text without the white space around it ("  1/2 " -> "1/2").
+std::string trimmed(const std::string& s);
+
 // |a - b| <= tol.abs + tol.rel * |b| (false for anything not finite)
 bool close(double a, double b, const Tolerance& tol);
 

@@ -13,32 +13,12 @@
 #include "worksheet/render.hpp"
 #include "worksheet/validate.hpp"
 #include "worksheet/model.hpp"
+#include "ws_test_util.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace tl::ws;
-
-namespace {
-
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
-
-const fs::path kShipped = fs::path(TL_SOURCE_DIR) / "worksheets";
-const fs::path kBad = fs::path(TL_SOURCE_DIR) / "tests" / "worksheets-bad";
-
-std::vector<fs::path> shipped() {
-    std::vector<fs::path> out;
-    for (const auto& e : fs::directory_iterator(kShipped))
-        if (e.path().extension() == ".json" && e.path().filename() != "index.json") out.push_back(e.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-}  // namespace
+using namespace tl::ws::test;
 
 TEST(Worksheet, ShippedWorksheetsAreValid) {
     auto files = shipped();

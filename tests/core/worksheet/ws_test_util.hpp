@@ -3,6 +3,10 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -52,6 +56,23 @@ inline Worksheet point_ws(const std::string& expr, const json& to, bool homogene
     json s = {{"kind", "point"}, {"title", "p"}, {"prompt", "p"}, {"answer", {{"apply", expr}, {"to", to}}},
               {"homogeneous", homogeneous}};
     return one_step(s);
+}
+
+// ---- the shipped worksheets and the broken ones (tests/worksheets-bad) ------------------------------
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+inline const std::filesystem::path kShipped = std::filesystem::path(TL_SOURCE_DIR) / "worksheets";
+inline const std::filesystem::path kBad = std::filesystem::path(TL_SOURCE_DIR) / "tests" / "worksheets-bad";
+inline std::vector<std::filesystem::path> shipped() {
+    std::vector<std::filesystem::path> out;
+    for (const auto& e : std::filesystem::directory_iterator(kShipped))
+        if (e.path().extension() == ".json" && e.path().filename() != "index.json") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 }  // namespace tl::ws::test
