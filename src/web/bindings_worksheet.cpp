@@ -1,4 +1,4 @@
-// bindings_worksheet.cpp — embind bindings of the worksheet core for the player (web/js/worksheet-player.js).
+// bindings_worksheet.cpp — embind bindings of the worksheet core for the player (web/js/worksheet/).
 //
 // Design: the player keeps the worksheet file's text (fetched from worksheets/<file>) and passes it
 // back on every call; the core parses it each time (files are a few KB, parsing takes well under a
