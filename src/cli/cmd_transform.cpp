@@ -48,8 +48,8 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 void print_report(const std::string& title, const tl::Mat3& m) {
     const tl::Classification c = tl::classify(m);
     if (!title.empty()) std::cout << title << "\n";
-    std::cout << tl::matrix_text(m, "  ");
-    std::cout << "det:       " << tl::display_number(tl::det(m)) << "\n";
+    std::cout << tl::display_matrix(m, "  ");
+    std::cout << "det:       " << tl::det_text(m) << "\n";
     std::cout << "class:     " << tl::kind_name(c.kind) << (c.reflection ? " (with a reflection)" : "") << "\n";
     std::cout << "preserves: " << (c.preserves.empty() ? "nothing (not invertible)" : join(c.preserves, ", ")) << "\n";
     std::cout << c.summary << "\n";
@@ -172,8 +172,13 @@ void tl::cli::register_transform_commands(CLI::App& app) {
                 return;
             }
             const Vec3 in(v[0], v[1], v[2]);
-            json j = image_report(m, in);
+            auto rep = image_report(m, in);
+            if (!rep) {
+                bad("apply", rep.error());
+                return;
+            }
             if (a->json) {
+                json j = *rep;
                 j["matrix"] = matrix_rows_json(m);
                 std::cout << j.dump() << "\n";
                 return;
@@ -196,7 +201,7 @@ void tl::cli::register_transform_commands(CLI::App& app) {
         auto a = std::make_shared<ExprArgs>();
         auto tol = std::make_shared<double>(1e-9);
         auto* s = add_expr_command(app, "classify", "class of a transform (identity, rigid, similarity, linear, affine, projective, degenerate) and what it preserves", a);
-        s->add_option("--tol", *tol, "tolerance for the comparisons (default 1e-9)");
+        s->add_option("--tol", *tol, "the one tolerance of the scale-free tests (README: classes and invertibility; default 1e-9)");
         s->callback([a, tol] {
             Mat3 m;
             if (!eval_or_report("classify", a->expr, m)) return;
@@ -206,12 +211,8 @@ void tl::cli::register_transform_commands(CLI::App& app) {
             }
             const Classification c = classify(m, *tol);
             if (a->json) {
-                json j = transform_report(m, *tol);
+                json j = classify_report(m, *tol);
                 j["expression"] = normalize_transform(a->expr);
-                j["is_rigid"] = c.is_rigid;
-                j["is_similarity"] = c.is_similarity;
-                j["is_affine"] = c.is_affine;
-                j["is_linear"] = c.is_linear;
                 std::cout << j.dump() << "\n";
                 return;
             }
@@ -227,16 +228,21 @@ void tl::cli::register_transform_commands(CLI::App& app) {
         s->callback([a] {
             Mat3 m;
             if (!eval_or_report("decompose", a->expr, m)) return;
+            auto rep = decomposition_report(m);
+            if (!rep) {
+                bad("decompose", rep.error());
+                return;
+            }
             if (a->json) {
-                json j = decomposition_report(m);
+                json j = *rep;
                 j["matrix"] = matrix_rows_json(m);
                 j["expression"] = normalize_transform(a->expr);
                 std::cout << j.dump() << "\n";
                 return;
             }
-            const Decomposition d = decompose(m);
+            const Decomposition d = decompose(m).value();  // succeeded above
             auto f = [](double x) { return display_number(x); };
-            std::cout << matrix_text(m, "  ");
+            std::cout << display_matrix(m, "  ");
             std::cout << "SVD:    A = R(" << f(d.svd_alpha_deg) << ") S(" << f(d.sigma1) << ", " << f(d.sigma2) << ") R("
                       << f(d.svd_beta_deg) << ")\n";
             std::cout << "polar:  A = Q P, Q = " << (d.reflection ? "R(" + f(d.rotation_deg) + ") Rx" : "R(" + f(d.rotation_deg) + ")")
@@ -275,23 +281,15 @@ void tl::cli::register_transform_commands(CLI::App& app) {
                     return;
                 }
             }
-            Result<Mat3> r = n == 3 ? solve_affine({pp[0], pp[1], pp[2]}) : solve_projective({pp[0], pp[1], pp[2], pp[3]});
+            auto r = solve_pairs(pp);
             if (!r) {
                 bad("solve", r.error());
                 return;
             }
-            if (a->json) {
-                json j = transform_report(*r);
-                j["kind"] = n == 3 ? "affine" : "projective";
-                json pj = json::array();
-                for (const auto& p : pp)
-                    pj.push_back({{"from", {no_negative_zero(p.from.x), no_negative_zero(p.from.y)}},
-                                  {"to", {no_negative_zero(p.to.x), no_negative_zero(p.to.y)}}});
-                j["pairs"] = pj;
-                std::cout << j.dump() << "\n";
-            } else {
+            if (a->json)
+                std::cout << solve_report(pp, *r).dump() << "\n";
+            else
                 print_report(n == 3 ? "affine map from 3 pairs:" : "homography from 4 pairs (scaled so that m22 = 1 where possible):", *r);
-            }
         });
     }
 }

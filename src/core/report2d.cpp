@@ -1,106 +1,256 @@
-// report2d.cpp — JSON and text shapes of the 2D engine's answers; see report2d.hpp.
+// report2d.cpp — JSON shapes of the 2D engine's answers and the page's JSON API; see report2d.hpp.
 #include "report2d.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "expr.hpp"
 
 namespace tl {
 
+using nlohmann::json;
+
 double no_negative_zero(double v) { return v == 0 ? 0.0 : v; }
 
-nlohmann::json matrix_rows_json(const Mat3& m) {
-    nlohmann::json rows = nlohmann::json::array();
+namespace {
+json pair_json(double x, double y) { return json{no_negative_zero(x), no_negative_zero(y)}; }
+json triple_json(Vec3 v) { return json{no_negative_zero(v.x), no_negative_zero(v.y), no_negative_zero(v.z)}; }
+json det_json(const Mat3& m) {
+    const double d = det(m);
+    return std::isfinite(d) ? json(d) : json(nullptr);
+}
+}  // namespace
+
+json matrix_rows_json(const Mat3& m) {
+    json rows = json::array();
     for (int r = 0; r < 3; ++r)
         rows.push_back({no_negative_zero(at(m, r, 0)), no_negative_zero(at(m, r, 1)), no_negative_zero(at(m, r, 2))});
     return rows;
 }
 
-nlohmann::json transform_report(const Mat3& m, double tol) {
+json transform_report(const Mat3& m, double tol) {
     const Classification c = classify(m, tol);
-    nlohmann::json j;
+    json j;
     j["matrix"] = matrix_rows_json(m);
-    j["det"] = no_negative_zero(det(m));
+    j["det"] = det_json(m);
+    if (j["det"].is_null()) j["det_overflows"] = true;
     j["class"] = kind_name(c.kind);
     j["preserves"] = c.preserves;
     j["reflection"] = c.reflection;
     j["invertible"] = c.invertible;
     j["summary"] = c.summary;
+    const Conditioning cd = all_finite(m) ? conditioning(m, tol) : Conditioning{};
+    j["rcond"] = no_negative_zero(cd.rcond);
+    j["rank"] = cd.rank;
     return j;
 }
 
-nlohmann::json image_report(const Mat3& m, Vec3 input) {
+json classify_report(const Mat3& m, double tol) {
+    const Classification c = classify(m, tol);
+    json j = transform_report(m, tol);
+    j["is_rigid"] = c.is_rigid;
+    j["is_similarity"] = c.is_similarity;
+    j["is_affine"] = c.is_affine;
+    j["is_linear"] = c.is_linear;
+    j["tol"] = tol;
+    return j;
+}
+
+Result<json> image_report(const Mat3& m, Vec3 input) {
     const Image im = apply(m, input);
-    nlohmann::json j;
-    j["input"] = {no_negative_zero(input.x), no_negative_zero(input.y), no_negative_zero(input.z)};
-    j["homogeneous"] = {no_negative_zero(im.homogeneous.x), no_negative_zero(im.homogeneous.y), no_negative_zero(im.homogeneous.z)};
+    if (im.vanishes)
+        return Result<json>::fail(Errc::Singular, "the image is (0, 0, 0), which is no point and no direction: the matrix is "
+                                                  "singular and sends this input nowhere");
+    if (!std::isfinite(im.homogeneous.x) || !std::isfinite(im.homogeneous.y) || !std::isfinite(im.homogeneous.z))
+        return Result<json>::fail(Errc::Range, "the image is beyond double precision (above about 1.8e308): scale the "
+                                               "matrix or the point");
+    json j;
+    j["input"] = triple_json(input);
+    j["homogeneous"] = triple_json(im.homogeneous);
     j["at_infinity"] = im.at_infinity;
     if (im.at_infinity) {
         j["point"] = nullptr;
-        j["direction"] = {no_negative_zero(im.direction.x), no_negative_zero(im.direction.y)};
+        j["direction"] = pair_json(im.direction.x, im.direction.y);
     } else {
-        j["point"] = {no_negative_zero(im.point.x), no_negative_zero(im.point.y)};
+        j["point"] = pair_json(im.point.x, im.point.y);
         j["direction"] = nullptr;
     }
     return j;
 }
 
-nlohmann::json decomposition_report(const Mat3& m) {
-    const Decomposition d = decompose(m);
-    auto m2 = [](const Mat2& a) {
-        return nlohmann::json{{no_negative_zero(a[0][0]), no_negative_zero(a[1][0])},
-                              {no_negative_zero(a[0][1]), no_negative_zero(a[1][1])}};
-    };
-    nlohmann::json j;
+Result<json> decomposition_report(const Mat3& m) {
+    auto r = decompose(m);
+    if (!r) return Result<json>(r.err());
+    const Decomposition& d = *r;
+    auto m2 = [](const Mat2& a) { return json{pair_json(a[0][0], a[1][0]), pair_json(a[0][1], a[1][1])}; };
+    json j;
     j["polar"] = {{"Q", m2(d.polar_q)}, {"P", m2(d.polar_p)}, {"rotation_deg", no_negative_zero(d.rotation_deg)},
                   {"reflection", d.reflection}};
     j["svd"] = {{"alpha_deg", no_negative_zero(d.svd_alpha_deg)}, {"sigma1", no_negative_zero(d.sigma1)},
                 {"sigma2", no_negative_zero(d.sigma2)}, {"beta_deg", no_negative_zero(d.svd_beta_deg)}};
-    nlohmann::json e = {{"real", d.eigen_real}};
+    json e = {{"real", d.eigen_real}};
     if (d.eigen_real) {
-        e["values"] = {no_negative_zero(d.eigenvalues[0]), no_negative_zero(d.eigenvalues[1])};
-        e["vectors"] = {{no_negative_zero(d.eigenvectors[0].x), no_negative_zero(d.eigenvectors[0].y)},
-                        {no_negative_zero(d.eigenvectors[1].x), no_negative_zero(d.eigenvectors[1].y)}};
+        e["values"] = pair_json(d.eigenvalues[0], d.eigenvalues[1]);
+        e["vectors"] = {pair_json(d.eigenvectors[0].x, d.eigenvectors[0].y), pair_json(d.eigenvectors[1].x, d.eigenvectors[1].y)};
         e["diagonalizable"] = d.eigen_diagonalizable;
     }
     j["eigen"] = e;
     j["rotation_shear"] = {{"theta_deg", no_negative_zero(d.theta_deg)}, {"scale_x", no_negative_zero(d.scale_x)},
                            {"scale_y", no_negative_zero(d.scale_y)}, {"shear", no_negative_zero(d.shear)}};
-    j["translation"] = {no_negative_zero(d.translation.x), no_negative_zero(d.translation.y)};
+    j["translation"] = pair_json(d.translation.x, d.translation.y);
     return j;
 }
 
-std::string display_number(double v, double scale) {
-    if (!std::isfinite(v)) return format_number(v);
-    if (std::fabs(v) < 1e-12 * std::max(scale, 1e-300)) return "0";
-    const std::string full = format_number(v);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.12g", v);
-    auto shorter = eval_number(buf);  // re-read through the locale-independent path
-    if (!shorter.ok()) return full;
-    std::string s = format_number(shorter.value());
-    return s.size() < full.size() ? s : full;
+Result<Mat3> solve_pairs(const std::vector<PointPair>& pp, double tol) {
+    if (pp.size() != 3 && pp.size() != 4)
+        return Result<Mat3>::fail(Errc::Invalid, "expected 3 pairs (affine) or 4 pairs (projective), got " + std::to_string(pp.size()));
+    return pp.size() == 3 ? solve_affine({pp[0], pp[1], pp[2]}, tol) : solve_projective({pp[0], pp[1], pp[2], pp[3]}, tol);
 }
 
-std::string matrix_text(const Mat3& m, const std::string& indent) {
-    double scale = 0;
-    for (double v : to_rows(m)) scale = std::max(scale, std::fabs(v));
-    std::string cell[3][3];
-    size_t width[3] = {0, 0, 0};
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            cell[r][c] = display_number(at(m, r, c), scale);
-            width[c] = std::max(width[c], cell[r][c].size());
-        }
-    std::string out;
-    for (int r = 0; r < 3; ++r) {
-        out += indent + "[";
-        for (int c = 0; c < 3; ++c) out += " " + std::string(width[c] - cell[r][c].size(), ' ') + cell[r][c];
-        out += " ]\n";
-    }
-    return out;
+json solve_report(const std::vector<PointPair>& pp, const Mat3& solved) {
+    json j = transform_report(solved);
+    j["kind"] = pp.size() == 3 ? "affine" : "projective";
+    json pj = json::array();
+    for (const auto& p : pp) pj.push_back({{"from", pair_json(p.from.x, p.from.y)}, {"to", pair_json(p.to.x, p.to.y)}});
+    j["pairs"] = pj;
+    return j;
 }
+
+std::string errc_name(Errc c) {
+    switch (c) {
+        case Errc::Invalid: return "invalid";
+        case Errc::Syntax: return "syntax";
+        case Errc::Domain: return "domain";
+        case Errc::Singular: return "singular";
+        case Errc::Degenerate: return "degenerate";
+        case Errc::Range: return "range";
+        case Errc::Budget: return "budget";
+        case Errc::NotFound: return "not_found";
+        case Errc::Policy: return "policy";
+    }
+    return "invalid";
+}
+
+json error_json(const Error& e) { return json{{"error", e.message}, {"code", errc_name(e.code)}, {"column", e.column}}; }
+
+std::string det_text(const Mat3& m) {
+    const double d = det(m);
+    if (!std::isfinite(d)) return "too large for double precision (above about 1.8e308)";
+    if (d == 0 && all_finite(m) && conditioning(m).invertible())
+        return "0 in double precision (it underflows: below about 1e-308), although the matrix is invertible";
+    return display_number(d);
+}
+
+// ---- page API ------------------------------------------------------------------------------------------
+namespace api2d {
+namespace {
+
+std::string fail(Errc code, const std::string& message, int column = -1) {
+    return error_json(Error{code, message, column}).dump();
+}
+
+// A JSON array of 9 finite numbers (rows first) -> Mat3.
+Result<Mat3> read_matrix(const std::string& text, const std::string& what = "") {
+    const json j = json::parse(text, nullptr, false);
+    const std::string pre = what.empty() ? "" : what + ": ";
+    if (j.is_discarded() || !j.is_array()) return Result<Mat3>::fail(Errc::Invalid, pre + "expected a matrix as an array of 9 numbers (rows first)");
+    if (j.size() != 9) return Result<Mat3>::fail(Errc::Invalid, pre + "expected 9 matrix entries, got " + std::to_string(j.size()));
+    std::array<double, 9> r{};
+    for (size_t i = 0; i < 9; ++i) {
+        if (!j[i].is_number() || !std::isfinite(j[i].get<double>()))
+            return Result<Mat3>::fail(Errc::Invalid, pre + "matrix entry row " + std::to_string(i / 3 + 1) + ", column " +
+                                                         std::to_string(i % 3 + 1) + " is not a finite number");
+        r[i] = j[i].get<double>();
+    }
+    return from_rows(r);
+}
+
+std::string matrix_only(const Mat3& m) {
+    if (!all_finite(m)) return fail(Errc::Range, "the result is beyond double precision (above about 1.8e308): scale the matrices");
+    return json{{"matrix", matrix_rows_json(m)}}.dump();
+}
+
+}  // namespace
+
+std::string eval_transform(const std::string& text) {
+    auto r = tl::eval_transform(text);
+    if (!r) return error_json(r.err()).dump();
+    if (!all_finite(*r)) return fail(Errc::Range, "the matrix is beyond double precision");
+    return json{{"matrix", matrix_rows_json(*r)}, {"expression", normalize_transform(text)}}.dump();
+}
+
+std::string eval_number(const std::string& text) {
+    auto r = tl::eval_number(text);
+    if (!r) return error_json(r.err()).dump();
+    if (!std::isfinite(*r)) return fail(Errc::Range, "the value is beyond double precision");
+    return json{{"value", no_negative_zero(*r)}}.dump();
+}
+
+std::string det(const std::string& matrix) {
+    auto m = read_matrix(matrix);
+    if (!m) return error_json(m.err()).dump();
+    json j{{"det", det_json(*m)}};
+    if (j["det"].is_null()) j["det_overflows"] = true;
+    return j.dump();
+}
+
+std::string compose(const std::string& first, const std::string& then) {
+    auto a = read_matrix(first, "first");
+    if (!a) return error_json(a.err()).dump();
+    auto b = read_matrix(then, "then");
+    if (!b) return error_json(b.err()).dump();
+    return matrix_only(tl::compose(*a, *b));
+}
+
+std::string invert(const std::string& matrix) {
+    auto m = read_matrix(matrix);
+    if (!m) return error_json(m.err()).dump();
+    auto inv = inverse(*m);
+    if (!inv) return error_json(inv.err()).dump();
+    return transform_report(*inv).dump();
+}
+
+std::string apply(const std::string& matrix, double x, double y, double w) {
+    auto m = read_matrix(matrix);
+    if (!m) return error_json(m.err()).dump();
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(w)) return fail(Errc::Invalid, "the point is not finite");
+    if (x == 0 && y == 0 && w == 0) return fail(Errc::Invalid, "(0, 0, 0) is not a point: at least one of x, y, w must be non-zero");
+    auto r = image_report(*m, Vec3(x, y, w));
+    return r ? r->dump() : error_json(r.err()).dump();
+}
+
+std::string classify(const std::string& matrix) {
+    auto m = read_matrix(matrix);
+    if (!m) return error_json(m.err()).dump();
+    return classify_report(*m).dump();
+}
+
+std::string decompose(const std::string& matrix) {
+    auto m = read_matrix(matrix);
+    if (!m) return error_json(m.err()).dump();
+    auto r = decomposition_report(*m);
+    return r ? r->dump() : error_json(r.err()).dump();
+}
+
+std::string solve(const std::string& pairs) {
+    const json j = json::parse(pairs, nullptr, false);
+    if (j.is_discarded() || !j.is_array() || (j.size() != 3 && j.size() != 4))
+        return fail(Errc::Invalid, "expected 3 or 4 point pairs [x, y, u, v]");
+    std::vector<PointPair> pp;
+    for (size_t i = 0; i < j.size(); ++i) {
+        const json& p = j[i];
+        bool good = p.is_array() && p.size() == 4;
+        double q[4] = {0, 0, 0, 0};
+        for (size_t k = 0; good && k < 4; ++k) {
+            good = p[k].is_number() && std::isfinite(p[k].get<double>());
+            if (good) q[k] = p[k].get<double>();
+        }
+        if (!good) return fail(Errc::Invalid, "pair " + std::to_string(i + 1) + " is not four finite numbers [x, y, u, v]");
+        pp.push_back(PointPair{Vec2(q[0], q[1]), Vec2(q[2], q[3])});
+    }
+    auto r = solve_pairs(pp);
+    return r ? solve_report(pp, *r).dump() : error_json(r.err()).dump();
+}
+
+}  // namespace api2d
 
 }  // namespace tl

@@ -5,9 +5,9 @@
 //   2. Constructors (identity, T, R, S, reflections, shears, affine, projective)
 //   3. Applying to points and directions, homogenizing
 //   4. Composition and inverse
-//   5. Classification
-//   6. Decompositions of the linear part
-//   7. Solving from point pairs
+//   5. Numerics: the one tolerance and the scale-free measures behind invertibility and classes
+// and, included at the end so that callers keep one include: classify.hpp (classes and preserved
+// properties), decompose.hpp (decompositions of the linear part), solve.hpp (maps from point pairs).
 //
 // Conventions: column vectors, p' = M p. Positive angles turn counter-clockwise (y up).
 // GLM stores matrices column-major (m[col][row]); always use at()/set()/from_rows() so that
@@ -67,12 +67,15 @@ Mat3 projective(const std::array<double, 9>& rows);   // any 3x3, rows as printe
 // ---- 3. Applying ---------------------------------------------------------------------------------
 // The result of mapping a homogeneous vector back to the plane.
 struct Image {
-    bool at_infinity = false;  // w == 0 (|w| below tolerance): a direction, never divided
+    bool at_infinity = false;  // w is 0 (or below the rounding error of its own computation): a direction
+    bool vanishes = false;     // the image is (0, 0, 0): a singular matrix sends the input nowhere
     Vec2 point{0.0};           // x/w, y/w when finite
     Vec2 direction{0.0};       // (x, y) when at infinity
     Vec3 homogeneous{0.0};     // the raw (x, y, w)
 };
-Image homogenize(Vec3 h, double tol = 1e-12);
+// w counts as 0 when |w| <= w_noise (apply() passes the rounding-error bound of the w it computed), or when
+// x/w or y/w overflows.
+Image homogenize(Vec3 h, double w_noise = 0);
 Image apply_point(const Mat3& m, Vec2 p);              // w = 1
 Vec2 apply_direction(const Mat3& m, Vec2 d);           // w = 0: linear part only (affine M)
 Image apply(const Mat3& m, Vec3 h);                    // any w
@@ -80,65 +83,45 @@ Image apply(const Mat3& m, Vec3 h);                    // any w
 // ---- 4. Composition and inverse --------------------------------------------------------------------
 // then_(first) : "first `first`, then `then`" = then * first.
 Mat3 compose(const Mat3& first, const Mat3& then);
-// Inverse. Special cases named in the lecture are taken exactly (a rotation's inverse is its
-// transpose; T(t) -> T(-t); S(s) -> S(1/s)). Singular (|det| < tol): an error saying why, e.g.
-// "not invertible: det = 0 (e.g. scale by 0)". Never NaN or Inf.
-// |det| is compared with tol * (largest |entry|)^3, so k*M behaves like M.
-Result<Mat3> inverse(const Mat3& m, double tol = 1e-12);
-double det(const Mat3& m);                             // never -0
+// Inverse, refused by the one rule of section 5 (conditioning(m, tol).invertible()): error code
+// Errc::Singular with a message saying why ("not invertible: det = 0; it collapses the whole plane onto a
+// single point, ..."). Special cases named in the lecture are taken exactly (a rotation's inverse is its
+// transpose; T(t) -> T(-t); S(s) -> S(1/s)); otherwise the affine inverse is [A^-1, -A^-1 t / w; 0, 1/w] on the
+// scaled 2x2, and a projective one Gaussian elimination with partial pivoting on M / max|m_ij| plus one
+// step of iterative refinement (|M M^-1 - I| about 1e-16 times the condition number). When the exact
+// inverse overflows, a non-zero multiple of it (the same transform) is returned; when no multiple fits in
+// double precision: Errc::Range. Never NaN or Inf.
+Result<Mat3> inverse(const Mat3& m, double tol = 1e-9);
+double det(const Mat3& m);                             // never -0; may overflow to inf (display says so)
 
-// ---- 5. Classification -----------------------------------------------------------------------------
-// The chain identity ⊂ rigid ⊂ similarity ⊂ affine ⊂ projective, with linear beside it
-// (affine with no translation). kind is the most specific of, in this order: identity, rigid,
-// similarity, linear, affine, projective; degenerate when not invertible.
-enum class Kind { Identity, Rigid, Similarity, Linear, Affine, Projective, Degenerate };
-std::string kind_name(Kind k);                         // "identity", "rigid", ... lower case
-
-// Property names (cumulative, strongest first): "every point" (identity), "lengths", "angles",
-// "ratios of lengths", "areas" (|det| = 1), "parallel lines", "ratios along a line", "ratios of areas",
-// "straight lines", "cross-ratios" (projective only), "orientation" (affine, det > 0), "the origin" (fixed).
-// A matrix and any non-zero multiple of it are the same transform (7*I is the identity). Degenerate:
-// not invertible (same test as inverse()); the summary says whether the plane collapses onto a line or a point.
-// For a projective matrix `reflection` describes the orientation near the origin.
-struct Classification {
-    Kind kind = Kind::Projective;
-    bool is_rigid = false, is_similarity = false, is_affine = false, is_linear = false;
-    bool reflection = false;                           // det < 0 (orientation reversed)
-    bool invertible = true;
-    std::vector<std::string> preserves;                // e.g. "lengths", "angles", "parallel lines", "straight lines"
-    std::string summary;                               // one sentence for the UI
+// ---- 5. Numerics: one tolerance, scale-free measures ---------------------------------------------------
+// A homogeneous matrix is defined up to a non-zero factor, so every decision below is unchanged when M is
+// multiplied by any k != 0 (and none of them depends on how far a translation moves the plane):
+//   affine     the bottom row (g, h, w) has |g|, |h| <= tol * |w| and w != 0
+//   rcond      affine: sigma_min / sigma_max of the linear part A (a translation never makes a map singular);
+//              otherwise: sigma_min / sigma_max of the whole 3x3 (its reciprocal condition number)
+//   invertible rcond > tol  (the one refusal rule for inverse(), classify() and solve's results)
+//   rank       the number of singular values of the 3x3 above tol * sigma_max (affine: 1 + rank of A)
+// tol is the one documented tolerance (kTol = 1e-9 by default; `transformlab classify --tol` sets it).
+constexpr double kTol = 1e-9;
+struct Conditioning {
+    bool affine = false;
+    double rcond = 0;                                  // in [0, 1]
+    int rank = 0;                                      // 0..3
+    double tol = kTol;
+    bool invertible() const { return rcond > tol; }
 };
-Classification classify(const Mat3& m, double tol = 1e-9);
-
-// ---- 6. Decompositions of the linear part A = upper-left 2x2 ---------------------------------------
-struct Decomposition {
-    // polar: A = Q * P, Q orthogonal (rotation, or reflection when det < 0), P symmetric positive semi-definite
-    Mat2 polar_q{1.0}, polar_p{1.0};
-    double rotation_deg = 0;                           // angle of Q (its rotation part)
-    // SVD: A = R(alpha) * diag(sigma1, sigma2) * R(beta), sigma1 >= |sigma2|; sigma2 < 0 iff det < 0
-    double svd_alpha_deg = 0, sigma1 = 1, sigma2 = 1, svd_beta_deg = 0;
-    // eigen: real eigenvalues and unit eigenvectors when they exist
-    bool eigen_real = false;
-    std::array<double, 2> eigenvalues{0, 0};
-    std::array<Vec2, 2> eigenvectors{Vec2(1, 0), Vec2(0, 1)};
-    // A = R(theta) * [sx k; 0 sy]: rotation angle, scale factors and shear
-    double theta_deg = 0, scale_x = 1, scale_y = 1, shear = 0;
-    // additions
-    bool reflection = false;                           // det A < 0: polar_q is a reflection, Q = R(rotation_deg) * diag(1, -1)
-    bool eigen_diagonalizable = false;                 // two independent real eigenvectors (false for a shear)
-    Vec2 translation{0.0};                             // (m02, m12) after scaling so that m22 = 1
-};
-// m is first scaled so that m22 = 1 (when m22 != 0). Non-finite input gives the default (identity) values.
-Decomposition decompose(const Mat3& m);
-
-// ---- 7. Solving from point pairs ------------------------------------------------------------------------
-struct PointPair { Vec2 from, to; };
-// The affine map taking 3 points to 3 images. Error when the 3 source points are collinear or repeated
-// (the message names them: "source points 1, 2 and 3 are collinear ..."). Images may coincide (the
-// answer is then a degenerate but unique map).
-Result<Mat3> solve_affine(const std::array<PointPair, 3>& pairs, double tol = 1e-12);
-// The homography taking 4 points to 4 images, scaled so m22 = 1 where possible (else unit norm).
-// Error when 3 of the 4 sources (or images) are collinear, or a point repeats.
-Result<Mat3> solve_projective(const std::array<PointPair, 4>& pairs, double tol = 1e-12);
+Conditioning conditioning(const Mat3& m, double tol = kTol);   // precondition: all_finite(m)
+// Singular values of the 3x3 divided by the largest one (1 >= s1 >= s2 >= 0; all 0 for the zero matrix),
+// by one-sided Jacobi on M / max|m_ij| (no overflow, small ones accurate to about 1e-16 of the largest).
+std::array<double, 3> relative_singular_values(const Mat3& m);
+double max_abs(const Mat3& m);                         // largest |entry|
+// What a singular matrix does to the plane: "it collapses the whole plane onto a line", "... onto a single
+// point", or "it is the zero matrix, ...".
+std::string collapse_text(const Mat3& m, double tol = kTol);
 
 }  // namespace tl
+
+#include "classify.hpp"
+#include "decompose.hpp"
+#include "solve.hpp"

@@ -3,6 +3,8 @@
 // bad input (exit 2, message on stderr naming the problem).
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_util.hpp"
@@ -210,4 +212,101 @@ TEST(TransformCli, SolveBadInput) {
     expect_bad(run_cli({"solve", "0,0->1", "1,0->2,2", "0,1->0,0"}), "pair 1 \"0,0->1\": the image point needs 2 coordinates");
     expect_bad(run_cli({"solve", "0,0,0->1,1", "1,0->2,2", "0,1->0,0"}), "more than 2 coordinates");
     expect_bad(run_cli({"solve", "0,0->1,1", "1,q->2,2", "0,1->0,0"}), "pair 2 \"1,q->2,2\": source y \"q\": column 1: unknown name 'q'");
+}
+
+// ---- extreme inputs (issue 9): no NaN, inf or stray null anywhere, human or JSON ---------------------------
+namespace {
+// "nan" / "inf" as a word of their own, in any case ("infinity" in a sentence is fine).
+bool names_nan_or_inf(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    auto word_at = [&](size_t p, size_t n) {
+        return (p == 0 || !std::isalpha(static_cast<unsigned char>(s[p - 1]))) &&
+               (p + n >= s.size() || !std::isalpha(static_cast<unsigned char>(s[p + n])));
+    };
+    for (size_t p = s.find("nan"); p != std::string::npos; p = s.find("nan", p + 1))
+        if (word_at(p, 3)) return true;
+    for (size_t p = s.find("inf"); p != std::string::npos; p = s.find("inf", p + 1))
+        if (word_at(p, 3)) return true;
+    return false;
+}
+// nulls only where the README's JSON schema allows them: "point"/"direction" of apply (one of them), "det" when
+// "det_overflows" says so.
+void expect_documented_nulls(const json& j, const std::string& where, const std::string& key = "") {
+    if (j.is_null()) {
+        EXPECT_TRUE(key == "point" || key == "direction" || key == "det") << where << ": null at " << key;
+        return;
+    }
+    if (j.is_object()) {
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            if (it.key() == "det" && it.value().is_null()) EXPECT_TRUE(j.value("det_overflows", false)) << where;
+            expect_documented_nulls(it.value(), where, it.key());
+        }
+    }
+    if (j.is_array())
+        for (const auto& v : j) expect_documented_nulls(v, where, key);
+}
+}  // namespace
+
+TEST(TransformCli, ExtremeInputsNeverShowNanInfOrStrayNull) {
+    const std::vector<std::string> vals = {"5e-324", "1e-300", "1e-13", "1e13", "1e300", "-1e300", "1.7e308"};
+    int runs = 0, answered = 0;
+    for (const auto& a : vals) {
+        const std::vector<std::string> exprs = {"S(" + a + ")", "S(" + a + ", 1)", "T(" + a + ", " + a + ")",
+                                                "[" + a + " 0 0; 0 " + a + " 0; 0 0 " + a + "]",
+                                                "M(" + a + ", 1, 0, 1, " + a + ", 0, 1, 1, 1)", "R(30) S(" + a + ")"};
+        std::vector<std::vector<std::string>> cmds;
+        for (const auto& e : exprs) {
+            for (const char* c : {"eval", "invert", "classify", "decompose"}) cmds.push_back({c, e});
+            cmds.push_back({"apply", e, "1", "1"});
+            cmds.push_back({"apply", e, "--", a, a, "0"});
+        }
+        cmds.push_back({"solve", "0,0->0,0", "1,0->" + a + ",0", "0,1->0," + a});
+        cmds.push_back({"solve", "0,0->0,0", a + ",0->1,0", a + "," + a + "->1,1", "0," + a + "->0,1"});
+        cmds.push_back({"apply", "S(2)", "--", a, a});
+        for (auto args : cmds) {
+            for (bool js : {false, true}) {
+                auto full = args;
+                if (js) full.insert(full.begin() + 1, "--json");
+                const auto r = run_cli(full);
+                ++runs;
+                std::string where;
+                for (const auto& x : full) where += x + " ";
+                ASSERT_TRUE(r.code == 0 || r.code == 2) << where << r.err;
+                EXPECT_FALSE(names_nan_or_inf(r.out)) << where << "\n" << r.out;
+                EXPECT_FALSE(names_nan_or_inf(r.err)) << where << "\n" << r.err;
+                if (r.code == 2) {
+                    EXPECT_FALSE(r.err.empty()) << where;
+                    continue;
+                }
+                ++answered;
+                if (js) {
+                    const json j = json::parse(r.out, nullptr, false);
+                    ASSERT_FALSE(j.is_discarded()) << where << r.out;
+                    expect_documented_nulls(j, where);
+                }
+            }
+        }
+    }
+    EXPECT_GT(answered, runs / 2);
+}
+
+TEST(TransformCli, IssueNineExamples) {
+    for (const char* e : {"T(10000,0)", "S(1e-6)", "S(1e13)"}) EXPECT_EQ(run_cli({"invert", e}).code, 0) << e;
+    EXPECT_EQ(parse_ok(run_cli({"classify", "--json", "S(1e6,1)"}))["class"], "linear");
+    EXPECT_EQ(parse_ok(run_cli({"classify", "--json", "S(1e10)"}))["class"], "similarity");
+    EXPECT_EQ(parse_ok(run_cli({"classify", "--json", "R(30) S(1e10)"}))["class"], "similarity");
+    EXPECT_EQ(parse_ok(run_cli({"classify", "--json", "--tol", "1e-5", "S(1e6,1)"}))["class"], "degenerate");
+    EXPECT_EQ(parse_ok(run_cli({"invert", "--json", "S(1e8)"}))["invertible"], true);
+    EXPECT_NE(run_cli({"apply", "S(1e-13)", "1", "1"}).out.find("(1, 1) -> (1e-13, 1e-13)"), std::string::npos);
+    EXPECT_NE(run_cli({"eval", "S(1e-7)"}).out.find("det:       1e-14"), std::string::npos);
+    expect_bad(run_cli({"apply", "S(0)", "1", "1", "0"}), "(0, 0, 0)");
+    const auto d = run_cli({"decompose", "[5e-324 0 0; 0 5e-324 0; 0 0 5e-324]"});
+    EXPECT_EQ(d.code, 0) << d.err;
+    EXPECT_NE(d.out.find("SVD:    A = R(0) S(1, 1) R(0)"), std::string::npos) << d.out;
+    const auto big = run_cli({"decompose", "S(1e155)"});
+    EXPECT_NE(big.out.find("eigen:  1e155 along (1, 0)"), std::string::npos) << big.out;
+    const auto s = parse_ok(run_cli({"solve", "--json", "1e6,1e6->0,0", "1000001,1e6->1,0", "1000001,1000001->1,1",
+                                     "1e6,1000001->0,1"}));
+    EXPECT_EQ(s["invertible"], true);
+    EXPECT_EQ(s["class"], "rigid");
 }

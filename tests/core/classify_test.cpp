@@ -147,3 +147,77 @@ TEST(Classify, PropertyRandomRigidSimilarityAffineProjective) {
         EXPECT_EQ(classify(rigid * 3.0).kind, Kind::Rigid);
     }
 }
+
+// ---- scale-free classes (issue 9): kM is the same transform as M ----------------------------------------
+namespace {
+// Random well-conditioned matrices of every class: rigid, similarity, linear, affine, projective.
+std::vector<Mat3> random_classed(std::mt19937_64& rng, int n) {
+    std::uniform_real_distribution<double> u(-1, 1), s(0.5, 2);
+    std::vector<Mat3> out;
+    for (int i = 0; i < n; ++i) {
+        const Vec2 t = random_vec(rng);
+        out.push_back(translate(t.x, t.y) * random_rotation(rng));                                     // rigid
+        out.push_back(translate(t.x, t.y) * random_rotation(rng) * scale(s(rng) + 0.1));                // similarity
+        out.push_back(random_rotation(rng) * scale(s(rng), s(rng) + 2.5) * random_rotation(rng));      // linear
+        out.push_back(translate(t.x, t.y) * random_rotation(rng) * scale(s(rng), s(rng) + 2.5));      // affine
+        Mat3 p = random_rotation(rng) * scale(s(rng), s(rng));
+        set(p, 2, 0, 0.3 * u(rng) + 0.4);
+        set(p, 2, 1, 0.3 * u(rng));
+        out.push_back(p);                                                                               // projective
+    }
+    return out;
+}
+}  // namespace
+
+TEST(Classify, PropertyEveryNonZeroMultipleHasTheSameClass) {
+    std::mt19937_64 rng(99);
+    std::uniform_real_distribution<double> expo(-9, 9);
+    int checked = 0;
+    for (const Mat3& m : random_classed(rng, 60)) {
+        const Classification c = classify(m);
+        ASSERT_NE(c.kind, Kind::Degenerate);
+        for (int rep = 0; rep < 6; ++rep) {
+            const double k = std::pow(10.0, expo(rng)) * (rep % 2 ? -1 : 1);
+            const Classification ck = classify(m * k);
+            EXPECT_EQ(kind_name(ck.kind), kind_name(c.kind)) << "k = " << k;
+            EXPECT_EQ(ck.preserves, c.preserves) << "k = " << k;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 300 * 6);
+}
+
+TEST(Classify, TranslationsAndScalesOfAnySizeKeepTheirClass) {
+    for (double t : {1e-8, 1.0, 1e4, 1e8, 1e12}) {
+        EXPECT_EQ(classify(translate(t, -t)).kind, Kind::Rigid) << t;
+        EXPECT_TRUE(inverse(translate(t, -t)).ok()) << t;
+    }
+    for (double s : {1e-8, 1e-6, 1e-3, 2.0, 1e6, 1e10, 1e12}) {
+        EXPECT_EQ(classify(scale(s)).kind, Kind::Similarity) << s;
+        EXPECT_EQ(classify(rotate(Angle::deg(30)) * scale(s)).kind, Kind::Similarity) << s;
+        const auto inv = inverse(scale(s));
+        ASSERT_TRUE(inv.ok()) << s;
+        EXPECT_EQ(classify(*inv).kind, Kind::Similarity) << "the inverse of S(" << s << ") is invertible too";
+    }
+    // non-uniform: condition number s, linear up to the tolerance's 1e9
+    for (double s : {1e-8, 1e-6, 1e6, 1e8}) EXPECT_EQ(classify(scale(s, 1)).kind, Kind::Linear) << s;
+    EXPECT_EQ(classify(scale(1e10, 1)).kind, Kind::Degenerate);
+    // 1e-110 times the identity is the identity
+    EXPECT_EQ(classify(from_rows({1e-110, 0, 0, 0, 1e-110, 0, 0, 0, 1e-110})).kind, Kind::Identity);
+}
+
+TEST(Classify, TolSetsTheOneRule) {
+    // S(1e6, 1): sigma_min / sigma_max = 1e-6
+    EXPECT_EQ(classify(scale(1e6, 1)).kind, Kind::Linear);
+    EXPECT_EQ(classify(scale(1e6, 1), 1e-5).kind, Kind::Degenerate);
+    EXPECT_FALSE(inverse(scale(1e6, 1), 1e-5).ok());
+    EXPECT_EQ(inverse(scale(1e6, 1), 1e-5).code(), Errc::Singular);
+    // a rotation by 1e-4 degrees is the identity at tol 1e-3, not at the default
+    EXPECT_EQ(classify(rotate(Angle::deg(1e-4))).kind, Kind::Rigid);
+    EXPECT_EQ(classify(rotate(Angle::deg(1e-4)), 1e-3).kind, Kind::Identity);
+    // projective matrices follow the same rule on the whole 3x3
+    const Mat3 p = from_rows({1, 0, 0, 0, 1e-7, 0, 0.5, 0, 1});
+    EXPECT_EQ(classify(p).kind, Kind::Projective);
+    EXPECT_EQ(classify(p, 1e-6).kind, Kind::Degenerate);
+    EXPECT_TRUE(has(classify(translate(1, 2)), "cross-ratios"));
+}

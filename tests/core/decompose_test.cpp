@@ -27,7 +27,7 @@ double diff(const Mat2& a, const Mat2& b) {
 }
 void check_reconstructs(const Mat3& m, double eps) {
     const Mat2 A = lin(m);
-    const Decomposition d = decompose(m);
+    const Decomposition d = decompose(m).value();
     // polar
     EXPECT_LT(diff(d.polar_q * d.polar_p, A), eps);
     EXPECT_EQ(d.polar_p[0][1], d.polar_p[1][0]);                            // symmetric
@@ -57,7 +57,7 @@ void check_reconstructs(const Mat3& m, double eps) {
 
 TEST(Decompose, LectureRotateScaleRotate) {
     const Mat3 m = rotate(Angle::deg(45)) * scale(1, 2) * rotate(Angle::deg(-45));
-    const Decomposition d = decompose(m);
+    const Decomposition d = decompose(m).value();
     EXPECT_NEAR(d.sigma1, 2, 1e-12);
     EXPECT_NEAR(d.sigma2, 1, 1e-12);
     ASSERT_TRUE(d.eigen_real);
@@ -72,25 +72,25 @@ TEST(Decompose, LectureRotateScaleRotate) {
 }
 
 TEST(Decompose, RotationScaleShearParts) {
-    const Decomposition r = decompose(rotate(Angle::deg(30)) * scale(2, 3));
+    const Decomposition r = decompose(rotate(Angle::deg(30)) * scale(2, 3)).value();
     EXPECT_NEAR(r.theta_deg, 30, 1e-12);
     EXPECT_NEAR(r.scale_x, 2, 1e-12);
     EXPECT_NEAR(r.scale_y, 3, 1e-12);
     EXPECT_NEAR(r.shear, 0, 1e-12);
     EXPECT_NEAR(r.rotation_deg, 30, 1e-12);
-    const Decomposition s = decompose(shear_x(1.5));
+    const Decomposition s = decompose(shear_x(1.5)).value();
     EXPECT_NEAR(s.shear, 1.5, 1e-15);
     EXPECT_NEAR(s.theta_deg, 0, 1e-15);
     EXPECT_TRUE(s.eigen_real);
     EXPECT_FALSE(s.eigen_diagonalizable);  // a shear has one eigen direction
     EXPECT_NEAR(s.eigenvalues[0], 1, 1e-15);
-    const Decomposition rot90 = decompose(rotate(Angle::deg(90)));
+    const Decomposition rot90 = decompose(rotate(Angle::deg(90))).value();
     EXPECT_FALSE(rot90.eigen_real);
     EXPECT_NEAR(rot90.rotation_deg, 90, 1e-12);
-    const Decomposition refl = decompose(reflect_x());
+    const Decomposition refl = decompose(reflect_x()).value();
     EXPECT_TRUE(refl.reflection);
     EXPECT_NEAR(refl.sigma2, -1, 1e-15);
-    const Decomposition tr = decompose(translate(3, 1) * scale(2));
+    const Decomposition tr = decompose(translate(3, 1) * scale(2)).value();
     EXPECT_EQ(tr.translation, Vec2(3, 1));
     check_reconstructs(shear_x(1.5), 1e-12);
     check_reconstructs(reflect_line(Angle::deg(20)), 1e-12);
@@ -103,5 +103,37 @@ TEST(Decompose, PropertyRandomMatricesReconstruct) {
     for (int i = 0; i < 1000; ++i) {
         const Mat3 m = affine(u(rng), u(rng), u(rng), u(rng), u(rng), u(rng));
         check_reconstructs(m, 1e-11);
+    }
+}
+
+TEST(Decompose, ExtremeScalesGiveFiniteResultsOrAMessage) {
+    auto tiny = decompose(from_rows({5e-324, 0, 0, 0, 5e-324, 0, 0, 0, 5e-324}));
+    ASSERT_TRUE(tiny.ok()) << tiny.error();
+    EXPECT_EQ(tiny->sigma1, 1);
+    EXPECT_EQ(tiny->rotation_deg, 0);
+    for (double s : {1e154, 1e155, 1e300}) {
+        auto d = decompose(scale(s));
+        ASSERT_TRUE(d.ok()) << s << ": " << d.error();
+        EXPECT_TRUE(d->eigen_real) << s;
+        EXPECT_EQ(d->eigenvalues[0], s);
+        EXPECT_EQ(d->sigma1, s);
+        EXPECT_EQ(d->eigenvectors[0], Vec2(1, 0));
+    }
+    // singular values beyond double precision (sigma1 = 3.4e308)
+    auto huge = decompose(from_rows({1.7e308, 1.7e308, 0, 1.7e308, 1.7e308, 0, 0, 0, 1}));
+    ASSERT_FALSE(huge.ok());
+    EXPECT_EQ(huge.code(), Errc::Range);
+    EXPECT_NE(huge.error().find("entries too large to decompose: scale the matrix"), std::string::npos);
+}
+
+TEST(Decompose, RankOnePolarFactorIsARotationAndSaysSo) {
+    // rank 1: Q must agree with the reflection flag (the CLI prints "Rx" exactly when det Q < 0)
+    for (const Mat3& m : {from_rows({1, 2, 0, 2, 4, 0, 0, 0, 1}), from_rows({-3, 1, 0, 6, -2, 0, 0, 0, 1}), scale(0, 1)}) {
+        auto d = decompose(m);
+        ASSERT_TRUE(d.ok());
+        const double detq = d->polar_q[0][0] * d->polar_q[1][1] - d->polar_q[1][0] * d->polar_q[0][1];
+        EXPECT_EQ(detq < 0, d->reflection);
+        EXPECT_FALSE(d->reflection);
+        EXPECT_EQ(d->sigma2, 0);
     }
 }

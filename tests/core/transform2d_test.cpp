@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "transform2d.hpp"
@@ -181,4 +182,71 @@ TEST(Transform2d, ProjectivePointSentToInfinity) {
     Image fin = apply_point(p, Vec2(2, 4));
     EXPECT_FALSE(fin.at_infinity);
     EXPECT_EQ(fin.point, Vec2(1, 2));
+}
+
+// ---- accurate, scale-free inverses (issue 9) --------------------------------------------------------------
+namespace {
+// |P / p - I| with p = the entry of P largest in magnitude on the diagonal: "= I up to the factor".
+double off_identity_up_to_factor(const Mat3& p) {
+    double d = at(p, 0, 0);
+    for (int i = 1; i < 3; ++i)
+        if (std::fabs(at(p, i, i)) > std::fabs(d)) d = at(p, i, i);
+    double e = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) e = std::max(e, std::fabs(at(p, i, j) / d - (i == j ? 1.0 : 0.0)));
+    return e;
+}
+}  // namespace
+
+TEST(Transform2d, PropertyInverseOfEveryMultipleIsAccurate) {
+    std::mt19937_64 rng(2024);
+    std::uniform_real_distribution<double> u(-1, 1), expo(-9, 9);
+    double worst = 0;
+    for (int i = 0; i < 500; ++i) {
+        std::array<double, 9> r{};
+        for (double& v : r) v = u(rng);
+        if (i % 2) r[6] = r[7] = 0, r[8] = 1;  // half affine
+        const Mat3 m = from_rows(r);
+        if (conditioning(m).rcond < 1e-3) continue;  // well-conditioned ones only
+        for (int rep = 0; rep < 4; ++rep) {
+            const double k = std::pow(10.0, expo(rng)) * (rep % 2 ? -1 : 1);
+            const auto inv = inverse(m * k);
+            ASSERT_TRUE(inv.ok()) << inv.error();
+            worst = std::max(worst, off_identity_up_to_factor((m * k) * *inv));
+        }
+    }
+    EXPECT_LE(worst, 1e-9);
+    std::printf("# kM (kM)^-1 = I up to the factor: largest error %.2e over random M, k = ±1e-9..1e9\n", worst);
+}
+
+TEST(Transform2d, InverseAtHighConditionHasNoScaleError) {
+    // condition 1e8: the old adjugate / det inverse was off by 2e-5 overall; elimination + refinement is not
+    const Mat3 m = from_rows({1, 1, 0, 1, 1 + 1e-8, 0, 0.25, 0.5, 1});
+    const auto inv = inverse(m);
+    ASSERT_TRUE(inv.ok()) << inv.error();
+    const Mat3 p = m * *inv;
+    double e = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) e = std::max(e, std::fabs(at(p, i, j) - (i == j ? 1.0 : 0.0)));
+    EXPECT_LE(e, 1e-7);
+    // one rule for affine and projective: both refused at rcond <= tol, both accepted above
+    EXPECT_FALSE(inverse(scale(1, 1e-10)).ok());
+    EXPECT_FALSE(inverse(from_rows({1, 0, 0, 0, 1e-10, 0, 0.5, 0, 1})).ok());
+    EXPECT_TRUE(inverse(scale(1, 1e-8)).ok());
+    EXPECT_TRUE(inverse(from_rows({1, 0, 0, 0, 1e-8, 0, 0.5, 0, 1})).ok());
+    // a translation never makes a map singular
+    EXPECT_TRUE(inverse(translate(1e4, 0)).ok());
+    EXPECT_TRUE(inverse(translate(1e12, -1e12) * scale(1e-6)).ok());
+    EXPECT_EQ(at(*inverse(scale(1e13)), 0, 0), 1e-13);
+}
+
+TEST(Transform2d, ApplyTellsDirectionsFromNothing) {
+    const Image im = apply(scale(0), Vec3(1, 1, 0));
+    EXPECT_TRUE(im.vanishes);
+    const Image tiny = apply_point(scale(1e-13), Vec2(1, 1));
+    EXPECT_FALSE(tiny.at_infinity);
+    EXPECT_EQ(tiny.point.x, 1e-13);
+    const Image far = apply_point(translate(1e12, 0), Vec2(1, 1));
+    EXPECT_FALSE(far.at_infinity);
+    EXPECT_EQ(far.point.x, 1e12 + 1);
 }

@@ -1,6 +1,6 @@
 // parity.spec.mjs — native ↔ wasm parity of the 2D core: a fixed list of transform expressions is
 // evaluated by the native tool (`$TL_BINARY eval --json EXPR`, run with child_process) and by the wasm
-// module inside the page (core.evalTransform), and the 3x3 results compared:
+// module inside the page (web/js/core.js evalTransform), and the 3x3 results compared:
 //   * expressions using only + − × ÷ (and matrix products/inverses): bit-exact (Object.is on every entry);
 //   * expressions with sin, cos or sqrt (glibc natively, musl-derived libm in emscripten): within 1e-12
 //     relative, i.e. |a − b| ≤ 1e-12 · max(|a|, |b|, largest |entry| of the matrix).
@@ -36,10 +36,11 @@ async function wasm(page, list) {
   return page.evaluate(async (exprs) => {
     const { loadCore } = await import(new URL('js/wasm.js', location.href).href);
     const core = await loadCore();
+    const api = await import(new URL('js/core.js', location.href).href);
     return exprs.map((e) => {
-      const r = core.evalTransform(e);
+      const r = api.evalTransform(core, e);
       if (!r.ok) return { error: r.error };
-      return { rows: r.matrix, det: core.det(r.matrix), kind: core.classify(r.matrix).kind };
+      return { rows: r.matrix, det: api.det(core, r.matrix), kind: api.classify(core, r.matrix).kind };
     });
   }, list);
 }

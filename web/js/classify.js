@@ -8,6 +8,7 @@
 import { createMatrixEditor } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, circlePoints, mapPoints, fmt } from './plot.js';
+import { evalTransform, classify, decompose } from './core.js';
 
 const DEFAULT_M = 'R(30) S(2,1)';
 const PRESETS = [
@@ -87,7 +88,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   const el = (s) => root.querySelector(s);
 
   const editor = createMatrixEditor(el('.slot-m'), {
-    core, name: 'M', title: 'M', value: core.evalTransform(DEFAULT_M).matrix, onChange: update,
+    core, name: 'M', title: 'M', value: evalTransform(core, DEFAULT_M).matrix, onChange: update,
   });
   editor.setExpression(params.get('m') || DEFAULT_M, { silent: true });
   for (const [expr, label] of PRESETS) {
@@ -129,7 +130,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
 
   function update() {
     const M = editor.getMatrix();
-    const c = core.classify(M);
+    const c = classify(core, M);
     el('.math-m').innerHTML = matrixToMathML(M, { label: 'M' });
     const name = c.kind === 'degenerate' ? 'degenerate (not invertible)' : c.kind;
     el('.class-name').textContent = `${name[0].toUpperCase()}${name.slice(1)}${c.reflection && c.invertible ? ', with a reflection (det < 0)' : ''}`;
@@ -155,7 +156,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }
     highlight(c);
 
-    const d = core.decompose(M);
+    const d = decompose(core, M);
     const dl = el('.decomp');
     dl.replaceChildren();
     const rows = c.kind === 'projective'

@@ -9,6 +9,7 @@
 import { createMatrixEditor } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
+import { evalTransform, compose } from './core.js';
 
 const DEFAULT_FIRST = 'S(2,2)';
 const DEFAULT_THEN = 'T(3,1)';
@@ -72,7 +73,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
 
   // The two editors differ only in their slot, name, title and default expression.
   const editor = (slot, name, title, expression) => createMatrixEditor(root.querySelector(`.slot-${slot}`), {
-    core, name, title, value: core.evalTransform(expression).matrix, onChange: update,
+    core, name, title, value: evalTransform(core, expression).matrix, onChange: update,
   });
   const first = editor('first', 'First', 'Applied first', DEFAULT_FIRST);
   const then = editor('then', 'Then', 'Applied second', DEFAULT_THEN);
@@ -102,7 +103,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
 
   // One panel: `m1` applied first, then `m2`; product m2·m1.
   function drawPanel(panel, m1, n1, m2, n2, view) {
-    const prod = core.compose(m1, m2).matrix;
+    const prod = compose(core, m1, m2).matrix;
     const [px, py] = point;
     const p1 = mapPoint(core, m1, px, py);
     const p2 = mapPoint(core, prod, px, py);
@@ -153,7 +154,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   function update() {
     const A = first.getMatrix(), B = then.getMatrix();
     const { a, b } = names();
-    const ab = core.compose(A, B), ba = core.compose(B, A);
+    const ab = compose(core, A, B), ba = compose(core, B, A);
     if (!ab.ok || !ba.ok) {   // only when entries are huge: keep the last drawn state and say why
       words.textContent = `The product cannot be computed (${(ab.ok ? ba : ab).error}); the figure keeps its last state.`;
       return;

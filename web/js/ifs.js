@@ -15,6 +15,7 @@
 import { ChaosPool } from './ifs-pool.js';
 import { createOverlay } from './ifs-overlay.js';
 import { loadLibrary, addImported, allEntries, findEntry, displayName } from './ifs-library.js';
+import { evalNumber } from './core.js';
 
 // ---- 1. Constants and helpers -------------------------------------------------------------------------
 const POINT_STEPS = [100, 200, 500, 1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5, 2e5, 5e5, 1e6, 2e6, 5e6, 1e7, 2e7, 5e7, 1e8];
@@ -387,8 +388,8 @@ export async function mount(container, { core, params }) {
   function parseNumber(text) {
     const t = String(text).trim();
     if (t === '') return { ok: false, error: 'empty' };
-    if (core.evalNumber) {
-      const r = core.evalNumber(t);
+    if (core.evalNumberJson) {
+      const r = evalNumber(core, t);
       if (r.ok && Number.isFinite(r.value)) return { ok: true, value: r.value };
       return { ok: false, error: r.error || 'not a number' };
     }

@@ -8,6 +8,7 @@
 import { createMatrixEditor } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
+import { evalTransform, invert, classify, det, compose } from './core.js';
 
 const DEFAULT_M = 'T(2,1) R(30) S(1.5,1)';
 const PRESETS = [
@@ -20,18 +21,6 @@ const PRESETS = [
   ['[1 0 0; 0 1 0; 0.3 0.2 1]', 'projective'],
 ];
 const BLUE = '#2457c5', GREEN = '#1b7f3b', RED = '#b3261e';
-
-// Rank of a 3x3 (rows first) with a relative tolerance: 3 invertible, 2 the plane onto a line, 1 onto a point.
-export function rank3(m, tol = 1e-10) {
-  const scale = Math.max(1e-300, ...m.map(Math.abs));
-  const a = m.map((v) => v / scale);
-  const det = a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
-  if (Math.abs(det) > tol) return 3;
-  for (let r1 = 0; r1 < 3; r1++) for (let r2 = r1 + 1; r2 < 3; r2++)
-    for (let c1 = 0; c1 < 3; c1++) for (let c2 = c1 + 1; c2 < 3; c2++)
-      if (Math.abs(a[r1 * 3 + c1] * a[r2 * 3 + c2] - a[r1 * 3 + c2] * a[r2 * 3 + c1]) > tol) return 2;
-  return a.some((v) => Math.abs(v) > tol) ? 1 : 0;
-}
 
 // The unit square (fill, outline) with the letter F inside it (filled with `letter`), all mapped by M.
 function drawShape(p, M, { fill, stroke, width, dashed, letter }) {
@@ -79,7 +68,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   container.appendChild(root);
 
   const editor = createMatrixEditor(root.querySelector('.slot-m'), {
-    core, name: 'M', title: 'M', value: core.evalTransform(DEFAULT_M).matrix, onChange: update,
+    core, name: 'M', title: 'M', value: evalTransform(core, DEFAULT_M).matrix, onChange: update,
   });
   editor.setExpression(params.get('m') || DEFAULT_M, { silent: true });
 
@@ -104,11 +93,11 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
 
   function update() {
     const M = editor.getMatrix();
-    const inv = core.invert(M);
-    const cls = core.classify(M);
-    const det = core.det(M);
+    const inv = invert(core, M);
+    const cls = classify(core, M);
+    const detM = det(core, M);
     el('.math-m').innerHTML = matrixToMathML(M, { label: 'M' });
-    el('.det-line').textContent = `det M = ${fmt(det, 4)}`;
+    el('.det-line').textContent = `det M = ${detM === null ? 'too large for double precision' : fmt(detM, 4)}`;
     const corner = mapPoint(core, M, 1, 1);
     el('.map-forward').textContent = `(1, 1) ↦ ${fmtPoint(corner)}`;
     const fwdPts = [...mapPoints(core, IDENTITY, UNIT_SQUARE), ...mapPoints(core, M, UNIT_SQUARE)];
@@ -118,7 +107,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     if (inv.ok) {
       const Minv = inv.matrix;
       el('.math-inv').innerHTML = matrixToMathML(Minv, { label: 'M⁻¹' });
-      const I = core.compose(M, Minv).matrix;  // first M, then M⁻¹
+      const I = compose(core, M, Minv).matrix;  // first M, then M⁻¹
       const err = Math.max(...I.map((v, i) => Math.abs(v - IDENTITY[i])));
       let note = `M⁻¹·M = I (largest error ${err < 1e-15 ? '0' : err.toExponential(1)})`;
       if (cls.isRigid && cls.isLinear && !cls.reflection) note += ' · a rotation: M⁻¹ is its transpose Mᵀ';
@@ -139,7 +128,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         p.addGrid(Minv, 12, 1, `${GREEN}30`, 1);
         p.addAxes('#3b4350', 1.25);
         drawShape(p, M, { fill: '', stroke: `${BLUE}aa`, width: 1.5, dashed: true, letter: `${BLUE}55` });
-        drawShape(p, core.compose(M, Minv).matrix, { fill: `${GREEN}40`, stroke: GREEN, width: 2.5, dashed: false, letter: GREEN });
+        drawShape(p, compose(core, M, Minv).matrix, { fill: `${GREEN}40`, stroke: GREEN, width: 2.5, dashed: false, letter: GREEN });
         const labels = [];
         if (!corner.atInfinity) {
           p.addPoint(corner.x, corner.y, `${BLUE}aa`, 4);
@@ -151,7 +140,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         return labels;
       }, { view });
     } else {
-      const r = rank3(M);
+      const r = cls.rank;  // the core's numerical rank (the same rule that refused the inverse)
       const what = r <= 1
         ? 'M sends the whole plane to a single point: the square collapses to a point.'
         : 'M squashes the whole plane onto a line: the square collapses to a segment.';

@@ -38,6 +38,8 @@
 // Escape restores the value the cell had when it was focused. A bad cell gets aria-invalid, a red outline and a message
 // ("Row 1, column 2: …") directly under its column; the matrix keeps its last valid state. A bad expression
 // shows its message under the input with a caret at the column the core names.
+import { evalTransform, evalNumber } from './core.js';
+
 let editorCount = 0;
 
 // A value shown in a cell: short exact spellings as they are, long ones to 5 significant digits
@@ -63,7 +65,7 @@ export function createMatrixEditor(container, opts = {}) {
   const name = opts.name || 'M';
   const id = `me${++editorCount}`;
   const showExpression = opts.showExpression !== undefined ? opts.showExpression : size === 3;
-  const evalExpression = opts.evalExpression || ((text) => core.evalTransform(text));
+  const evalExpression = opts.evalExpression || ((text) => evalTransform(core, text));
   let readonly = !!opts.readonly;
   const maxAbs = opts.maxAbs || 1e12;   // larger cell values are refused (their products would overflow)
   let onChange = opts.onChange || (() => {});
@@ -227,7 +229,7 @@ export function createMatrixEditor(container, opts = {}) {
     let message = null;
     if (text === '') message = 'empty: type a number such as 0, 1/2 or sqrt(2)/2';
     else {
-      const r = core.evalNumber(text);
+      const r = evalNumber(core, text);
       if (!r.ok) message = cellMessage(r.error);
       else if (Math.abs(r.value) > maxAbs) message = `${text} is too large for this figure: use a number between −${String(maxAbs.toExponential(0)).replace("e+", "e")} and ${String(maxAbs.toExponential(0)).replace("e+", "e")}`;
       else values[i] = r.value;

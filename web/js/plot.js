@@ -12,6 +12,8 @@
 //   plot.canvas, plot.overlay, plot.element, plot.gl (the Plot2D), plot.destroy()
 // The first successful frame on the page sets performance.mark('tl-first-frame') (the load benchmark
 // reads it). If WebGL2 is missing, the plot shows a message instead of a blank box.
+import { applyPoint } from './core.js';
+
 export const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 let plotCount = 0;
 let firstFrameMarked = false;
@@ -157,12 +159,12 @@ export function circlePoints(cx = 0.5, cy = 0.5, r = 0.5, n = 64) {
   return pts;
 }
 // Image of (x, y) under M via the core: { x, y, atInfinity, dx, dy }.
-export function mapPoint(core, M, x, y) { return core.applyPoint(M, x, y); }
+export function mapPoint(core, M, x, y) { return applyPoint(core, M, x, y); }
 // Images of a flat point list as [[x, y], …] (points at infinity dropped) — for fitBounds.
 export function mapPoints(core, M, flat) {
   const out = [];
   for (let i = 0; i < flat.length; i += 2) {
-    const r = core.applyPoint(M, flat[i], flat[i + 1]);
+    const r = applyPoint(core, M, flat[i], flat[i + 1]);
     if (r.ok && !r.atInfinity) out.push([r.x, r.y]);
   }
   return out;

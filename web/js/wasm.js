@@ -1,10 +1,12 @@
 // wasm.js — loads the C++ core (transformlab.mjs + .wasm) once; every figure awaits the same module.
 import createTransformlab from '../transformlab.mjs';
+import { attachObjectApi } from './core.js';
 
 let modulePromise = null;
 
 // The embind module: core bindings (transforms, expressions, IFS, worksheets) and the renderer.
+// The 2D core's numbers are read through core.js (JSON from the core).
 export function loadCore() {
-  if (!modulePromise) modulePromise = createTransformlab();
+  if (!modulePromise) modulePromise = createTransformlab().then(attachObjectApi);
   return modulePromise;
 }

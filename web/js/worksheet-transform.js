@@ -16,6 +16,7 @@
 //   the drag handles are a pointer shortcut for what the cells do.
 import { createMatrixEditor } from './matrix-editor.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoints, fmt } from './plot.js';
+import { evalTransform, applyPoint } from './core.js';
 
 const BLUE = '#2457c5', GREY = '#5c6675', GHOST = '#d0612a', GREEN = '#1b8f6a';
 
@@ -31,7 +32,7 @@ function parseMark(text) {
 
 function evalOr(core, text, fallback) {
   if (!text) return { matrix: fallback.slice(), error: '' };
-  const r = core.evalTransform(text);
+  const r = evalTransform(core, text);
   return r.ok ? { matrix: r.matrix, error: '' } : { matrix: fallback.slice(), error: `“${text}”: ${r.error}` };
 }
 
@@ -50,7 +51,7 @@ function drawShape(p, M, { fill, stroke, width, dashed, letter }) {
 // Images of the unit square's corners under M: [[x, y] or null (at infinity)] for (0,0), (1,0), (0,1), (1,1).
 function corners(core, M) {
   return [[0, 0], [1, 0], [0, 1], [1, 1]].map(([x, y]) => {
-    const r = core.applyPoint(M, x, y);
+    const r = applyPoint(core, M, x, y);
     return r.ok && !r.atInfinity ? [r.x, r.y] : null;
   });
 }

@@ -1,0 +1,53 @@
+// display.cpp — numbers and matrices for people; see display.hpp for the rules.
+#include "display.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "expr.hpp"
+
+namespace tl {
+
+bool is_displayable(double v) { return std::isfinite(v); }
+
+std::string display_number(double v) {
+    if (!std::isfinite(v)) return "(not a finite number)";
+    if (v == 0) return "0";                                  // also -0
+    const std::string full = format_number(v);               // shortest round trip
+    // Rounded to 12 significant digits, then spelled the way format_number spells that value.
+    auto rounded = eval_number(g_format(v, 12));
+    if (!rounded.ok() || !std::isfinite(rounded.value()) || rounded.value() == 0) return full;
+    const std::string s = format_number(rounded.value());
+    return s.size() <= full.size() ? s : full;  // at most 12 significant digits unless the exact spelling is shorter
+}
+
+std::string display_short(double v, double scale) {
+    if (!std::isfinite(v)) return "(not a finite number)";
+    if (v == 0 || std::fabs(v) < 1e-12 * scale) return "0";
+    const std::string s = g_format(v, 6);
+    return s == "-0" ? "0" : s;
+}
+
+std::string display_point(double x, double y) {
+    const double s = std::max(std::fabs(x), std::fabs(y));
+    return "(" + display_short(x, s) + ", " + display_short(y, s) + ")";
+}
+
+std::string display_matrix(const Mat3& m, const std::string& indent) {
+    std::string cell[3][3];
+    size_t width[3] = {0, 0, 0};
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            cell[r][c] = display_number(at(m, r, c));
+            width[c] = std::max(width[c], cell[r][c].size());
+        }
+    std::string out;
+    for (int r = 0; r < 3; ++r) {
+        out += indent + "[";
+        for (int c = 0; c < 3; ++c) out += " " + std::string(width[c] - cell[r][c].size(), ' ') + cell[r][c];
+        out += " ]\n";
+    }
+    return out;
+}
+
+}  // namespace tl
