@@ -1,6 +1,8 @@
 // hutchinson.cpp — see hutchinson.hpp for the section index.
 #include "hutchinson.hpp"
 
+#include "display.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -108,11 +110,7 @@ Result<std::vector<Level>> hutchinson_levels(const Ifs& ifs, const Polygon& star
 namespace {
 constexpr int kMaxAdaptiveDepth = 100000;  // a piece still too large after this many compositions: error
 
-std::string num(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
+std::string num(double v) { return display_short(v); }  // a short number in a sentence (display.hpp)
 
 // "; map 2 does not contract (factor 1.2 >= 1), so its pieces need not shrink" for every such map, or "".
 std::string non_contracting_hint(const Ifs& ifs) {

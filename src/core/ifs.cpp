@@ -1,6 +1,8 @@
 // ifs.cpp — see ifs.hpp for the section index and conventions.
 #include "ifs.hpp"
 
+#include "display.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,13 +11,6 @@
 
 namespace tl {
 
-namespace {
-std::string fmt(double v, const char* f = "%.6g") {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
-}  // namespace
 
 // ---- 1. Maps ----------------------------------------------------------------------------------------
 IfsMap IfsMap::from_2d(double a, double b, double c, double d, double e, double f, double p) {
@@ -245,7 +240,7 @@ Validation validate(const Ifs& ifs) {
                 finite = false;
             }
         if (ifs.mode == ProbMode::Given && std::isfinite(m.p) && m.p < 0)
-            v.warnings.push_back("map " + std::to_string(i + 1) + ": negative probability " + fmt(m.p) +
+            v.warnings.push_back("map " + std::to_string(i + 1) + ": negative probability " + display_short(m.p) +
                                  " is treated as 0");
     }
     if (!finite) return v;
@@ -255,7 +250,7 @@ Validation validate(const Ifs& ifs) {
         const double f = contraction_factor(ifs.maps[i], ifs.dim);
         if (!(f < 1.0)) {
             v.non_contractive.push_back({int(i), f});
-            v.warnings.push_back("map " + std::to_string(i + 1) + " does not contract: factor " + fmt(f, "%.4f") +
+            v.warnings.push_back("map " + std::to_string(i + 1) + " does not contract: factor " + display_short(f) +
                                  " (>= 1); points that run away are dropped");
         }
     }

@@ -2,6 +2,8 @@
 // Sections: 1. scanner  2. reader  3. file/entry helpers  4. writer
 #include "ifs_file.hpp"
 
+#include "display.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -77,11 +79,6 @@ bool ends_with_3d(const std::string& name) {
     return tail == "(3D)";
 }
 
-std::string fmt_num(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
 
 }  // namespace
 
@@ -185,7 +182,7 @@ IfsReadOutcome read_ifs_detailed(std::string_view text) {
             if (dim == 2) m = IfsMap::from_2d(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
             else m = IfsMap::from_3d({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, v[12]);
             if (m.p < 0) {
-                ifs.warnings.push_back("map " + std::to_string(r + 1) + ": negative probability " + fmt_num(m.p) +
+                ifs.warnings.push_back("map " + std::to_string(r + 1) + ": negative probability " + display_number(m.p) +
                                        " treated as 0");
                 m.p = 0;
             }

@@ -184,8 +184,8 @@ TEST(Contraction, NonContractiveReportedByIndex) {
     EXPECT_NEAR(v.non_contractive[0].factor, 1.0, 1e-15);
     EXPECT_EQ(v.non_contractive[1].index, 2);
     EXPECT_NEAR(v.non_contractive[1].factor, 1.5, 1e-15);
-    EXPECT_TRUE(has(v.warnings, "map 2 does not contract: factor 1.0000")) << v.message();
-    EXPECT_TRUE(has(v.warnings, "map 3 does not contract: factor 1.5000")) << v.message();
+    EXPECT_TRUE(has(v.warnings, "map 2 does not contract: factor 1 ")) << v.message();
+    EXPECT_TRUE(has(v.warnings, "map 3 does not contract: factor 1.5 ")) << v.message();
 }
 
 TEST(Similarity, RatioOnlyForSimilarities) {

@@ -11,7 +11,11 @@ set(TL_FUZZ_TIME 20 CACHE STRING "seconds each fuzz target runs in ctest")
 
 set(TL_FUZZ_CORE
   "${CMAKE_SOURCE_DIR}/src/core/ifs.cpp" "${CMAKE_SOURCE_DIR}/src/core/ifs_file.cpp"
-  "${CMAKE_SOURCE_DIR}/src/core/chaos.cpp" "${CMAKE_SOURCE_DIR}/src/core/hutchinson.cpp")
+  "${CMAKE_SOURCE_DIR}/src/core/chaos.cpp" "${CMAKE_SOURCE_DIR}/src/core/hutchinson.cpp"
+  # display.cpp (messages' numbers) and what it spells numbers with (expr.cpp, which needs the 2D engine)
+  "${CMAKE_SOURCE_DIR}/src/core/display.cpp" "${CMAKE_SOURCE_DIR}/src/core/expr.cpp"
+  "${CMAKE_SOURCE_DIR}/src/core/transform2d.cpp" "${CMAKE_SOURCE_DIR}/src/core/classify.cpp"
+  "${CMAKE_SOURCE_DIR}/src/core/decompose.cpp" "${CMAKE_SOURCE_DIR}/src/core/solve.cpp")
 
 foreach(src ${TL_FUZZERS})
   get_filename_component(name "${src}" NAME_WE)
