@@ -162,7 +162,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     const rows = c.kind === 'projective'
       ? [['Note', 'the bottom row is not (0 0 1): the decomposition below is of the upper-left 2×2 only.']]
       : [];
-    rows.push(
+    if (!d.ok) rows.push(['Decompositions', d.error]);  // e.g. entries too large: the core's message, never ∞
+    else rows.push(
       ['Rotation · scale · shear', `R(${fmt(d.thetaDeg)}°) · [${fmt(d.scaleX)} ${fmt(d.shear)}; 0 ${fmt(d.scaleY)}]`],
       ['SVD', `R(${fmt(d.svdAlphaDeg)}°) · diag(${fmt(d.sigma1)}, ${fmt(d.sigma2)}) · R(${fmt(d.svdBetaDeg)}°)`],
       ['Polar', `rotation ${fmt(d.rotationDeg)}°${c.reflection ? ' with a reflection' : ''} × symmetric stretch`],
