@@ -39,6 +39,7 @@
 // ("Row 1, column 2: …") directly under its column; the matrix keeps its last valid state. A bad expression
 // shows its message under the input with a caret at the column the core names.
 import { formatCell } from './display.js';
+import { evalTransform, evalNumber } from './core.js';
 
 let editorCount = 0;
 
@@ -61,7 +62,7 @@ export function createMatrixEditor(container, opts = {}) {
   const name = opts.name || 'M';
   const id = `me${++editorCount}`;
   const showExpression = opts.showExpression !== undefined ? opts.showExpression : size === 3;
-  const evalExpression = opts.evalExpression || ((text) => core.evalTransform(text));
+  const evalExpression = opts.evalExpression || ((text) => evalTransform(core, text));
   let readonly = !!opts.readonly;
   const maxAbs = opts.maxAbs || 1e12;   // larger cell values are refused (their products would overflow)
   let onChange = opts.onChange || (() => {});
@@ -225,7 +226,7 @@ export function createMatrixEditor(container, opts = {}) {
     let message = null;
     if (text === '') message = 'empty: type a number such as 0, 1/2 or sqrt(2)/2';
     else {
-      const r = core.evalNumber(text);
+      const r = evalNumber(core, text);
       if (!r.ok) message = cellMessage(r.error);
       else if (Math.abs(r.value) > maxAbs) message = `${text} is too large for this figure: use a number between −${String(maxAbs.toExponential(0)).replace("e+", "e")} and ${String(maxAbs.toExponential(0)).replace("e+", "e")}`;
       else values[i] = r.value;

@@ -4,6 +4,7 @@
 // Section index
 //   1. build(form, ctx) -> { collect, empty }
 //   2. The preview and its caption
+import { evalTransform } from '../../core.js';
 import { h } from '../dom.js';
 import { drawIfsPreview } from '../ifs-preview.js';
 
@@ -44,7 +45,7 @@ export function build(form, { step: st, saved, core, index, scheduleSave }) {
     let bad = '';
     maps.forEach((t, k) => {
       if (!t.trim()) return;
-      const r = core.evalTransform(t.trim());
+      const r = evalTransform(core, t.trim());
       if (r.ok) mine.push(r.matrix); else if (!bad) bad = `Map ${k + 1}: ${r.error}`;
     });
     const res = drawIfsPreview(core, canvas, targets, mine);
