@@ -15,6 +15,7 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@
 #include "hutchinson.hpp"
 #include "ifs.hpp"
 #include "ifs_file.hpp"
+#include "ifs_json.hpp"
+#include "ifs_view.hpp"
+#include "raster.hpp"
 #include "tonemap.hpp"
 
 namespace tl::cli {
@@ -51,25 +55,6 @@ bool load_entry(const std::string& path, const std::string& name, Ifs& out) {
     return true;
 }
 
-// Convex hull (monotone chain) of 2D points, counter-clockwise.
-Polygon convex_hull(std::vector<Vec2> p) {
-    std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    if (p.size() < 3) return p;
-    auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
-    std::vector<Vec2> h(2 * p.size());
-    size_t k = 0;
-    for (size_t i = 0; i < p.size(); ++i) {
-        while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-        h[k++] = p[i];
-    }
-    for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-        while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-        h[k++] = p[i - 1];
-    }
-    h.resize(k - 1);
-    return h;
-}
-
 // ---- render ----------------------------------------------------------------------------------------------
 struct RenderArgs {
     std::string file, entry, out, bounds, mode, colour, start = "box";
@@ -81,181 +66,6 @@ struct RenderArgs {
     bool piece_size_given = false, max_pieces_given = false;
     double gamma = 2.2, brightness = 1.0, yaw = 30, pitch = 20;
 };
-
-// --start NAME as a 2D polygon: the unit square, the triangle, or "box" (the given attractor bounds,
-// grown by 1e-3 where the attractor is flat). False for any other name.
-bool start_polygon(const std::string& name, Bounds2 box, Polygon& out) {
-    if (name == "square") out = unit_square();
-    else if (name == "triangle") out = unit_triangle();
-    else if (name == "box") {
-        if (!(box.width() > 0)) { box.xmin -= 1e-3; box.xmax += 1e-3; }
-        if (!(box.height() > 0)) { box.ymin -= 1e-3; box.ymax += 1e-3; }
-        out = rect_polygon(box);
-    } else {
-        return false;
-    }
-    return true;
-}
-std::string bad_start(const std::string& name) { return "--start '" + name + "': expected box, square or triangle"; }
-
-// ---- render, 3D shaded ------------------------------------------------------------------------------------
-// A 3D IFS as a picture a student can read: chaos-game points kept by a depth buffer (nearest point per
-// pixel), lit from the upper left with normals from the depth buffer's slopes, coloured by map; or, with
-// --deterministic K, the level-K boxes (images of the attractor's bounding box) drawn back to front with
-// flat-shaded faces (painter's algorithm). View: the orthographic --yaw/--pitch projection.
-struct Canvas {
-    int w, h;
-    Bounds2 view;
-    std::vector<float> depth;              // larger = nearer the viewer
-    std::vector<uint8_t> rgb;
-    std::vector<int> map;
-    Canvas(int w_, int h_, const Bounds2& v) : w(w_), h(h_), view(v), depth(size_t(w_) * size_t(h_), -INFINITY),
-        rgb(size_t(w_) * size_t(h_) * 3, 0), map(size_t(w_) * size_t(h_), -1) {}
-    double px(double x) const { return (x - view.xmin) / view.width() * w; }
-    double py(double y) const { return (view.ymax - y) / view.height() * h; }
-};
-
-// Fills a convex polygon (pixel coordinates) with one colour (pixel-centre rule).
-void fill_convex(Canvas& c, const std::vector<Vec2>& p, const Rgb8& col) {
-    double ymin = 1e300, ymax = -1e300;
-    for (const auto& v : p) { ymin = std::min(ymin, v.y); ymax = std::max(ymax, v.y); }
-    const int r0 = std::max(0, int(std::ceil(std::max(ymin, -1.0) - 0.5)));
-    const int r1 = std::min(c.h - 1, int(std::floor(std::min(ymax, double(c.h) + 1) - 0.5)));
-    for (int r = r0; r <= r1; ++r) {
-        const double yc = r + 0.5;
-        double x0 = 1e300, x1 = -1e300;
-        for (size_t i = 0; i < p.size(); ++i) {
-            const Vec2 a = p[i], b = p[(i + 1) % p.size()];
-            if ((a.y <= yc && yc < b.y) || (b.y <= yc && yc < a.y)) {
-                const double x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
-                x0 = std::min(x0, x); x1 = std::max(x1, x);
-            }
-        }
-        if (x0 > x1) continue;
-        const int c0 = std::max(0, int(std::ceil(std::max(x0, -1.0) - 0.5)));
-        const int c1 = std::min(c.w - 1, int(std::ceil(std::min(x1, double(c.w) + 1) - 0.5)) - 1);
-        for (int x = c0; x <= c1; ++x) {
-            uint8_t* q = &c.rgb[(size_t(r) * size_t(c.w) + size_t(x)) * 3];
-            q[0] = col[0]; q[1] = col[1]; q[2] = col[2];
-        }
-    }
-}
-
-int render3d_shaded(const Ifs& ifs, const RenderArgs& a, const glm::dmat4& proj, bool have_bounds, Bounds2 view) {
-    const int W = a.size, H = a.size;
-    const glm::dvec3 light = glm::normalize(glm::dvec3(-0.45, 0.6, 0.66));
-    auto shade = [&](const Rgb8& base, double lambert, double fog) {
-        const double k = (0.28 + 0.72 * std::max(0.0, lambert)) * fog;
-        return Rgb8{uint8_t(std::min(255.0, base[0] * k)), uint8_t(std::min(255.0, base[1] * k)), uint8_t(std::min(255.0, base[2] * k))};
-    };
-    size_t covered = 0;
-    std::vector<uint8_t> rgba(size_t(W) * size_t(H) * 4, 255);
-    if (a.deterministic >= 0) {
-        auto pieces = level_pieces(ifs, a.deterministic);
-        if (!pieces) return bad(pieces.error());
-        auto bb = attractor_bounds3(ifs, 200000, a.seed);
-        if (!bb) return bad(bb.error());
-        const glm::dvec3 lo = bb->lo, hi = bb->hi;
-        struct Face { double depth; std::vector<Vec2> poly; Rgb8 col; };
-        std::vector<Face> faces;
-        static const int quads[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
-        Bounds2 b{1e300, -1e300, 1e300, -1e300};
-        for (const auto& piece : pieces.value()) {
-            glm::dvec3 v[8];
-            for (int k = 0; k < 8; ++k) {
-                glm::dvec3 q((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
-                v[k] = glm::dvec3(proj * glm::dvec4(piece.map.apply(q), 1.0));
-                b.xmin = std::min(b.xmin, v[k].x); b.xmax = std::max(b.xmax, v[k].x);
-                b.ymin = std::min(b.ymin, v[k].y); b.ymax = std::max(b.ymax, v[k].y);
-            }
-            const glm::dvec3 centre = 0.125 * (v[0] + v[1] + v[2] + v[3] + v[4] + v[5] + v[6] + v[7]);
-            for (const auto& qd : quads) {
-                glm::dvec3 n = glm::cross(v[qd[1]] - v[qd[0]], v[qd[3]] - v[qd[0]]);
-                const glm::dvec3 fc = 0.25 * (v[qd[0]] + v[qd[1]] + v[qd[2]] + v[qd[3]]);
-                if (glm::dot(n, fc - centre) < 0) n = -n;  // outward
-                const double len = glm::length(n);
-                if (!(len > 0) || n.z <= 0) continue;      // facing away (viewer looks down -z)
-                n /= len;
-                Face f;
-                f.depth = fc.z;
-                for (int k : qd) f.poly.emplace_back(v[k].x, v[k].y);
-                f.col = shade(map_colour(std::max(0, piece.first)), glm::dot(n, light), 1.0);
-                faces.push_back(std::move(f));
-            }
-        }
-        if (!have_bounds) view = frame_view(b, W, H, 0.04);
-        std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.depth < y.depth; });
-        Canvas c(W, H, view);
-        std::fill(c.rgb.begin(), c.rgb.end(), uint8_t(0));
-        for (auto& f : faces) {
-            for (auto& q : f.poly) q = Vec2(c.px(q.x), c.py(q.y));
-            fill_convex(c, f.poly, f.col);
-        }
-        for (size_t i = 0; i < size_t(W) * size_t(H); ++i) {
-            for (int k = 0; k < 3; ++k) rgba[i * 4 + size_t(k)] = c.rgb[i * 3 + size_t(k)];
-            covered += (c.rgb[i * 3] | c.rgb[i * 3 + 1] | c.rgb[i * 3 + 2]) != 0;
-        }
-    } else {
-        ChaosOptions o;
-        o.seed = a.seed;
-        o.burn_in = a.burn_in;
-        o.walkers = a.walkers;
-        auto e = ChaosEngine::create(ifs, o);
-        if (!e) return bad(e.error());
-        if (!have_bounds) {
-            auto bb = attractor_bounds(ifs, 400000, a.seed, proj);
-            if (!bb) return bad(bb.error());
-            view = frame_view(bb.value(), W, H, 0.04);
-        }
-        Canvas c(W, H, view);
-        const uint64_t n = a.points ? a.points : std::max<uint64_t>(1000000, uint64_t(W) * uint64_t(H) * 40);
-        std::vector<float> pts;
-        std::vector<uint8_t> maps;
-        const size_t chunk = 1 << 18;
-        double zmin = 1e300, zmax = -1e300;
-        for (uint64_t done = 0; done < n; done += chunk) {
-            const size_t m = size_t(std::min<uint64_t>(chunk, n - done));
-            pts.resize(m * 3);
-            maps.resize(m);
-            e.value().points(pts.data(), m, maps.data());
-            for (size_t i = 0; i < m; ++i) {
-                const glm::dvec4 q = proj * glm::dvec4(pts[i * 3], pts[i * 3 + 1], pts[i * 3 + 2], 1.0);
-                const double fx = c.px(q.x), fy = c.py(q.y);
-                if (!(fx >= 0 && fx < W && fy >= 0 && fy < H)) continue;
-                const size_t idx = size_t(int(fy)) * size_t(W) + size_t(int(fx));
-                if (q.z > c.depth[idx]) { c.depth[idx] = float(q.z); c.map[idx] = maps[i]; }
-                zmin = std::min(zmin, q.z); zmax = std::max(zmax, q.z);
-            }
-        }
-        const double zr = zmax > zmin ? zmax - zmin : 1.0;
-        const double pix = view.width() / W;  // depth units per pixel
-        for (int y = 0; y < H; ++y)
-            for (int x = 0; x < W; ++x) {
-                const size_t idx = size_t(y) * size_t(W) + size_t(x);
-                uint8_t* q = &rgba[idx * 4];
-                q[0] = q[1] = q[2] = 0;
-                if (c.map[idx] < 0) continue;
-                ++covered;
-                auto dz = [&](int xx, int yy) {
-                    if (xx < 0 || yy < 0 || xx >= W || yy >= H) return 0.0;
-                    const float d = c.depth[size_t(yy) * size_t(W) + size_t(xx)];
-                    return std::isfinite(d) && std::fabs(d - c.depth[idx]) < 4 * pix ? double(d - c.depth[idx]) : 0.0;
-                };
-                const double gx = 0.5 * (dz(x + 1, y) - dz(x - 1, y)) / pix;  // slope of depth along x (pixels)
-                const double gy = -0.5 * (dz(x, y + 1) - dz(x, y - 1)) / pix; // along y (up)
-                const glm::dvec3 nrm = glm::normalize(glm::dvec3(-gx, -gy, 1.0));
-                const double fog = 0.55 + 0.45 * (c.depth[idx] - zmin) / zr;
-                const Rgb8 col = shade(map_colour(c.map[idx]), glm::dot(nrm, light), fog);
-                q[0] = col[0]; q[1] = col[1]; q[2] = col[2];
-            }
-    }
-    if (!stbi_write_png(a.out.c_str(), W, H, 4, rgba.data(), W * 4)) return bad("cannot write " + a.out);
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "%s: %dx%d, 3D shaded, view x %.6g..%.6g, y %.6g..%.6g, %zu pixels covered\n",
-                  a.out.c_str(), W, H, view.xmin, view.xmax, view.ymin, view.ymax, covered);
-    std::cout << buf;
-    return 0;
-}
 
 int render(const RenderArgs& a) {
     Ifs ifs;
@@ -272,9 +82,7 @@ int render(const RenderArgs& a) {
     if (a.points > 20000000000ull) return bad("--points " + std::to_string(a.points) + ": at most 2e10");
     Validation v = validate(ifs);
     if (!v.ok()) return bad(a.file + ": entry '" + ifs.name + "': " + v.message());
-    for (const auto& w : ifs.warnings) std::cerr << "warning: entry '" << ifs.name << "': " << w << "\n";
-    for (const auto& w : v.warnings)
-        if (w.find("negative probability") == std::string::npos) std::cerr << "warning: entry '" << ifs.name << "': " << w << "\n";
+    for (const auto& w : reported_warnings(ifs, v)) std::cerr << "warning: entry '" << ifs.name << "': " << w.message << "\n";
 
     double piece_px = 1;
     size_t cap = kDefaultPieceCap;
@@ -303,110 +111,69 @@ int render(const RenderArgs& a) {
 
     const glm::dmat4 proj = ifs.dim == 3 ? oblique_projection(a.yaw, a.pitch) : glm::dmat4(1.0);
     const int W = a.size, H = a.size;
-    Bounds2 view;
-    const bool have_bounds = !a.bounds.empty();
-    if (have_bounds) {
+    std::optional<Bounds2> view;
+    if (!a.bounds.empty()) {
         auto b = parse_bounds(a.bounds);
         if (!b) return bad("--bounds: " + b.error());
         view = b.value();
     }
-    if (shaded) return render3d_shaded(ifs, a, proj, have_bounds, view);
-    const int planes = std::min<int>(int(ifs.maps.size()), 64);
-    Histogram h;
-    std::string adaptive_note;
-    if (a.adaptive) {
-        // Adaptive deterministic pieces: every f_{i1}∘…∘f_{ik}(start) subdivided until it is at most
-        // piece_px pixels across. The view frames the attractor as the chaos game does (same view).
-        auto bb = attractor_bounds(ifs, 400000, a.seed);
-        if (!bb) return bad(bb.error());
-        Polygon start;
-        if (!start_polygon(a.start, bb.value(), start)) return bad(bad_start(a.start));
-        if (!have_bounds) view = frame_view(bb.value(), W, H, 0.04);
-        h = Histogram::make(W, H, view, planes);
-        const double size = piece_px * pixel_size(view, W, H);
-        auto st = rasterize_adaptive(ifs, start, size, h, cap);
-        if (!st) {
-            std::string e = st.error();
-            const std::string cap_hint = "raise the cap";
-            if (const size_t at = e.find(cap_hint); at != std::string::npos) e.insert(at + cap_hint.size(), " (--max-pieces N)");
-            return bad("--adaptive: " + e);
-        }
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "adaptive: %zu pieces, each at most %.6g px (%.6g) across, levels %d..%d\n",
-                      st->pieces, piece_px, size, st->min_level, st->max_level);
-        adaptive_note = buf;
-    } else if (a.deterministic >= 0) {
-        // Start shape: the attractor's bounding box (default), or the unit square / triangle.
-        std::vector<Polygon> polys;
-        std::vector<int> first;
-        auto pieces = level_pieces(ifs, a.deterministic);
-        if (!pieces) return bad(pieces.error());
-        if (ifs.dim == 2) {
-            Bounds2 box{0, 1, 0, 1};                      // only "box" needs the attractor's
-            if (a.start == "box") {
-                auto bb = attractor_bounds(ifs, 200000, a.seed);
-                if (!bb) return bad(bb.error());
-                box = bb.value();
-            }
-            Polygon start;
-            if (!start_polygon(a.start, box, start)) return bad(bad_start(a.start));
-            for (const auto& p : pieces.value()) {
-                Polygon poly;
-                for (const auto& q : start) poly.push_back(p.map.apply(q));
-                polys.push_back(poly);
-                first.push_back(p.first);
-            }
-        } else {
-            glm::dvec3 lo(0.0), hi(1.0);
-            if (a.start != "square") {
-                auto bb = attractor_bounds3(ifs, 200000, a.seed);
-                if (!bb) return bad(bb.error());
-                lo = bb->lo; hi = bb->hi;
-            }
-            for (const auto& p : pieces.value()) {
-                std::vector<Vec2> pts;
-                for (int c = 0; c < 8; ++c) {
-                    glm::dvec3 q((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
-                    glm::dvec4 r = proj * glm::dvec4(p.map.apply(q), 1.0);
-                    pts.emplace_back(r.x, r.y);
-                }
-                polys.push_back(convex_hull(pts));
-                first.push_back(p.first);
-            }
-        }
-        if (!have_bounds) {
-            Bounds2 b{1e300, -1e300, 1e300, -1e300};
-            for (const auto& poly : polys)
-                for (const auto& q : poly) {
-                    b.xmin = std::min(b.xmin, q.x); b.xmax = std::max(b.xmax, q.x);
-                    b.ymin = std::min(b.ymin, q.y); b.ymax = std::max(b.ymax, q.y);
-                }
-            view = frame_view(b, W, H, 0.04);
-        }
-        h = Histogram::make(W, H, view, planes);
-        Level level;
-        level.level = a.deterministic;
-        level.pieces = std::move(polys);
-        level.first = std::move(first);
-        rasterize_level(level, h);
-    } else {
-        ChaosOptions o;
+    StartShape start = StartShape::Box;
+    if (a.adaptive || a.deterministic >= 0) {
+        auto s = parse_start_shape(a.start);
+        if (!s) return bad("--start '" + a.start + "': expected box, square or triangle");
+        start = s.value();
+    }
+    if (shaded) {
+        ShadedOptions o;
+        o.size = a.size;
+        o.points = a.points;
         o.seed = a.seed;
         o.burn_in = a.burn_in;
         o.walkers = a.walkers;
+        o.level = a.deterministic;
         o.projection = proj;
-        auto e = ChaosEngine::create(ifs, o);
-        if (!e) return bad(e.error());
-        if (!have_bounds) {
-            auto bb = attractor_bounds(ifs, 400000, a.seed, proj);
-            if (!bb) return bad(bb.error());
-            view = frame_view(bb.value(), W, H, 0.04);
-        }
-        h = Histogram::make(W, H, view, planes);
-        const uint64_t n = a.points ? a.points : std::max<uint64_t>(1000000, uint64_t(W) * uint64_t(H) * 40);
-        e.value().run(h, n);
-        if (h.runaway > 0) std::cerr << "warning: " << h.runaway << " runaway points were dropped\n";
+        o.view = view;
+        auto img = render3d_shaded(ifs, o);
+        if (!img) return bad(img.error());
+        if (!stbi_write_png(a.out.c_str(), W, H, 4, img->rgba.data(), W * 4)) return bad("cannot write " + a.out);
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: %dx%d, 3D shaded, view x %.6g..%.6g, y %.6g..%.6g, %zu pixels covered\n",
+                      a.out.c_str(), W, H, img->view.xmin, img->view.xmax, img->view.ymin, img->view.ymax, img->covered);
+        std::cout << buf;
+        return 0;
     }
+    ImageRequest q;
+    q.width = W;
+    q.height = H;
+    q.view = view;
+    q.algorithm = a.adaptive ? ImageAlgorithm::Adaptive : a.deterministic >= 0 ? ImageAlgorithm::Level : ImageAlgorithm::Chaos;
+    q.points = a.points;
+    q.seed = a.seed;
+    q.burn_in = a.burn_in;
+    q.walkers = a.walkers;
+    q.projection = proj;
+    q.level = std::max(0, a.deterministic);
+    q.start = start;
+    q.piece_pixels = q.max_piece_pixels = piece_px;   // the size asked for, never coarser
+    q.cap = a.adaptive ? cap : kDefaultPieceCap;
+    q.max_planes = 64;
+    auto img = render_ifs_histogram(ifs, q);
+    if (!img) {
+        if (!a.adaptive) return bad(img.error());
+        // the cap is the one thing the user can change here: say how
+        return bad("--adaptive: " + img.error() + (img.code() == Errc::Budget ? " (--max-pieces N)" : ""));
+    }
+    const Histogram& h = img->hist;
+    std::string adaptive_note;
+    if (a.adaptive) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "adaptive: %zu pieces, each at most %.6g px (%.6g) across, levels %d..%d\n",
+                      img->adaptive.stats.pieces, piece_px, piece_px * pixel_size(h.view, W, H),
+                      img->adaptive.stats.min_level, img->adaptive.stats.max_level);
+        adaptive_note = buf;
+    }
+    if (q.algorithm == ImageAlgorithm::Chaos && h.runaway > 0)
+        std::cerr << "warning: " << h.runaway << " runaway points were dropped\n";
     ToneOptions t;
     t.mode = tone.value();
     t.gamma = a.gamma;
@@ -414,15 +181,15 @@ int render(const RenderArgs& a) {
     if (a.deterministic >= 0 || a.adaptive) t.gamma = 1e9;  // flat fill: every covered pixel at full colour
     std::vector<uint8_t> rgba = tonemap(h, t);
     if (!stbi_write_png(a.out.c_str(), W, H, 4, rgba.data(), W * 4)) return bad("cannot write " + a.out);
+    const Bounds2& vw = h.view;
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s: %dx%d, view x %.6g..%.6g, y %.6g..%.6g, %zu pixels covered\n", a.out.c_str(),
-                  W, H, view.xmin, view.xmax, view.ymin, view.ymax, h.covered());
+                  W, H, vw.xmin, vw.xmax, vw.ymin, vw.ymax, h.covered());
     std::cout << buf << adaptive_note;
     return 0;
 }
 
 // ---- ifs-info ----------------------------------------------------------------------------------------------
-nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 int ifs_info(const std::string& path, bool json) {
     auto f = read_ifs_file(path);
@@ -430,39 +197,9 @@ int ifs_info(const std::string& path, bool json) {
     nlohmann::json out;
     out["file"] = path;
     out["entries"] = nlohmann::json::array();
-    for (const Ifs& ifs : f->entries) {
-        nlohmann::json e;
-        e["name"] = ifs.name;
-        e["dim"] = ifs.dim;
-        e["maps"] = nlohmann::json::array();
-        for (const auto& m : ifs.maps) {
-            nlohmann::json row = nlohmann::json::array();
-            if (ifs.dim == 2) for (double x : {m.m[0], m.m[1], m.m[3], m.m[4], m.t[0], m.t[1]}) row.push_back(num_or_null(x));
-            else {
-                for (double x : m.m) row.push_back(num_or_null(x));
-                for (double x : m.t) row.push_back(num_or_null(x));
-            }
-            e["maps"].push_back(row);
-        }
-        auto p = probabilities(ifs);
-        e["probabilities"] = nlohmann::json::array();
-        if (p) for (double x : p.value()) e["probabilities"].push_back(x);
-        e["contraction"] = nlohmann::json::array();
-        for (double c : contraction_factors(ifs)) e["contraction"].push_back(num_or_null(c));
-        auto d = similarity_dimension(ifs);
-        e["fractal_dimension"] = d ? nlohmann::json(*d) : nlohmann::json(nullptr);
-        Validation v = validate(ifs);
-        e["warnings"] = nlohmann::json::array();
-        for (const auto& w : ifs.warnings) e["warnings"].push_back(w);
-        for (const auto& w : v.warnings)
-            if (w.find("negative probability") == std::string::npos) e["warnings"].push_back(w);
-        e["errors"] = v.errors;
-        e["non_contractive"] = nlohmann::json::array();
-        for (const auto& nc : v.non_contractive) e["non_contractive"].push_back(nc.index);
-        out["entries"].push_back(e);
-    }
+    for (const Ifs& ifs : f->entries) out["entries"].push_back(ifs_info_json(ifs));   // the same JSON the page shows
     if (json) {
-        std::cout << out.dump(2) << "\n";
+        std::cout << json_text(out, 2) << "\n";
         return 0;
     }
     std::cout << path << ": " << f->entries.size() << " entries\n";

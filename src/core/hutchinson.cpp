@@ -38,16 +38,15 @@ Result<size_t> piece_count(size_t maps, int level, size_t cap) {
     if (exact < 1e15) std::snprintf(buf, sizeof buf, "%.0f", exact);
     else std::snprintf(buf, sizeof buf, "%.3g", exact);
     count = buf;
-    return R::fail("level " + std::to_string(level) + " of a " + std::to_string(maps) + "-map IFS has " +
+    return R::fail(Errc::Budget, "level " + std::to_string(level) + " of a " + std::to_string(maps) + "-map IFS has " +
                    std::to_string(maps) + "^" + std::to_string(level) + " = " + count + " pieces, more than the cap of " +
                    std::to_string(cap) + ": choose level <= " + std::to_string(std::max(0, max_level)));
 }
 
 // ---- 2. Composed maps -------------------------------------------------------------------------------------
 Result<std::vector<LevelPiece>> level_pieces(const Ifs& ifs, int level, size_t cap) {
-    using R = Result<std::vector<LevelPiece>>;
     auto n = piece_count(ifs.maps.size(), level, cap);
-    if (!n) return R::fail(n.error());
+    if (!n) return n.err();
     std::vector<LevelPiece> cur(1);
     cur[0].map = IfsMap{};
     for (int k = 0; k < level; ++k) {
@@ -70,7 +69,7 @@ Result<Level> hutchinson_level(const Ifs& ifs, const Polygon& start, int level, 
     using R = Result<Level>;
     if (start.size() < 2) return R::fail("the start shape needs at least 2 vertices");
     auto pieces = level_pieces(ifs, level, cap);
-    if (!pieces) return R::fail(pieces.error());
+    if (!pieces) return pieces.err();
     Level out;
     out.level = level;
     out.pieces.reserve(pieces.value().size());
@@ -87,18 +86,18 @@ Result<Level> hutchinson_level(const Ifs& ifs, const Polygon& start, int level, 
 Result<std::vector<Level>> hutchinson_levels(const Ifs& ifs, const Polygon& start, int k, size_t cap) {
     using R = Result<std::vector<Level>>;
     auto last = piece_count(ifs.maps.size(), k, cap);
-    if (!last) return R::fail(last.error());
+    if (!last) return last.err();
     size_t total = 0;
     for (int j = 0; j <= k; ++j) {
         total += piece_count(ifs.maps.size(), j, cap).value();
         if (total > cap)
-            return R::fail("levels 0.." + std::to_string(k) + " together have " + std::to_string(total) +
+            return R::fail(Errc::Budget, "levels 0.." + std::to_string(k) + " together have " + std::to_string(total) +
                            "+ pieces, more than the cap of " + std::to_string(cap) + ": choose a lower level");
     }
     std::vector<Level> levels;
     for (int j = 0; j <= k; ++j) {
         auto l = hutchinson_level(ifs, start, j, cap);
-        if (!l) return R::fail(l.error());
+        if (!l) return l.err();
         levels.push_back(std::move(l.value()));
     }
     return levels;
@@ -144,22 +143,23 @@ double pixel_size(const Bounds2& view, int width, int height) {
 
 namespace {
 // The adaptive traversal: calls emit(polygon, first, depth) for every piece in lexicographic word order;
-// an empty string on success, else the error message.
+// success, or the error (Errc::Budget when the cap is passed: a larger piece size may fit).
 template <class Emit>
-std::string adaptive_walk(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap, Emit&& emit) {
-    if (ifs.maps.empty()) return "the IFS has no maps: add at least one map";
+Result<void> adaptive_walk(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap, Emit&& emit) {
+    using R = Result<void>;
+    if (ifs.maps.empty()) return R::fail("the IFS has no maps: add at least one map");
     for (size_t i = 0; i < ifs.maps.size(); ++i) {
         const IfsMap& f = ifs.maps[i];
         bool finite = true;
         for (double v : f.m) finite = finite && std::isfinite(v);
         for (double v : f.t) finite = finite && std::isfinite(v);
-        if (!finite) return "map " + std::to_string(i + 1) + " has a coefficient that is not finite";
+        if (!finite) return R::fail("map " + std::to_string(i + 1) + " has a coefficient that is not finite");
     }
-    if (start.size() < 2) return "the start shape needs at least 2 vertices";
+    if (start.size() < 2) return R::fail("the start shape needs at least 2 vertices");
     if (!(max_piece_size > 0) || !std::isfinite(max_piece_size))
-        return "the piece size " + num(max_piece_size) + " must be a finite number > 0";
+        return R::fail(Errc::Range, "the piece size " + num(max_piece_size) + " must be a finite number > 0");
     for (const Vec2& v : start)
-        if (!std::isfinite(v.x) || !std::isfinite(v.y)) return "the start shape has a vertex that is not finite";
+        if (!std::isfinite(v.x) || !std::isfinite(v.y)) return R::fail("the start shape has a vertex that is not finite");
 
     // Depth-first over the words i1 i2 … ik: one frame per level of the current word (memory = depth).
     struct Frame { IfsMap map; int first; int next; };
@@ -167,16 +167,17 @@ std::string adaptive_walk(const Ifs& ifs, const Polygon& start, double max_piece
     const int m = int(ifs.maps.size());
     Polygon poly(start.size());
     size_t emitted = 0;
-    std::string error;
+    Error error;
     // Emits the piece of `map` or pushes a frame to subdivide it; false on an error.
     auto examine = [&](const IfsMap& map, int depth, int first) {
         for (size_t i = 0; i < start.size(); ++i) poly[i] = map.apply(start[i]);
         const double d = polygon_diameter(poly);
         if (d <= max_piece_size) {
             if (emitted >= cap) {
-                error = "the adaptive deterministic algorithm needs more than " + std::to_string(cap) +
-                        " pieces to make every piece at most " + num(max_piece_size) + " across" +
-                        non_contracting_hint(ifs) + ": choose a larger piece size or raise the cap";
+                error = Error{Errc::Budget,
+                              "the adaptive deterministic algorithm needs more than " + std::to_string(cap) +
+                                  " pieces to make every piece at most " + num(max_piece_size) + " across" +
+                                  non_contracting_hint(ifs) + ": choose a larger piece size or raise the cap"};
                 return false;
             }
             ++emitted;
@@ -184,9 +185,10 @@ std::string adaptive_walk(const Ifs& ifs, const Polygon& start, double max_piece
             return true;
         }
         if (depth >= kMaxAdaptiveDepth) {
-            error = "the adaptive deterministic algorithm reached level " + std::to_string(depth) +
-                    " with a piece still " + num(d) + " across (more than " + num(max_piece_size) + ")" +
-                    non_contracting_hint(ifs) + ": choose a larger piece size or maps that contract";
+            error = Error{Errc::Invalid,
+                          "the adaptive deterministic algorithm reached level " + std::to_string(depth) +
+                              " with a piece still " + num(d) + " across (more than " + num(max_piece_size) + ")" +
+                              non_contracting_hint(ifs) + ": choose a larger piece size or maps that contract"};
             return false;
         }
         stack.push_back(Frame{map, first, 0});
@@ -201,19 +203,19 @@ std::string adaptive_walk(const Ifs& ifs, const Polygon& start, double max_piece
         const int first = stack.size() == 1 ? j : top.first;
         if (!examine(child, int(stack.size()), first)) return error;
     }
-    return "";
+    return {};
 }
 }  // namespace
 
 Result<Level> hutchinson_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap) {
     Level out;
-    const std::string error = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon& p, int first, int depth) {
+    auto walked = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon& p, int first, int depth) {
         out.pieces.push_back(p);
         out.first.push_back(first);
         out.depth.push_back(depth);
         out.level = std::max(out.level, depth);
     });
-    if (!error.empty()) return Result<Level>::fail(error);
+    if (!walked) return walked.err();
     return out;
 }
 
@@ -350,24 +352,24 @@ Result<AdaptiveStats> rasterize_adaptive(const Ifs& ifs, const Polygon& start, d
     if (h.width <= 0 || h.height <= 0 || !h.view.valid()) return R::fail("the histogram has no pixels or no valid view");
     AdaptiveStats st;
     std::vector<Vec2> px;  // pieces are drawn as they come (no piece list in memory)
-    const std::string error = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon& p, int first, int depth) {
+    auto walked = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon& p, int first, int depth) {
         rasterize_piece(h, p, first, px);
         ++st.pieces;
         st.min_level = std::min(st.min_level, depth);
         st.max_level = std::max(st.max_level, depth);
     });
-    if (!error.empty()) return R::fail(error);
+    if (!walked) return walked.err();
     return st;
 }
 
 Result<AdaptiveStats> count_adaptive(const Ifs& ifs, const Polygon& start, double max_piece_size, size_t cap) {
     AdaptiveStats st;
-    const std::string error = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon&, int, int depth) {
+    auto walked = adaptive_walk(ifs, start, max_piece_size, cap, [&](const Polygon&, int, int depth) {
         ++st.pieces;
         st.min_level = std::min(st.min_level, depth);
         st.max_level = std::max(st.max_level, depth);
     });
-    if (!error.empty()) return Result<AdaptiveStats>::fail(error);
+    if (!walked) return walked.err();
     return st;
 }
 
@@ -379,7 +381,7 @@ Result<Mask> deterministic_mask_adaptive(const Ifs& ifs, const Polygon& start, d
     if (!view.valid()) return R::fail("the view window must have finite xmin < xmax and ymin < ymax");
     Histogram h = Histogram::make(width, height, view);
     auto st = rasterize_adaptive(ifs, start, max_piece_size, h, cap);
-    if (!st) return R::fail(st.error());
+    if (!st) return st.err();
     return mask_from_histogram(h);
 }
 

@@ -30,7 +30,7 @@ Polygon unit_triangle();                                 // (0,0) (1,0) (0.5, sq
 Polygon rect_polygon(const Bounds2& b);                  // the 4 corners of b
 
 // m^k, or an error when it exceeds cap: "level 12 of a 3-map IFS has 3^12 = 531441 pieces, more than
-// the cap of 100000: choose level <= 10". Also an error for k < 0 or an IFS without maps.
+// the cap of 100000: choose level <= 10" (Errc::Budget). Also an error for k < 0 or an IFS without maps.
 Result<size_t> piece_count(size_t maps, int level, size_t cap = kDefaultPieceCap);
 
 // ---- 2. Composed maps -------------------------------------------------------------------------------
@@ -60,7 +60,7 @@ Result<std::vector<Level>> hutchinson_levels(const Ifs& ifs, const Polygon& star
 // cover it, each within max_piece_size of it. Pieces in lexicographic order of (i1, i2, …) like
 // level_pieces(); `depth` holds each piece's k. 2D (3D IFS use their x, y part); det = 0 maps are fine.
 // Errors: no maps, a non-finite coefficient, fewer than 2 start vertices, a size that is not a finite
-// number > 0, more than `cap` pieces needed, or a piece still too large at level 100,000 (how a map
+// number > 0 (Errc::Range), more than `cap` pieces needed (Errc::Budget: a larger size may fit), or a piece still too large at level 100,000 (how a map
 // that does not contract ends: never a hang, memory = depth): "the adaptive deterministic algorithm
 // needs more than 100000 pieces to make every piece at most 0.001 across: choose a larger piece size
 // or raise the cap" (plus "; map 2 does not contract (factor 1.2 >= 1), so its pieces need not shrink").

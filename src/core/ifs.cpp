@@ -216,7 +216,7 @@ std::vector<double> contraction_factors(const Ifs& ifs) {
 std::string Validation::message() const {
     std::string s;
     for (const auto& e : errors) s += (s.empty() ? "" : "\n") + e;
-    for (const auto& w : warnings) s += (s.empty() ? "" : "\n") + w;
+    for (const auto& w : warnings) s += (s.empty() ? "" : "\n") + w.message;
     return s;
 }
 
@@ -245,8 +245,8 @@ Validation validate(const Ifs& ifs) {
                 finite = false;
             }
         if (ifs.mode == ProbMode::Given && std::isfinite(m.p) && m.p < 0)
-            v.warnings.push_back("map " + std::to_string(i + 1) + ": negative probability " + fmt(m.p) +
-                                 " is treated as 0");
+            v.warnings.push_back({WarnCode::NegativeProbability,
+                                  "map " + std::to_string(i + 1) + ": negative probability " + fmt(m.p) + " is treated as 0"});
     }
     if (!finite) return v;
     auto p = probabilities(ifs);
@@ -255,8 +255,8 @@ Validation validate(const Ifs& ifs) {
         const double f = contraction_factor(ifs.maps[i], ifs.dim);
         if (!(f < 1.0)) {
             v.non_contractive.push_back({int(i), f});
-            v.warnings.push_back("map " + std::to_string(i + 1) + " does not contract: factor " + fmt(f, "%.4f") +
-                                 " (>= 1); points that run away are dropped");
+            v.warnings.push_back({WarnCode::NonContractive, "map " + std::to_string(i + 1) + " does not contract: factor " +
+                                                                 fmt(f, "%.4f") + " (>= 1); points that run away are dropped"});
         }
     }
     return v;

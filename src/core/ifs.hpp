@@ -52,6 +52,18 @@ IfsMap map_from_mat4(const glm::dmat4& m, double p = 1); // inverse of to_mat4
 IfsMap compose(const IfsMap& first, const IfsMap& then); // "first `first`, then `then`" (then ∘ first), p = product
 
 // ---- 2. The IFS and its probability modes --------------------------------------------------------
+// What a non-blocking warning is about, for code that must tell warnings apart (never by their text).
+enum class WarnCode {
+    NegativeProbability,   // a given p < 0, treated as 0
+    ZeroProbabilitySum,    // every given p <= 0 (read anyway; validate() reports the error)
+    DuplicateEntry,        // a second entry of the same name in one file
+    NonContractive,        // a map with contraction factor >= 1
+};
+struct Warning {
+    WarnCode code;
+    std::string message;                                 // for people: "map 1: negative probability -0.14 treated as 0"
+};
+
 enum class ProbMode {
     Given,  // the p column, normalized to sum 1
     Equal,  // 1/N each
@@ -67,7 +79,7 @@ struct Ifs {
     int dim = 2;                                         // 2 or 3
     std::vector<IfsMap> maps;
     ProbMode mode = ProbMode::Given;
-    std::vector<std::string> warnings;                   // from reading, e.g. "map 1: negative probability -0.14 treated as 0"
+    std::vector<Warning> warnings;                       // from reading, e.g. NegativeProbability "map 1: negative probability -0.14 treated as 0"
 };
 
 double linear_det(const IfsMap& map, int dim);           // det of the 2x2 (dim 2) or 3x3 (dim 3) linear part
@@ -84,7 +96,7 @@ std::vector<double> contraction_factors(const Ifs& ifs); // one per map
 struct NonContractive { int index; double factor; };     // 0-based map index and its factor (>= 1)
 struct Validation {
     std::vector<std::string> errors;                     // blocking: "map 2: number 5 (e) is not finite"
-    std::vector<std::string> warnings;                   // non-blocking: "map 3 does not contract: factor 1.000 (>= 1)"
+    std::vector<Warning> warnings;                       // non-blocking: NonContractive "map 3 does not contract: factor 1.000 (>= 1)"
     std::vector<NonContractive> non_contractive;         // maps with factor >= 1 (rendering stays bounded anyway)
     bool ok() const { return errors.empty(); }           // renderable
     std::string message() const;                         // errors then warnings, one per line

@@ -185,25 +185,27 @@ IfsReadOutcome read_ifs_detailed(std::string_view text) {
             if (dim == 2) m = IfsMap::from_2d(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
             else m = IfsMap::from_3d({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, v[12]);
             if (m.p < 0) {
-                ifs.warnings.push_back("map " + std::to_string(r + 1) + ": negative probability " + fmt_num(m.p) +
-                                       " treated as 0");
+                ifs.warnings.push_back({WarnCode::NegativeProbability, "map " + std::to_string(r + 1) +
+                                                                           ": negative probability " + fmt_num(m.p) + " treated as 0"});
                 m.p = 0;
             }
             ifs.maps.push_back(m);
         }
         double sum = 0;
         for (const auto& m : ifs.maps) sum += m.p;
-        if (!(sum > 0)) ifs.warnings.push_back("probabilities sum to 0: use the equal or det probability mode");
+        if (!(sum > 0))
+            ifs.warnings.push_back({WarnCode::ZeroProbabilitySum, "probabilities sum to 0: use the equal or det probability mode"});
         for (const auto& e : out.file.entries) {
             std::string a = e.name, b = name;
             for (char& c : a) c = char(std::tolower(static_cast<unsigned char>(c)));
             for (char& c : b) c = char(std::tolower(static_cast<unsigned char>(c)));
             if (a == b) {
-                ifs.warnings.push_back("duplicate entry name (line " + std::to_string(nline) + "): the first one is used by name");
+                ifs.warnings.push_back({WarnCode::DuplicateEntry, "duplicate entry name (line " + std::to_string(nline) +
+                                                                      "): the first one is used by name"});
                 break;
             }
         }
-        for (const auto& w : ifs.warnings) out.file.warnings.push_back("entry '" + name + "': " + w);
+        for (const auto& w : ifs.warnings) out.file.warnings.push_back({w.code, "entry '" + name + "': " + w.message});
         out.file.entries.push_back(std::move(ifs));
     }
     out.ok = true;

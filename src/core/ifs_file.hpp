@@ -24,7 +24,7 @@ namespace tl {
 
 struct IfsFile {
     std::vector<Ifs> entries;                            // in file order, each with its own warnings
-    std::vector<std::string> warnings;                   // all warnings, prefixed "entry 'NAME': "
+    std::vector<Warning> warnings;                       // all entries' warnings, messages prefixed "entry 'NAME': "
 };
 
 struct IfsReadError {

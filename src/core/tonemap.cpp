@@ -107,4 +107,61 @@ std::vector<uint8_t> tonemap(const Histogram& h, const ToneOptions& o) {
     return out;
 }
 
+// ---- Fast tone mapping (the live preview) ----------------------------------------------------------------
+// v(c) from a lookup table over the distinct counts (log1p and pow once per count value up to 65,536,
+// not once per pixel), per-map colour mix only on visited pixels.
+void fast_tonemap(const Histogram& h, const ToneOptions& o, std::vector<uint8_t>& out, std::vector<float>& lut) {
+    const size_t n = h.counts.size();
+    out.resize(n * 4);
+    const uint32_t m = h.max_count();
+    const double gamma = (o.gamma > 0 && std::isfinite(o.gamma)) ? o.gamma : 2.2;
+    const double bright = (o.brightness >= 0 && std::isfinite(o.brightness)) ? o.brightness : 1.0;
+    const double inv = m > 0 ? 1.0 / std::log1p(double(m)) : 0.0;
+    const double g = 1.0 / gamma;
+    auto vof = [&](uint32_t c) {
+        return float(std::clamp(std::pow(std::log1p(double(c)) * inv, g) * bright, 0.0, 1.0));
+    };
+    const uint32_t lut_n = std::min<uint32_t>(m, 1u << 16);
+    lut.resize(size_t(lut_n) + 1);
+    lut[0] = 0.0f;
+    for (uint32_t c = 1; c <= lut_n; ++c) lut[c] = vof(c);
+    ToneMode mode = o.mode;
+    if (mode == ToneMode::ColorByMap && h.planes == 0) mode = ToneMode::Density;
+    const std::vector<Rgb8> pal = o.palette.empty() ? map_palette(std::max(1, h.planes)) : o.palette;
+    const double floor = std::isfinite(o.ink_floor) ? std::clamp(o.ink_floor, 0.0, 1.0) : 0.55;
+    const uint8_t bg[3] = {o.background[0], o.background[1], o.background[2]};
+    const uint8_t paper[3] = {o.paper[0], o.paper[1], o.paper[2]};
+    auto round8 = [](double x) { return uint8_t(std::lround(std::clamp(x, 0.0, 255.0))); };
+    for (size_t i = 0; i < n; ++i) {
+        uint8_t* px = &out[i * 4];
+        px[3] = 255;
+        const uint32_t c = h.counts[i];
+        if (c == 0) {
+            const uint8_t* b = mode == ToneMode::Ink ? paper : bg;
+            px[0] = b[0]; px[1] = b[1]; px[2] = b[2];
+            continue;
+        }
+        const double v = c <= lut_n ? lut[c] : vof(c);
+        if (mode == ToneMode::Ink) {
+            const double t = floor + (1 - floor) * v;
+            for (int k = 0; k < 3; ++k) px[k] = uint8_t(std::lround(o.paper[size_t(k)] + (double(o.ink[size_t(k)]) - o.paper[size_t(k)]) * t));
+            continue;
+        }
+        double col[3] = {double(o.colour[0]), double(o.colour[1]), double(o.colour[2])};
+        if (mode == ToneMode::ColorByMap) {
+            double acc[3] = {0, 0, 0}, tot = 0;
+            for (int k = 0; k < h.planes; ++k) {
+                const double w = h.map_counts[size_t(k) * n + i];
+                if (w == 0) continue;
+                const Rgb8& pc = pal[size_t(k) % pal.size()];
+                acc[0] += w * pc[0]; acc[1] += w * pc[1]; acc[2] += w * pc[2];
+                tot += w;
+            }
+            if (tot > 0) { col[0] = acc[0] / tot; col[1] = acc[1] / tot; col[2] = acc[2] / tot; }
+        }
+        for (int k = 0; k < 3; ++k) px[k] = round8(bg[k] + (col[k] - bg[k]) * v);
+    }
+}
+
+
 }  // namespace tl

@@ -42,6 +42,10 @@ std::vector<Rgb8> map_palette(int n);                    // n distinct colours (
 Rgb8 map_colour(int index);                              // colour of map `index` (0-based), same as the palette
 // RGBA8, width·height·4 bytes. Bad options (gamma <= 0, NaN) are clamped to the defaults, never NaN.
 std::vector<uint8_t> tonemap(const Histogram& h, const ToneOptions& options = {});
+// The same picture as tonemap(), about 10x cheaper (what keeps the drag preview interactive): v(c) comes
+// from a lookup table over the counts (kept in `lut` between calls) and in float, so a channel may differ
+// from tonemap()'s by 1 (rounding). `out` is resized to width·height·4.
+void fast_tonemap(const Histogram& h, const ToneOptions& options, std::vector<uint8_t>& out, std::vector<float>& lut);
 // The normalized log-density v (before colouring) per pixel, for GPU-side tone mapping.
 std::vector<float> log_density(const Histogram& h, double gamma = 2.2, double brightness = 1.0);
 

@@ -1,25 +1,31 @@
 // bindings_ifs.cpp — embind bindings of the IFS core (ifs.hpp, ifs_file.hpp, chaos.hpp, hutchinson.hpp,
-// tonemap.hpp, camera3d.hpp) and the IFS renderers (ifs_renderer.hpp), for web/js/ifs*.js and bench.js.
+// ifs_view.hpp, tonemap.hpp, camera3d.hpp, ifs_json.hpp) and the IFS renderers (ifs_renderer.hpp), for
+// web/js/ifs/*.js, ifs3d.js, ifs-worker.js and bench.js.
 //
-// Design note
-//   * Same conventions as bindings_core.cpp: plain JS objects built with emscripten::val, never registered
-//     value types or std::vector; every function that can fail returns { ok: false, error, … } (exception
-//     catching is off in wasm). All names carry an "ifs"/"Ifs" prefix so they cannot clash with the other
-//     binding files.
+// Design note — marshalling only (filament's rule: no logic in a binding)
+//   * Structured results cross as JSON strings that the core builds (ifs_json.hpp): the same JSON
+//     `transformlab ifs-info --json` prints where the CLI has one, unit-tested natively
+//     (tests/core/ifs_json_test.cpp), snake_case keys, never NaN (null). JS parses them with one helper
+//     (web/js/core-json.js). Why strings and not emscripten::val objects: the JSON is built and tested
+//     natively where val does not exist; the binding only forwards it; and no embind value types are
+//     registered, so the three binding files cannot clash over a registered name. Failures are
+//     {"ok": false, "error", "code", "column"} (the code names the Errc: branch on it, never on the text).
+//   * The exception: bulk buffers (histograms, the export pixels) cross as typed-array VIEWS of wasm
+//     memory (typed_memory_view): no copy, but a view is invalidated when memory grows, so JS takes a
+//     fresh view right before use and copies out (slice) anything it keeps. Workers send their histogram
+//     deltas as transferred copies; the main thread writes them into the lab's scratch view and calls
+//     mergeScratch (core merge()). Plain numbers and booleans cross as themselves.
 //   * An IFS crosses as (rows, dim, mode): rows is a flat JS array (or Float64Array) of Fractint rows,
 //     7 numbers per 2D map (a b c d e f p) or 13 per 3D map (a … l p); mode is "given" | "equal" | "det".
 //     The JS side owns the editable model (undo/redo, the numeric editor); C++ owns everything numeric.
-//   * Big buffers (histograms, images) cross as typed-array VIEWS of wasm memory (typed_memory_view):
-//     no copy, but a view is invalidated when memory grows, so JS takes a fresh view right before use and
-//     copies out (slice) anything it keeps. Workers send their histogram deltas as transferred copies; the
-//     main thread writes them into the lab's scratch view and calls mergeScratch (core merge()).
 //   * Classes: IfsLab2D (canvas + histogram + engine: the 2D page and its live preview), IfsChaosJob (no GL:
 //     one engine into its own histogram — what each Web Worker and the benchmark run), IfsLab3D (canvas +
 //     orbit camera + points/cubes). Module functions: ifsParse, ifsWrite, ifsInfo, ifsPieceCount,
-//     ifsBenchOneWalker, ifsChaosPoints (parity), ifsMapColours, ifsFrameView.
+//     ifsBenchOneWalker, ifsChaosPoints (parity), ifsMapColours, ifsFrameView. All names carry an
+//     "ifs"/"Ifs" prefix so they cannot clash with the other binding files.
 //
 // Section index
-//   1. Marshalling helpers (rows <-> Ifs, info objects)
+//   1. Marshalling helpers (JS rows -> Ifs, JSON text)
 //   2. Module functions (parse, write, info, parity, one-walker benchmark)
 //   3. IfsChaosJob (worker / benchmark engine)
 //   4. IfsLab2D
@@ -43,7 +49,9 @@
 #include "hutchinson.hpp"
 #include "ifs.hpp"
 #include "ifs_file.hpp"
+#include "ifs_json.hpp"
 #include "ifs_renderer.hpp"
+#include "ifs_view.hpp"
 #include "tonemap.hpp"
 
 using emscripten::val;
@@ -57,218 +65,80 @@ constexpr size_t kMax2dPieces = 300000;      // deterministic 2D levels
 constexpr size_t kMaxAdaptivePieces = 3000000;  // adaptive deterministic pieces (fern at 1 px on 800x600: ~1 M)
 constexpr int kMaxPlanes = 12;               // per-map colour planes (more maps fold into the last one)
 constexpr int kMaxImageSide = 8192;          // PNG export
+constexpr uint64_t kAdaptiveBoundsPoints = 100000;  // chaos-game points of the adaptive start box estimate
 
 // ---- 1. Marshalling helpers ------------------------------------------------------------------------
-val failure(const std::string& message) {
-    val o = val::object();
-    o.set("ok", false);
-    o.set("error", message);
-    return o;
-}
+using tl::json_text;
+using nlohmann::json;
 
-val string_array(const std::vector<std::string>& v) {
-    val a = val::array();
-    for (size_t i = 0; i < v.size(); ++i) a.set(i, v[i]);
-    return a;
-}
+std::string failure(const std::string& message) { return json_text(tl::failure_json(message)); }
+std::string failure(const tl::Error& e) { return json_text(tl::failure_json(e)); }
 
-val number_array(const std::vector<double>& v) {
-    val a = val::array();
-    for (size_t i = 0; i < v.size(); ++i) a.set(i, v[i]);
-    return a;
-}
-
-// rows (flat array, 7 or 13 per map) -> Ifs. Errors name the map and the coefficient.
+// rows (flat JS array, 7 or 13 per map) -> Ifs (core ifs_from_rows).
 tl::Result<tl::Ifs> ifs_from_rows(const val& rows, int dim, const std::string& mode) {
-    using R = tl::Result<tl::Ifs>;
-    if (dim != 2 && dim != 3) return R::fail("dimension must be 2 or 3");
-    std::vector<double> v = emscripten::convertJSArrayToNumberVector<double>(rows);
-    const size_t per = dim == 2 ? 7 : 13;
-    if (v.empty()) return R::fail("the IFS has no maps: add at least one map");
-    if (v.size() % per != 0) return R::fail("each map needs " + std::to_string(per) + " numbers");
-    auto pm = tl::parse_prob_mode(mode);
-    if (!pm.ok()) return R::fail(pm.error());
-    tl::Ifs ifs;
-    ifs.dim = dim;
-    ifs.mode = pm.value();
-    for (size_t i = 0; i < v.size(); i += per) {
-        if (dim == 2) {
-            ifs.maps.push_back(tl::IfsMap::from_2d(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5], v[i + 6]));
-        } else {
-            std::array<double, 12> a{};
-            std::copy(v.begin() + i, v.begin() + i + 12, a.begin());
-            ifs.maps.push_back(tl::IfsMap::from_3d(a, v[i + 12]));
-        }
-    }
-    return ifs;
-}
-
-// Ifs -> flat rows in Fractint order.
-val rows_of(const tl::Ifs& ifs) {
-    val a = val::array();
-    unsigned k = 0;
-    for (const auto& m : ifs.maps) {
-        if (ifs.dim == 2) {
-            const double r[7] = {m.a(), m.b(), m.c(), m.d(), m.e(), m.f(), m.p};
-            for (double x : r) a.set(k++, x);
-        } else {
-            for (int i = 0; i < 9; ++i) a.set(k++, m.m[i]);
-            for (int i = 0; i < 3; ++i) a.set(k++, m.t[i]);
-            a.set(k++, m.p);
-        }
-    }
-    return a;
-}
-
-// Everything the info panel shows: validation, probabilities, contraction factors, dimension.
-val info_of(const tl::Ifs& ifs) {
-    val o = val::object();
-    const tl::Validation v = tl::validate(ifs);
-    o.set("ok", v.ok());
-    o.set("errors", string_array(v.errors));
-    o.set("warnings", string_array(v.warnings));
-    o.set("error", v.errors.empty() ? std::string() : v.errors.front());
-    auto p = tl::probabilities(ifs);
-    o.set("probabilities", p.ok() ? number_array(p.value()) : val::array());
-    o.set("contraction", number_array(tl::contraction_factors(ifs)));
-    val nc = val::array();
-    for (size_t i = 0; i < v.non_contractive.size(); ++i) {
-        val e = val::object();
-        e.set("index", v.non_contractive[i].index);
-        e.set("factor", v.non_contractive[i].factor);
-        nc.set(i, e);
-    }
-    o.set("nonContractive", nc);
-    auto dim = tl::similarity_dimension(ifs);
-    o.set("dimension", dim ? val(*dim) : val::null());
-    std::vector<double> dets;
-    for (const auto& m : ifs.maps) dets.push_back(tl::linear_det(m, ifs.dim));
-    o.set("det", number_array(dets));
-    o.set("mapCount", int(ifs.maps.size()));
-    return o;
-}
-
-val bounds_object(const tl::Bounds2& b) {
-    val o = val::object();
-    o.set("xmin", b.xmin); o.set("xmax", b.xmax); o.set("ymin", b.ymin); o.set("ymax", b.ymax);
-    return o;
+    return tl::ifs_from_rows(emscripten::convertJSArrayToNumberVector<double>(rows), dim, mode);
 }
 
 // ---- 2. Module functions ------------------------------------------------------------------------------
-// ifsParse(text) -> { ok, entries: [{ name, dim, rows, warnings }], warnings } or
-//                   { ok: false, error, line, column, entry, expected, found }
-val ifs_parse(const std::string& text) {
-    const tl::IfsReadOutcome out = tl::read_ifs_detailed(text);
-    if (!out.ok) {
-        val o = failure(out.error.message());
-        o.set("line", out.error.line);
-        o.set("column", out.error.column);
-        o.set("entry", out.error.entry);
-        o.set("expected", out.error.expected);
-        o.set("found", out.error.found);
-        return o;
-    }
-    val o = val::object();
-    o.set("ok", true);
-    val entries = val::array();
-    for (size_t i = 0; i < out.file.entries.size(); ++i) {
-        const tl::Ifs& e = out.file.entries[i];
-        val x = val::object();
-        x.set("name", e.name);
-        x.set("dim", e.dim);
-        x.set("rows", rows_of(e));
-        x.set("warnings", string_array(e.warnings));
-        entries.set(i, x);
-    }
-    o.set("entries", entries);
-    o.set("warnings", string_array(out.file.warnings));
-    return o;
-}
+// ifsParse(text) -> ifs_read_json
+std::string ifs_parse(const std::string& text) { return json_text(tl::ifs_read_json(tl::read_ifs_detailed(text))); }
 
 // ifsWrite(name, rows, dim, mode) -> { ok, text }
-val ifs_write(const std::string& name, const val& rows, int dim, const std::string& mode) {
+std::string ifs_write(const std::string& name, const val& rows, int dim, const std::string& mode) {
     auto r = ifs_from_rows(rows, dim, mode);
-    if (!r.ok()) return failure(r.error());
-    tl::Ifs ifs = r.value();
-    ifs.name = name.empty() ? "untitled" : name;
-    val o = val::object();
-    o.set("ok", true);
-    o.set("text", tl::write_ifs_entry(ifs));
-    return o;
+    if (!r.ok()) return failure(r.err());
+    r.value().name = name;
+    return json_text(tl::ifs_write_json(r.value()));
 }
 
-val ifs_info(const val& rows, int dim, const std::string& mode) {
+// ifsInfo(rows, dim, mode) -> ifs_info_json
+std::string ifs_info(const val& rows, int dim, const std::string& mode) {
     auto r = ifs_from_rows(rows, dim, mode);
-    if (!r.ok()) return failure(r.error());
-    return info_of(r.value());
+    if (!r.ok()) return failure(r.err());
+    return json_text(tl::ifs_info_json(r.value()));
 }
 
-// ifsPieceCount(maps, level, cap) -> { ok, count, error }
-val ifs_piece_count(int maps, int level, double cap) {
-    auto r = tl::piece_count(size_t(std::max(0, maps)), level, size_t(std::max(1.0, cap)));
-    if (!r.ok()) return failure(r.error());
-    val o = val::object();
-    o.set("ok", true);
-    o.set("count", double(r.value()));
-    return o;
+// ifsPieceCount(maps, level, cap) -> { ok, count }
+std::string ifs_piece_count(int maps, int level, double cap) {
+    return json_text(tl::piece_count_json(size_t(std::max(0, maps)), level, size_t(std::max(1.0, cap))));
 }
 
-// The parity reference: the first n points of the double-precision one-walker game (and the lab
-// engine's float points), with their fingerprints.
-val ifs_chaos_points(const val& rows, int dim, double seed, int n, int burn_in) {
+// The parity reference (chaos_points_json): the first n points of the double one-walker game and the
+// engine's fingerprint.
+std::string ifs_chaos_points(const val& rows, int dim, double seed, int n, int burn_in) {
     auto r = ifs_from_rows(rows, dim, "given");
-    if (!r.ok()) return failure(r.error());
-    n = std::clamp(n, 1, 100000);
-    auto pts = tl::chaos_points(r.value(), uint64_t(seed), size_t(n), burn_in);
-    if (!pts.ok()) return failure(pts.error());
-    val o = val::object();
-    o.set("ok", true);
-    o.set("fingerprint", tl::points_fingerprint(pts.value()));
-    o.set("points", number_array(pts.value()));
-    tl::ChaosOptions opt;
-    opt.seed = uint64_t(seed);
-    opt.burn_in = burn_in;
-    auto eng = tl::ChaosEngine::create(r.value(), opt);
-    if (eng.ok()) {
-        std::vector<float> s = eng.value().sample(size_t(n));
-        o.set("engineFingerprint", tl::points_fingerprint(s));
-    }
-    return o;
+    if (!r.ok()) return failure(r.err());
+    return json_text(tl::chaos_points_json(r.value(), uint64_t(seed), size_t(std::clamp(n, 1, 100000)), burn_in));
 }
 
 // The benchmark baseline: the core's one-walker scalar loop (run_one_walker) into a w×h histogram over
 // the given view, as `transformlab bench` does natively. Returns { ok, plotted, covered } (JS times it).
-val ifs_bench_one_walker(const val& rows, int dim, double n, double xmin, double xmax, double ymin, double ymax,
-                         int w, int h, double seed) {
+std::string ifs_bench_one_walker(const val& rows, int dim, double n, double xmin, double xmax, double ymin, double ymax,
+                                 int w, int h, double seed) {
     auto r = ifs_from_rows(rows, dim, "given");
-    if (!r.ok()) return failure(r.error());
+    if (!r.ok()) return failure(r.err());
     tl::Bounds2 b{xmin, xmax, ymin, ymax};
     if (!b.valid() || w < 1 || h < 1 || w > 8192 || h > 8192) return failure("bad view or histogram size");
     tl::Histogram hist = tl::Histogram::make(w, h, b);
     auto res = tl::run_one_walker(r.value(), hist, uint64_t(std::max(1.0, n)), uint64_t(seed));
-    if (!res.ok()) return failure(res.error());
-    val o = val::object();
-    o.set("ok", true);
-    o.set("plotted", double(res.value()));
-    o.set("covered", double(hist.covered()));
-    return o;
+    if (!res.ok()) return failure(res.err());
+    return json_text(json{{"ok", true}, {"plotted", res.value()}, {"covered", hist.covered()}});
 }
 
-// frameView(xmin, xmax, ymin, ymax, w, h, margin) -> the core's frame_view (bench and tests use it)
-val ifs_frame_view(double xmin, double xmax, double ymin, double ymax, int w, int h, double margin) {
-    return bounds_object(tl::frame_view(tl::Bounds2{xmin, xmax, ymin, ymax}, std::max(1, w), std::max(1, h), margin));
+// frameView(xmin, xmax, ymin, ymax, w, h, margin) -> the core's frame_view as bounds_json
+std::string ifs_frame_view(double xmin, double xmax, double ymin, double ymax, int w, int h, double margin) {
+    return json_text(tl::bounds_json(tl::frame_view(tl::Bounds2{xmin, xmax, ymin, ymax}, std::max(1, w), std::max(1, h), margin)));
 }
 
-// Lab map colours (the palette of colour-by-map) as CSS strings, so the SVG overlay matches.
-val ifs_map_colours(int n) {
-    val a = val::array();
-    const auto pal = tl::map_palette(std::clamp(n, 1, 256));
-    for (size_t i = 0; i < pal.size(); ++i) {
+// Lab map colours (the palette of colour-by-map) as a JSON array of CSS strings, so the SVG overlay matches.
+std::string ifs_map_colours(int n) {
+    json a = json::array();
+    for (const auto& c : tl::map_palette(std::clamp(n, 1, 256))) {
         char buf[16];
-        std::snprintf(buf, sizeof buf, "#%02x%02x%02x", pal[i][0], pal[i][1], pal[i][2]);
-        a.set(i, std::string(buf));
+        std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
+        a.push_back(buf);
     }
-    return a;
+    return json_text(a);
 }
 
 tl::ToneOptions tone_from(const std::string& mode, double gamma, double brightness) {
@@ -283,86 +153,25 @@ tl::ToneOptions tone_from(const std::string& mode, double gamma, double brightne
     return t;
 }
 
-// ---- Fast tone mapping for the live preview ---------------------------------------------------------
-// The same formula as the core's tonemap() (tonemap.hpp), but v(c) comes from a lookup table over the
-// distinct counts (log1p and pow once per count value, not once per pixel) and the per-map colour mix
-// runs only on visited pixels: ~10× cheaper, which is what keeps the drag preview interactive.
-// ifs-parity.spec.mjs checks it against the core's tonemap() (IfsLab2D.toneCheck: max channel difference).
-void fast_tonemap(const tl::Histogram& h, const tl::ToneOptions& o, std::vector<uint8_t>& out,
-                  std::vector<float>& lut) {
-    const size_t n = h.counts.size();
-    out.resize(n * 4);
-    const uint32_t m = h.max_count();
-    const double gamma = (o.gamma > 0 && std::isfinite(o.gamma)) ? o.gamma : 2.2;
-    const double bright = (o.brightness >= 0 && std::isfinite(o.brightness)) ? o.brightness : 1.0;
-    const double inv = m > 0 ? 1.0 / std::log1p(double(m)) : 0.0;
-    const double g = 1.0 / gamma;
-    auto vof = [&](uint32_t c) {
-        return float(std::clamp(std::pow(std::log1p(double(c)) * inv, g) * bright, 0.0, 1.0));
-    };
-    const uint32_t lut_n = std::min<uint32_t>(m, 1u << 16);
-    lut.resize(size_t(lut_n) + 1);
-    lut[0] = 0.0f;
-    for (uint32_t c = 1; c <= lut_n; ++c) lut[c] = vof(c);
-    tl::ToneMode mode = o.mode;
-    if (mode == tl::ToneMode::ColorByMap && h.planes == 0) mode = tl::ToneMode::Density;
-    const std::vector<tl::Rgb8> pal = o.palette.empty() ? tl::map_palette(std::max(1, h.planes)) : o.palette;
-    const double floor = std::isfinite(o.ink_floor) ? std::clamp(o.ink_floor, 0.0, 1.0) : 0.55;
-    const uint8_t bg[3] = {o.background[0], o.background[1], o.background[2]};
-    const uint8_t paper[3] = {o.paper[0], o.paper[1], o.paper[2]};
-    auto round8 = [](double x) { return uint8_t(std::lround(std::clamp(x, 0.0, 255.0))); };
-    for (size_t i = 0; i < n; ++i) {
-        uint8_t* px = &out[i * 4];
-        px[3] = 255;
-        const uint32_t c = h.counts[i];
-        if (c == 0) {
-            const uint8_t* b = mode == tl::ToneMode::Ink ? paper : bg;
-            px[0] = b[0]; px[1] = b[1]; px[2] = b[2];
-            continue;
-        }
-        const double v = c <= lut_n ? lut[c] : vof(c);
-        if (mode == tl::ToneMode::Ink) {
-            const double t = floor + (1 - floor) * v;
-            for (int k = 0; k < 3; ++k) px[k] = uint8_t(std::lround(o.paper[size_t(k)] + (double(o.ink[size_t(k)]) - o.paper[size_t(k)]) * t));
-            continue;
-        }
-        double col[3] = {double(o.colour[0]), double(o.colour[1]), double(o.colour[2])};
-        if (mode == tl::ToneMode::ColorByMap) {
-            double acc[3] = {0, 0, 0}, tot = 0;
-            for (int k = 0; k < h.planes; ++k) {
-                const double w = h.map_counts[size_t(k) * n + i];
-                if (w == 0) continue;
-                const tl::Rgb8& pc = pal[size_t(k) % pal.size()];
-                acc[0] += w * pc[0]; acc[1] += w * pc[1]; acc[2] += w * pc[2];
-                tot += w;
-            }
-            if (tot > 0) { col[0] = acc[0] / tot; col[1] = acc[1] / tot; col[2] = acc[2] / tot; }
-        }
-        for (int k = 0; k < 3; ++k) px[k] = round8(bg[k] + (col[k] - bg[k]) * v);
-    }
-}
-
 // ---- 3. IfsChaosJob -------------------------------------------------------------------------------------
 // One ChaosEngine into its own histogram. A Web Worker holds one; the benchmark holds one per worker.
 class IfsChaosJob {
 public:
     // setup(rows, dim, mode, xmin, xmax, ymin, ymax, width, height, planes, seed) -> { ok, error }
-    val setup(const val& rows, int dim, const std::string& mode, double xmin, double xmax, double ymin,
-              double ymax, int width, int height, int planes, double seed) {
+    std::string setup(const val& rows, int dim, const std::string& mode, double xmin, double xmax, double ymin,
+                      double ymax, int width, int height, int planes, double seed) {
         auto r = ifs_from_rows(rows, dim, mode);
-        if (!r.ok()) return failure(r.error());
+        if (!r.ok()) return failure(r.err());
         tl::Bounds2 b{xmin, xmax, ymin, ymax};
         if (!b.valid()) return failure("the view window is empty or not finite");
         if (width < 1 || height < 1 || width > 8192 || height > 8192) return failure("histogram size out of range");
         tl::ChaosOptions opt;
         opt.seed = uint64_t(seed);
         auto e = tl::ChaosEngine::create(r.value(), opt);
-        if (!e.ok()) return failure(e.error());
+        if (!e.ok()) return failure(e.err());
         engine_ = std::make_unique<tl::ChaosEngine>(std::move(e.value()));
         hist_ = tl::Histogram::make(width, height, b, std::clamp(planes, 0, kMaxPlanes));
-        val o = val::object();
-        o.set("ok", true);
-        return o;
+        return json_text(json{{"ok", true}});
     }
     double run(double n) {  // plots n more points; returns points computed so far in this histogram
         if (!engine_ || !(n > 0)) return 0;
@@ -390,16 +199,16 @@ public:
     bool ok() const { return renderer_.ok(); }
     std::string glError() const { return renderer_.error(); }
 
-    // Replace the IFS. On error the previous IFS stays (and keeps rendering). Returns info_of().
-    val setIfs(const val& rows, const std::string& mode) {
+    // Replace the IFS. On error the previous IFS stays (and keeps rendering). Returns ifs_info_json.
+    std::string setIfs(const val& rows, const std::string& mode) {
         auto r = ifs_from_rows(rows, 2, mode);
-        if (!r.ok()) return failure(r.error());
-        val info = info_of(r.value());
+        if (!r.ok()) return failure(r.err());
+        std::string info = json_text(tl::ifs_info_json(r.value()));
         if (!tl::validate(r.value()).ok()) return info;
         tl::ChaosOptions opt;
         opt.seed = seed_;
         auto e = tl::ChaosEngine::create(r.value(), opt);
-        if (!e.ok()) return failure(e.error());
+        if (!e.ok()) return failure(e.err());
         ifs_ = r.value();
         engine_ = std::make_unique<tl::ChaosEngine>(std::move(e.value()));
         has_ifs_ = true;
@@ -408,7 +217,7 @@ public:
 
     // The attractor's bounds (chaos game), grown to include the unit square and every map's image of it
     // (the handles), framed to the canvas aspect. Sets and returns the view.
-    val frame(bool include_handles) {
+    std::string frame(bool include_handles) {
         if (!has_ifs_) return failure("no IFS");
         fit();
         auto b = tl::attractor_bounds(ifs_, 60000, 3);
@@ -428,7 +237,7 @@ public:
         if (!(box.height() > 1e-9)) { box.ymin -= 0.5; box.ymax += 0.5; }
         view_ = tl::frame_view(box, width_, height_, 0.06);
         reset_histogram();
-        return bounds_object(view_);
+        return json_text(tl::bounds_json(view_));
     }
     void setView(double xmin, double xmax, double ymin, double ymax) {
         tl::Bounds2 b{xmin, xmax, ymin, ymax};
@@ -437,7 +246,7 @@ public:
         view_ = b.with_aspect(double(width_) / double(height_));
         reset_histogram();
     }
-    val view() const { return bounds_object(view_); }
+    std::string view() const { return json_text(tl::bounds_json(view_)); }
     void setTone(const std::string& mode, double gamma, double brightness) { tone_ = tone_from(mode, gamma, brightness); }
     void setSeed(double s) { seed_ = uint64_t(std::max(1.0, s)); if (engine_) engine_->reseed(seed_); }
     // Histogram pixels per canvas pixel, 1/scale (1..4): 2 while dragging = a quarter of the pixels to
@@ -458,47 +267,39 @@ public:
     }
     // Deterministic algorithm: level k from the unit square ("square") or triangle ("triangle"),
     // rasterized into the (cleared) histogram. { ok, pieces, error }.
-    val showLevel(int level, const std::string& start) {
+    std::string showLevel(int level, const std::string& start) {
         if (!has_ifs_) return failure("no IFS");
         fit();
         reset_histogram();
         const tl::Polygon shape = start == "triangle" ? tl::unit_triangle() : tl::unit_square();
         auto lv = tl::hutchinson_level(ifs_, shape, level, kMax2dPieces);
-        if (!lv.ok()) return failure(lv.error());
+        if (!lv.ok()) return failure(lv.err());
         tl::rasterize_level(lv.value(), hist_);
-        val o = val::object();
-        o.set("ok", true);
-        o.set("pieces", double(lv.value().pieces.size()));
-        return o;
+        return json_text(json{{"ok", true}, {"pieces", lv.value().pieces.size()}});
     }
     // Adaptive deterministic algorithm: every image of the attractor's bounding box split until it
     // is at most `pixels` pixels across, rasterized into the (cleared) histogram. With `coarser` a size
     // whose piece count passes the cap is doubled (up to 32 px) until one fits.
-    // { ok, pieces, minLevel, maxLevel, pixels (the size used), cap, error }. The previous picture
+    // adaptive_json: { ok, pieces, min_level, max_level, pixels (the size used), cap }. The previous picture
     // stays on error (the cap, a map that does not contract).
-    val showAdaptive(double pixels, bool coarser) {
+    std::string showAdaptive(double pixels, bool coarser) {
         if (!has_ifs_) return failure("no IFS");
         if (!(pixels >= 0.25 && pixels <= 64)) return failure("the piece size must be between 0.25 and 64 pixels");
         fit();
         tl::Histogram h = tl::Histogram::make(width_, height_, view_, std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
-        double used = 0;
-        auto st = rasterize_adaptive_view(h, pixels, coarser ? 32.0 : pixels, used);
-        if (!st.ok()) return failure(st.error());
+        auto box = tl::attractor_bounds(ifs_, kAdaptiveBoundsPoints);
+        if (!box.ok()) return failure(box.err());
+        auto st = tl::rasterize_adaptive_fit(ifs_, tl::rect_polygon(box.value()), h, pixels, coarser ? 32.0 : pixels,
+                                             kMaxAdaptivePieces);
+        if (!st.ok()) return failure(st.err());
         hist_ = std::move(h);
-        val o = val::object();
-        o.set("ok", true);
-        o.set("pieces", double(st.value().pieces));
-        o.set("minLevel", st.value().min_level);
-        o.set("maxLevel", st.value().max_level);
-        o.set("pixels", used);
-        o.set("cap", double(kMaxAdaptivePieces));
-        return o;
+        return json_text(tl::adaptive_json(st.value(), kMaxAdaptivePieces));
     }
     // Tone-map the histogram, upload it as the texture, draw the quad.
     void render() {
         if (!renderer_.ok() || hist_.width == 0) return;
         const double t0 = emscripten_get_now();
-        fast_tonemap(hist_, tone_, image_, lut_);
+        tl::fast_tonemap(hist_, tone_, image_, lut_);
         const double t1 = emscripten_get_now();
         renderer_.upload(image_.data(), hist_.width, hist_.height);
         renderer_.draw();
@@ -506,18 +307,13 @@ public:
         gl_ms_ = emscripten_get_now() - t1;
     }
     // Milliseconds of the last render(): { tone, gl } (CPU side; GL work may finish later).
-    val renderTimings() const {
-        val o = val::object();
-        o.set("tone", tone_ms_);
-        o.set("gl", gl_ms_);
-        return o;
-    }
+    std::string renderTimings() const { return json_text(json{{"tone", tone_ms_}, {"gl", gl_ms_}}); }
     // Largest per-channel difference between the preview tone mapping and the core's tonemap() on the
     // current histogram (0 or 1 expected: rounding of float vs double v).
     int toneCheck() {
         std::vector<uint8_t> ref = tl::tonemap(hist_, tone_), fast;
         std::vector<float> lut;
-        fast_tonemap(hist_, tone_, fast, lut);
+        tl::fast_tonemap(hist_, tone_, fast, lut);
         if (ref.size() != fast.size()) return 255;
         int worst = 0;
         for (size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(int(ref[i]) - int(fast[i])));
@@ -549,60 +345,42 @@ public:
     }
 
     // PNG export: the current view at width×height with `points` chaos-game points (or level k when
-    // level >= 0, or the adaptive algorithm down to `adaptive_pixels` export pixels when that is > 0),
-    // tone-mapped. { ok, width, height, rgba: Uint8Array (a copy) }.
-    val exportImage(int w, int h, double points, int level, const std::string& start, double adaptive_pixels) {
+    // level >= 0, or the adaptive algorithm down to `adaptive_pixels` export pixels when that is > 0,
+    // coarser only if the cap says so), tone-mapped (core render_ifs_histogram + tonemap).
+    // { ok, width, height }; the pixels: exportPixels() (RGBA, a view: copy it before anything else runs).
+    std::string exportImage(int w, int h, double points, int level, const std::string& start, double adaptive_pixels) {
         if (!has_ifs_) return failure("no IFS");
         if (w < 16 || h < 16 || w > kMaxImageSide || h > kMaxImageSide)
             return failure("the image size must be between 16 and " + std::to_string(kMaxImageSide) + " pixels");
-        tl::Histogram hist = tl::Histogram::make(w, h, view_.with_aspect(double(w) / double(h)),
-                                                 std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
-        const tl::Polygon shape = start == "triangle" ? tl::unit_triangle() : tl::unit_square();
+        tl::ImageRequest q;
+        q.width = w;
+        q.height = h;
+        q.view = view_.with_aspect(double(w) / double(h));
+        q.max_planes = kMaxPlanes;
+        q.seed = seed_;
         if (level >= 0) {
-            auto lv = tl::hutchinson_level(ifs_, shape, level, kMax2dPieces);
-            if (!lv.ok()) return failure(lv.error());
-            tl::rasterize_level(lv.value(), hist);
-        } else if (adaptive_pixels > 0) {   // the adaptive algorithm in export pixels, coarser only if the cap says so
-            double used = 0;
-            auto st = rasterize_adaptive_view(hist, adaptive_pixels, 64.0, used);
-            if (!st.ok()) return failure(st.error());
+            q.algorithm = tl::ImageAlgorithm::Level;
+            q.level = level;
+            q.start = start == "triangle" ? tl::StartShape::Triangle : tl::StartShape::Square;
+            q.cap = kMax2dPieces;
+        } else if (adaptive_pixels > 0) {
+            q.algorithm = tl::ImageAlgorithm::Adaptive;
+            q.piece_pixels = adaptive_pixels;
+            q.max_piece_pixels = 64.0;
+            q.cap = kMaxAdaptivePieces;
+            q.bounds_points = kAdaptiveBoundsPoints;
         } else {
-            tl::ChaosOptions opt;
-            opt.seed = seed_;
-            auto e = tl::ChaosEngine::create(ifs_, opt);
-            if (!e.ok()) return failure(e.error());
-            e.value().run(hist, uint64_t(std::clamp(points, 1000.0, 200e6)));
+            q.points = uint64_t(std::clamp(points, 1000.0, 200e6));
         }
-        export_ = tl::tonemap(hist, tone_);
-        val o = val::object();
-        o.set("ok", true);
-        o.set("width", w);
-        o.set("height", h);
-        val view = val(emscripten::typed_memory_view(export_.size(), export_.data()));
-        o.set("rgba", view.call<val>("slice"));
-        return o;
+        auto img = tl::render_ifs_histogram(ifs_, q);
+        if (!img.ok()) return failure(img.err());
+        export_ = tl::tonemap(img.value().hist, tone_);
+        return json_text(json{{"ok", true}, {"width", w}, {"height", h}});
     }
+    // The last export's RGBA pixels (width·height·4), a view of wasm memory.
+    val exportPixels() { return val(emscripten::typed_memory_view(export_.size(), export_.data())); }
 
 private:
-    // The adaptive algorithm from the attractor's bounding box (it contains the attractor, so the
-    // pieces cover it; a unit square far from it would only sample it) into h, pieces at most
-    // `pixels` of h's pixels across. While the piece count passes the cap and the size is below
-    // `max_pixels`, the size doubles: found by counting (count_adaptive) before anything is drawn.
-    // `used` receives the size drawn with.
-    tl::Result<tl::AdaptiveStats> rasterize_adaptive_view(tl::Histogram& h, double pixels, double max_pixels,
-                                                          double& used) {
-        auto box = tl::attractor_bounds(ifs_, 100000);
-        if (!box.ok()) return tl::Result<tl::AdaptiveStats>::fail(box.error());
-        const tl::Polygon start = tl::rect_polygon(box.value());
-        const double unit = tl::pixel_size(h.view, h.width, h.height);
-        used = pixels;
-        while (used * 2 <= max_pixels) {
-            auto n = tl::count_adaptive(ifs_, start, used * unit, kMaxAdaptivePieces);
-            if (n.ok() || n.error().find("needs more than") == std::string::npos) break;
-            used *= 2;
-        }
-        return tl::rasterize_adaptive(ifs_, start, used * unit, h, kMaxAdaptivePieces);
-    }
     void fit() {
         int w = 1, h = 1;
         renderer_.fit(w, h);
@@ -642,13 +420,13 @@ public:
     std::string glError() const { return renderer_.error(); }
 
     // Replace the IFS (3D rows); frames the camera on the attractor's box. Previous IFS stays on error.
-    val setIfs(const val& rows, const std::string& mode) {
+    std::string setIfs(const val& rows, const std::string& mode) {
         auto r = ifs_from_rows(rows, 3, mode);
-        if (!r.ok()) return failure(r.error());
-        val info = info_of(r.value());
+        if (!r.ok()) return failure(r.err());
+        std::string info = json_text(tl::ifs_info_json(r.value()));
         if (!tl::validate(r.value()).ok()) return info;
         auto box = tl::attractor_bounds3(r.value(), 100000, 5);
-        if (!box.ok()) return failure(box.error());
+        if (!box.ok()) return failure(box.err());
         ifs_ = r.value();
         box_ = box.value();
         for (int k = 0; k < 3; ++k)            // a flat attractor still gets a visible box
@@ -660,13 +438,13 @@ public:
         return info;
     }
     // n chaos-game points (capped at 2,000,000) as one static point buffer. { ok, count, error }
-    val setPoints(double n) {
+    std::string setPoints(double n) {
         if (!has_ifs_) return failure("no IFS");
         const size_t count = size_t(std::clamp(n, 1.0, 2e6));
         tl::ChaosOptions opt;
         opt.seed = 1;
         auto e = tl::ChaosEngine::create(ifs_, opt);
-        if (!e.ok()) return failure(e.error());
+        if (!e.ok()) return failure(e.err());
         std::vector<float> xyz(count * 3);
         std::vector<uint8_t> maps(count);
         e.value().points(xyz.data(), count, maps.data());
@@ -679,20 +457,17 @@ public:
         }
         renderer_.set_points(xyzm, int(ifs_.maps.size()));
         renderer_.show_points(true);
-        val o = val::object();
-        o.set("ok", true);
-        o.set("count", double(xyzm.size() / 4));
-        return o;
+        return json_text(json{{"ok", true}, {"count", xyzm.size() / 4}});
     }
     // Level k of the deterministic algorithm started from the attractor's box, as cubes drawn as one
     // mesh of their visible surface; above kCoarseAbove pieces also level k-1 (drawn while the camera
-    // moves: setCoarse). { ok, count (pieces), faces, visibleFaces, triangles, coarseLevel (-1: none),
-    // coarseCount, buildMs, error } — error when m^k exceeds the cap (the previous cubes stay).
-    val setCubes(int level) {
+    // moves: setCoarse). cube_mesh_json: { ok, count (pieces), faces, visible_faces, triangles, coarse_level (-1: none),
+    // coarse_count, build_ms } — an error when m^k exceeds the cap (the previous cubes stay).
+    std::string setCubes(int level) {
         if (!has_ifs_) return failure("no IFS");
         const double t0 = emscripten_get_now();
         auto pieces = tl::level_pieces(ifs_, level, kMaxCubes);
-        if (!pieces.ok()) return failure(pieces.error());
+        if (!pieces.ok()) return failure(pieces.err());
         // started from the exact invariant box where it confirms the estimate, so that neighbouring
         // pieces share whole faces (Menger); otherwise from the estimated box (3D fern)
         const tl::Bounds3 start = tl::cube_start_box(ifs_, box_);
@@ -710,16 +485,7 @@ public:
         }
         renderer_.use_mesh(0);
         renderer_.show_points(false);
-        val o = val::object();
-        o.set("ok", true);
-        o.set("count", double(mesh_[0].pieces));
-        o.set("faces", double(mesh_[0].faces_total));
-        o.set("visibleFaces", double(mesh_[0].faces_visible));
-        o.set("triangles", double(mesh_[0].indices.size() / 3));
-        o.set("coarseLevel", coarse_level_);
-        o.set("coarseCount", double(mesh_[1].pieces));
-        o.set("buildMs", emscripten_get_now() - t0);
-        return o;
+        return json_text(tl::cube_mesh_json(mesh_[0], coarse_level_, mesh_[1], emscripten_get_now() - t0));
     }
     // Draw the coarser level (while the camera moves) or the chosen one; false when there is none.
     bool setCoarse(bool coarse) {
@@ -739,13 +505,7 @@ public:
         camera_.set_angles(0.6, 0.45);
         camera_.frame((box_.lo + box_.hi) * 0.5, glm::length(box_.hi - box_.lo) * 0.5);
     }
-    val camera() const {
-        val o = val::object();
-        o.set("yaw", camera_.yaw());
-        o.set("pitch", camera_.pitch());
-        o.set("distance", camera_.distance());
-        return o;
-    }
+    std::string camera() const { return json_text(tl::camera_json(camera_)); }
     // Fit the canvas and draw with the camera's view and perspective matrices (from camera3d).
     void draw() {
         int w = 1, h = 1;
@@ -823,6 +583,7 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("scratchMapCounts", &IfsLab2D::scratchMapCounts)
         .function("mergeScratch", &IfsLab2D::mergeScratch)
         .function("exportImage", &IfsLab2D::exportImage)
+        .function("exportPixels", &IfsLab2D::exportPixels)
         .function("renderTimings", &IfsLab2D::renderTimings)
         .function("toneCheck", &IfsLab2D::toneCheck);
 

@@ -291,10 +291,12 @@ TEST(Adaptive, CapAndBadInputErrors) {
     // too small a size for the cap
     auto small = hutchinson_adaptive(fern, box, 1e-4, 100000);
     ASSERT_FALSE(small.ok());
+    EXPECT_EQ(small.code(), Errc::Budget);
     EXPECT_EQ(small.error(), "the adaptive deterministic algorithm needs more than 100000 pieces to make every piece "
                              "at most 0.0001 across: choose a larger piece size or raise the cap");
     auto small_mask = deterministic_mask_adaptive(fern, box, 1e-4, 64, 64, Bounds2{-3, 3, 0, 10}, 100000);
     ASSERT_FALSE(small_mask.ok());
+    EXPECT_EQ(small_mask.code(), Errc::Budget);
     EXPECT_EQ(small_mask.error(), small.error());
     EXPECT_TRUE(hutchinson_adaptive(fern, box, 0.2, 100000).ok());  // a larger size fits
     // a map with det = 0 alone (the fern's stem) is fine: one chain that shrinks by 0.16
@@ -354,5 +356,6 @@ TEST(Adaptive, CountingMatchesDrawing) {
     EXPECT_EQ(counted->max_level, drawn->max_level);
     auto over = count_adaptive(fern, rect_polygon(ff.box), s, drawn->pieces - 1);
     ASSERT_FALSE(over.ok());
+    EXPECT_EQ(over.code(), Errc::Budget) << over.error();   // callers branch on the code, never the text
     EXPECT_NE(over.error().find("needs more than"), std::string::npos) << over.error();
 }

@@ -70,9 +70,11 @@ TEST(IfsRead, NegativeProbabilityIsAWarningAndZero) {
     const Ifs& e = f->entries[0];
     EXPECT_DOUBLE_EQ(e.maps[0].p, 0.0);
     ASSERT_EQ(e.warnings.size(), 1u);
-    EXPECT_NE(e.warnings[0].find("map 1: negative probability -0.25 treated as 0"), std::string::npos) << e.warnings[0];
+    EXPECT_EQ(e.warnings[0].code, WarnCode::NegativeProbability);
+    EXPECT_EQ(e.warnings[0].message, "map 1: negative probability -0.25 treated as 0");
     ASSERT_EQ(f->warnings.size(), 1u);
-    EXPECT_EQ(f->warnings[0].rfind("entry 'n': ", 0), 0u);
+    EXPECT_EQ(f->warnings[0].code, WarnCode::NegativeProbability);
+    EXPECT_EQ(f->warnings[0].message, "entry 'n': map 1: negative probability -0.25 treated as 0");
 }
 
 TEST(IfsRead, EmptyFileAndCommentsOnly) {
@@ -181,7 +183,9 @@ TEST(IfsEntries, DuplicateNamesWarn) {
     auto f = read_ifs("a { 1 0 0 1 0 0 1 }\nA { 0.5 0 0 1 0 0 1 }");
     ASSERT_TRUE(f.ok());
     EXPECT_EQ(f->entries.size(), 2u);
-    EXPECT_FALSE(f->entries[1].warnings.empty());
+    ASSERT_EQ(f->entries[1].warnings.size(), 1u);
+    EXPECT_EQ(f->entries[1].warnings[0].code, WarnCode::DuplicateEntry);
+    EXPECT_TRUE(f->entries[0].warnings.empty());
     EXPECT_DOUBLE_EQ(find_entry(f.value(), "a")->maps[0].a(), 1.0);
 }
 

@@ -21,6 +21,12 @@ bool has(const std::vector<std::string>& v, const std::string& needle) {
         if (s.find(needle) != std::string::npos) return true;
     return false;
 }
+// A warning of this code whose message contains the needle.
+bool has(const std::vector<Warning>& v, WarnCode code, const std::string& needle) {
+    for (const auto& w : v)
+        if (w.code == code && w.message.find(needle) != std::string::npos) return true;
+    return false;
+}
 }  // namespace
 
 TEST(IfsMap, FractintRowMeaning) {
@@ -129,7 +135,7 @@ TEST(Probabilities, NegativeCountsAsZero) {
     EXPECT_DOUBLE_EQ(p.value()[1], 1.0);
     Validation v = validate(f);
     EXPECT_TRUE(v.ok());
-    EXPECT_TRUE(has(v.warnings, "map 1: negative probability")) << v.message();
+    EXPECT_TRUE(has(v.warnings, WarnCode::NegativeProbability, "map 1: negative probability")) << v.message();
 }
 
 TEST(Validation, NoMaps) {
@@ -184,8 +190,8 @@ TEST(Contraction, NonContractiveReportedByIndex) {
     EXPECT_NEAR(v.non_contractive[0].factor, 1.0, 1e-15);
     EXPECT_EQ(v.non_contractive[1].index, 2);
     EXPECT_NEAR(v.non_contractive[1].factor, 1.5, 1e-15);
-    EXPECT_TRUE(has(v.warnings, "map 2 does not contract: factor 1.0000")) << v.message();
-    EXPECT_TRUE(has(v.warnings, "map 3 does not contract: factor 1.5000")) << v.message();
+    EXPECT_TRUE(has(v.warnings, WarnCode::NonContractive, "map 2 does not contract: factor 1.0000")) << v.message();
+    EXPECT_TRUE(has(v.warnings, WarnCode::NonContractive, "map 3 does not contract: factor 1.5000")) << v.message();
 }
 
 TEST(Similarity, RatioOnlyForSimilarities) {

@@ -2,7 +2,9 @@
 // statistic of a real render.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "ifs_file.hpp"
 #include "tonemap.hpp"
@@ -121,4 +123,68 @@ TEST(Tonemap, GoldenFernStatistics) {
     int lit = 0;
     for (size_t i = 0; i < img.size(); i += 4) lit += (img[i] | img[i + 1] | img[i + 2]) != 0;
     EXPECT_EQ(size_t(lit), h.covered()) << "every covered pixel is visible, no other";
+}
+
+// ---- fast_tonemap: the live preview's tone mapping against tonemap() ------------------------------------
+namespace {
+int worst_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+    if (a.size() != b.size()) return 256;
+    int worst = 0;
+    for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(int(a[i]) - int(b[i])));
+    return worst;
+}
+}  // namespace
+
+TEST(FastTonemap, MatchesTonemapWithinOneOnARealRenderInEveryMode) {
+    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/classic.ifs");
+    ASSERT_TRUE(f.ok()) << f.error();
+    auto fern = find_entry(f.value(), "fern");
+    ASSERT_TRUE(fern.ok());
+    auto e = ChaosEngine::create(fern.value(), {});
+    ASSERT_TRUE(e.ok()) << e.error();
+    Histogram h = Histogram::make(160, 120, Bounds2{-2.5, 3, 0, 10}, 4);
+    e.value().run(h, 400000);
+    ASSERT_GT(h.max_count(), 50u);   // a real spread of counts, not all ones
+    std::vector<float> lut;
+    for (ToneMode m : {ToneMode::Density, ToneMode::ColorByMap, ToneMode::Ink})
+        for (double gamma : {1.0, 2.2, 4.0}) {
+            ToneOptions o;
+            o.mode = m;
+            o.gamma = gamma;
+            o.brightness = 1.3;
+            std::vector<uint8_t> fast;
+            fast_tonemap(h, o, fast, lut);
+            const auto ref = tonemap(h, o);
+            EXPECT_LE(worst_difference(fast, ref), 1) << tone_mode_name(m) << " gamma " << gamma;
+            EXPECT_NE(fast, std::vector<uint8_t>(fast.size(), 255)) << "not blank";
+        }
+}
+
+TEST(FastTonemap, CountsBeyondTheLookupTableAndBadOptionsStayInRange) {
+    Histogram h = Histogram::make(3, 1, Bounds2{0, 3, 0, 1});
+    h.counts = {0, 70000, 1u << 24};   // above the 65,536-entry table: computed directly
+    ToneOptions o;
+    o.mode = ToneMode::Density;
+    o.gamma = std::nan("");          // clamped to the default, never NaN
+    o.brightness = -1;
+    std::vector<uint8_t> fast;
+    std::vector<float> lut;
+    fast_tonemap(h, o, fast, lut);
+    const auto ref = tonemap(h, o);
+    ASSERT_EQ(fast.size(), 12u);
+    EXPECT_LE(worst_difference(fast, ref), 1);
+    EXPECT_EQ(fast[8], 255);         // the largest count is full colour
+    EXPECT_LT(fast[4], fast[8]);
+    EXPECT_EQ(fast[0], 0);           // background
+}
+
+TEST(FastTonemap, EmptyHistogramIsBackgroundOnly) {
+    Histogram h = Histogram::make(4, 4, Bounds2{0, 1, 0, 1});
+    ToneOptions o;
+    o.mode = ToneMode::Ink;
+    std::vector<uint8_t> fast;
+    std::vector<float> lut;
+    fast_tonemap(h, o, fast, lut);
+    EXPECT_EQ(fast, tonemap(h, o));
+    EXPECT_EQ(fast, std::vector<uint8_t>(64, 255));   // paper white, alpha 255
 }

@@ -22,9 +22,9 @@ labTest('same seed, same first points natively and in wasm (reference game and l
   for (const [file, entry, dim, seed] of cases) {
     const w = await page.evaluate(async ({ file, entry, dim, seed, N }) => {
       const core = await (await import('./js/wasm.js')).loadCore();
-      const parsed = core.ifsParse(await (await fetch(`worksheets/ifs/${file}`)).text());
+      const parsed = JSON.parse(core.ifsParse(await (await fetch(`worksheets/ifs/${file}`)).text()));
       const e = parsed.entries.find((x) => x.name === entry);
-      return core.ifsChaosPoints(e.rows, dim, seed, N, 20);
+      return JSON.parse(core.ifsChaosPoints(e.rows, dim, seed, N, 20));   // the core's JSON, as the CLI prints
     }, { file, entry, dim, seed, N });
     assert.ok(w.ok, w.error);
     const ref = native(file, entry, N, seed, false);
@@ -34,8 +34,8 @@ labTest('same seed, same first points natively and in wasm (reference game and l
       if (!Object.is(w.points[i], ref.points[i])) assert.fail(`${entry} point ${Math.floor(i / dim)}: wasm ${w.points[i]} vs native ${ref.points[i]}`);
     }
     const eng = native(file, entry, N, seed, true);
-    assert.equal(w.engineFingerprint, eng.fingerprint, `${entry}: engine fingerprint`);
-    console.log(`${entry} seed ${seed}: ${N} points identical (reference ${w.fingerprint}, engine ${w.engineFingerprint})`);
+    assert.equal(w.engine_fingerprint, eng.fingerprint, `${entry}: engine fingerprint`);
+    console.log(`${entry} seed ${seed}: ${N} points identical (reference ${w.fingerprint}, engine ${w.engine_fingerprint})`);
   }
   lab.expectNoErrors();
 });
@@ -48,10 +48,10 @@ labTest('the engine\'s histograms (SIMD lanes, 16-bit accumulation) are identica
       '--engine', '--n', String(n), '--seed', String(seed), '--histogram', '1024'], { encoding: 'utf8' }));
     const w = await page.evaluate(async ({ entry, n, seed, view }) => {
       const core = await (await import('./js/wasm.js')).loadCore();
-      const parsed = core.ifsParse(await (await fetch('worksheets/ifs/classic.ifs')).text());
+      const parsed = JSON.parse(core.ifsParse(await (await fetch('worksheets/ifs/classic.ifs')).text()));
       const e = parsed.entries.find((x) => x.name === entry);
       const job = new core.IfsChaosJob();
-      const r = job.setup(e.rows, 2, 'given', view[0], view[1], view[2], view[3], 1024, 1024, 0, seed);
+      const r = JSON.parse(job.setup(e.rows, 2, 'given', view[0], view[1], view[2], view[3], 1024, 1024, 0, seed));
       if (!r.ok) return { error: r.error };
       job.run(n);
       const out = { fingerprint: job.fingerprint(), plotted: job.plotted(), outside: job.outside(), runaway: job.runaway() };
@@ -72,7 +72,7 @@ labTest('the preview tone mapping matches the core tonemap within one level', '#
   await page.getByLabel('Points (type any number)').press('Enter');
   const worst = await page.evaluate(async () => {
     const core = await (await import('./js/wasm.js')).loadCore();
-    const parsed = core.ifsParse(await (await fetch('worksheets/ifs/classic.ifs')).text());
+    const parsed = JSON.parse(core.ifsParse(await (await fetch('worksheets/ifs/classic.ifs')).text()));
     const c = document.createElement('canvas');
     c.id = 'tone-check';
     c.style.cssText = 'width:300px;height:200px';

@@ -67,7 +67,8 @@ TEST(RealFiles, HanmerIfsEveryEntryWithTheNegativeProbability) {
     EXPECT_EQ(dc->maps.size(), 5u);
     EXPECT_DOUBLE_EQ(dc->maps[0].p, 0.0);
     ASSERT_FALSE(dc->warnings.empty());
-    EXPECT_NE(dc->warnings[0].find("negative probability"), std::string::npos);
+    EXPECT_EQ(dc->warnings[0].code, WarnCode::NegativeProbability);
+    EXPECT_NE(dc->warnings[0].message.find("negative probability"), std::string::npos);
     auto p = probabilities(dc.value());
     ASSERT_TRUE(p.ok());
     EXPECT_DOUBLE_EQ(p.value()[0], 0.0);

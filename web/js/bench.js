@@ -12,6 +12,7 @@
 //   cubes_moving_fps, cubes_moving_sent_triangles              orbiting while the camera moves (level 3 mesh)
 import { loadCore } from './wasm.js';
 import { loadLibrary, findEntry } from './ifs-library.js';
+import { fromCore } from './core-json.js';
 
 const N = 16e6;            // points per timed run on this thread (the native bench uses 40e6; Mpts/s do not depend on it beyond warm-up)
 const N_WORKERS = 64e6;    // points per timed run over all workers: about as long as a one-walker run, so a 20 ms hiccup
@@ -35,7 +36,7 @@ async function run() {
   await loadLibrary(core);
   const fern = findEntry('fern', 2);
   const rows = fern.rows;
-  const view = core.ifsFrameView(-2.182, 2.6558, 0, 9.9983, SIZE, SIZE, 0.02);   // as `transformlab bench`
+  const view = fromCore(core.ifsFrameView(-2.182, 2.6558, 0, 9.9983, SIZE, SIZE, 0.02));   // as `transformlab bench`
   const res = { points_per_run: N, points_per_workers_run: N_WORKERS, histogram: `${SIZE}x${SIZE}`, entry: fern.name };
 
   // ---- this thread: one walker vs the engine, alternated, after a warm-up
@@ -130,10 +131,10 @@ async function run() {
   const menger = findEntry('menger', 3);
   const lab3 = new core.IfsLab3D('#bench-canvas3d');
   lab3.setIfs(menger.rows, 'given');
-  const cubes = lab3.setCubes(4);
+  const cubes = fromCore(lab3.setCubes(4));
   res.cubes_count = cubes.count;
   res.cubes_triangles = cubes.triangles;
-  res.cubes_build_ms = cubes.buildMs;
+  res.cubes_build_ms = cubes.build_ms;
   async function orbit(coarse, frames) {
     lab3.setCoarse(coarse);
     lab3.draw();

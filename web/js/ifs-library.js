@@ -5,6 +5,8 @@
 //   addImported(entries, source)          imported entries (replacing same-named earlier imports)
 //   allEntries(dim)                       library + imported entries of that dimension
 //   findEntry(name, dim)                  by name: case-insensitive, ignoring spaces/_/-, or an alias
+import { fromCore } from './core-json.js';
+
 export const LIBRARY_FILES = ['worksheets/ifs/classic.ifs', 'worksheets/ifs/classic3d.ifs'];
 
 // Short deep-link names → names that may appear in the library.
@@ -27,7 +29,7 @@ export async function loadLibrary(core) {
   for (const file of LIBRARY_FILES) {
     const res = await fetch(new URL(`../${file}`, import.meta.url));
     if (!res.ok) throw new Error(`the IFS library ${file} could not be loaded (HTTP ${res.status})`);
-    const parsed = core.ifsParse(await res.text());
+    const parsed = fromCore(core.ifsParse(await res.text()));
     if (!parsed.ok) throw new Error(`the IFS library ${file} does not parse: ${parsed.error}`);
     for (const e of parsed.entries) out.push({ ...e, source: 'library' });
   }

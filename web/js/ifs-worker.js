@@ -13,6 +13,7 @@
 //                                        the histogram of THIS run only (cleared before the run)
 //   ← { type: 'error', gen, error }      on any failure
 import createTransformlab from '../transformlab.mjs';
+import { fromCore } from './core-json.js';
 
 const corePromise = createTransformlab();
 let job = null;
@@ -24,7 +25,7 @@ async function handle(m) {
     if (job) job.delete();
     job = new core.IfsChaosJob();
     const v = m.view;
-    const r = job.setup(m.rows, m.dim, m.mode, v.xmin, v.xmax, v.ymin, v.ymax, m.width, m.height, m.planes, m.seed);
+    const r = fromCore(job.setup(m.rows, m.dim, m.mode, v.xmin, v.xmax, v.ymin, v.ymax, m.width, m.height, m.planes, m.seed));
     gen = m.gen;
     if (!r.ok) { job.delete(); job = null; }
     self.postMessage({ type: 'ready', gen, ok: r.ok, error: r.ok ? '' : r.error });

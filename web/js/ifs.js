@@ -15,6 +15,7 @@
 import { ChaosPool } from './ifs-pool.js';
 import { createOverlay } from './ifs-overlay.js';
 import { loadLibrary, addImported, allEntries, findEntry, displayName } from './ifs-library.js';
+import { fromCore } from './core-json.js';
 
 // ---- 1. Constants and helpers -------------------------------------------------------------------------
 const POINT_STEPS = [100, 200, 500, 1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5, 2e5, 5e5, 1e6, 2e6, 5e6, 1e7, 2e7, 5e7, 1e8];
@@ -191,7 +192,7 @@ export async function mount(container, { core, params }) {
   // Hand the model to the core. On success it is drawn; on failure the message names the problem and
   // the last good IFS keeps being drawn.
   function applyModel() {
-    const info = lab.setIfs(rows(), model.mode);
+    const info = fromCore(lab.setIfs(rows(), model.mode));
     if (!info.ok) {
       const errs = info.errors && info.errors.length ? info.errors.join('; ') : info.error;
       showMessage(`This IFS cannot be drawn: ${errs}. Still showing the last valid IFS.`);
@@ -206,7 +207,7 @@ export async function mount(container, { core, params }) {
   }
 
   function showInfo(info) {
-    const dim = info.dimension;
+    const dim = info.fractal_dimension;
     const dimText = dim === null || dim === undefined
       ? 'Similarity dimension: not defined (not every map is a similarity, as in the fern).'
       : `Similarity dimension s ≈ ${dim.toFixed(4)} (the s with Σ rᵢˢ = 1).`;
@@ -244,7 +245,7 @@ export async function mount(container, { core, params }) {
     if (!good) return;
     const t0 = performance.now();
     if (algo === 'det') {
-      const r = lab.showLevel(Number(ui.level.value), ui.start.value);
+      const r = fromCore(lab.showLevel(Number(ui.level.value), ui.start.value));
       if (!r.ok) showMessage(r.error);
       lab.render();
       levelPieces = r.ok ? r.pieces : 0;
@@ -252,7 +253,7 @@ export async function mount(container, { core, params }) {
       // the chosen largest piece, or (when that needs more pieces than the cap, as the maple's
       // overlapping maps do at 1 px) the next size up to 32 px that fits, with a note saying so
       const want = Number(ui.piece.value);
-      const r = lab.showAdaptive(want, true);
+      const r = fromCore(lab.showAdaptive(want, true));
       if (!r.ok) {
         showMessage(`${r.error}. Still showing the previous picture.`);
         ui.message.dataset.from = 'adaptive';
@@ -275,7 +276,7 @@ export async function mount(container, { core, params }) {
     updateStatus();
   }
   let levelPieces = 0;
-  let adaptive = null;                                     // the last adaptive result { pieces, minLevel, maxLevel, pixels, cap }
+  let adaptive = null;                                     // the last adaptive result { pieces, min_level, max_level, pixels, cap }
 
   // Idle refinement: the remaining points on the worker pool (every core), merged as they arrive.
   function refine(g) {
@@ -283,7 +284,7 @@ export async function mount(container, { core, params }) {
     const remaining = targetPoints - lab.points();
     if (remaining <= 0) { updateStatus(); return; }
     if (pool.size > 0 && !pool.failed) {
-      pool.start({ rows: rows(JSON.parse(good).maps), dim: 2, mode: JSON.parse(good).mode, view: lab.view(),
+      pool.start({ rows: rows(JSON.parse(good).maps), dim: 2, mode: JSON.parse(good).mode, view: fromCore(lab.view()),
         width: lab.width(), height: lab.height(), planes: lab.planes(), seed: 1000 + g, points: remaining },
       (m) => {
         if (g !== gen || dead) return;
@@ -319,9 +320,9 @@ export async function mount(container, { core, params }) {
     if (!good) { ui.status.textContent = ''; return; }
     if (algo === 'adaptive') {
       ui.status.textContent = adaptive
-        ? `Adaptive: ${fmtInt(adaptive.pieces)} images of the attractor's bounding box, each split until it is at most ${adaptive.pixels} px across (${adaptive.minLevel === adaptive.maxLevel
-          ? `all at level ${adaptive.minLevel}: every map shrinks alike`
-          : `levels ${adaptive.minLevel} to ${adaptive.maxLevel}: deep where a map shrinks slowly`}).`
+        ? `Adaptive: ${fmtInt(adaptive.pieces)} images of the attractor's bounding box, each split until it is at most ${adaptive.pixels} px across (${adaptive.min_level === adaptive.max_level
+          ? `all at level ${adaptive.min_level}: every map shrinks alike`
+          : `levels ${adaptive.min_level} to ${adaptive.max_level}: deep where a map shrinks slowly`}).`
         : '';
       return;
     }
@@ -346,7 +347,7 @@ export async function mount(container, { core, params }) {
     ui.overlay.style.display = ui.handles.checked ? '' : 'none';
     const maps = good ? JSON.parse(good).maps : [];
     ui.overlay.dataset.maps = String(model.maps.length);
-    overlay.update(model.maps.length ? model.maps : maps, lab.view(), core.ifsMapColours(Math.max(1, model.maps.length)));
+    overlay.update(model.maps.length ? model.maps : maps, fromCore(lab.view()), fromCore(core.ifsMapColours(Math.max(1, model.maps.length))));
   }
 
   // one preview frame (coalesced per animation frame) while dragging or typing
@@ -397,7 +398,7 @@ export async function mount(container, { core, params }) {
   }
 
   function buildEditor() {
-    const colours = core.ifsMapColours(Math.max(1, model.maps.length));
+    const colours = fromCore(core.ifsMapColours(Math.max(1, model.maps.length)));
     const head = `<thead><tr><th scope="col">map</th>${COEFFS.map((k) => `<th scope="col">${k}</th>`).join('')}
       <th scope="col">used p</th><th scope="col">contraction r</th><th scope="col"><span class="sr-only">remove</span></th></tr></thead>`;
     const body = model.maps.map((m, i) => `<tr data-i="${i}">
@@ -495,7 +496,7 @@ export async function mount(container, { core, params }) {
   }
 
   function importText(text, source) {
-    const r = core.ifsParse(text);
+    const r = fromCore(core.ifsParse(text));
     if (!r.ok) {
       showMessage(`Could not import “${source}”: ${r.error}. The previous IFS is kept.`);
       ui.message.dataset.line = String(r.line);
@@ -541,7 +542,7 @@ export async function mount(container, { core, params }) {
   document.addEventListener('paste', onPaste);
 
   ui.exportIfs.addEventListener('click', () => {
-    const r = core.ifsWrite(model.name, rows(JSON.parse(good).maps), 2, JSON.parse(good).mode);
+    const r = fromCore(core.ifsWrite(model.name, rows(JSON.parse(good).maps), 2, JSON.parse(good).mode));
     if (!r.ok) { showMessage(r.error); return; }
     download(new Blob([r.text], { type: 'text/plain' }), `${model.name.replace(/[^A-Za-z0-9_-]+/g, '_') || 'ifs'}.ifs`);
   });
@@ -551,12 +552,13 @@ export async function mount(container, { core, params }) {
     const area = (w * h) / Math.max(1, lab.width() * lab.height());
     const pts = Math.min(5e7, Math.max(2e6, targetPoints * area));
     // adaptive: the picture's piece size in export pixels (the core goes coarser only when the cap says so)
-    const r = lab.exportImage(w, h, pts, algo === 'det' ? Number(ui.level.value) : -1, ui.start.value,
-      algo === 'adaptive' ? (adaptive ? adaptive.pixels : Number(ui.piece.value)) : 0);
+    const r = fromCore(lab.exportImage(w, h, pts, algo === 'det' ? Number(ui.level.value) : -1, ui.start.value,
+      algo === 'adaptive' ? (adaptive ? adaptive.pixels : Number(ui.piece.value)) : 0));
     if (!r.ok) { showMessage(r.error); return; }
+    const rgba = lab.exportPixels().slice();                 // copy out of wasm memory at once
     const cv = document.createElement('canvas');
     cv.width = r.width; cv.height = r.height;
-    cv.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(r.rgba.buffer), r.width, r.height), 0, 0);
+    cv.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer), r.width, r.height), 0, 0);
     cv.toBlob((blob) => download(blob, `${model.name.replace(/[^A-Za-z0-9_-]+/g, '_') || 'ifs'}-${r.width}x${r.height}.png`), 'image/png');
   });
 
@@ -638,7 +640,7 @@ export async function mount(container, { core, params }) {
   document.addEventListener('keydown', onKey);
   const ro = new ResizeObserver(() => {
     if (!good) return;
-    const v = lab.view();
+    const v = fromCore(lab.view());
     lab.setView(v.xmin, v.xmax, v.ymin, v.ymax);
     restart();
   });

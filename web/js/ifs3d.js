@@ -4,6 +4,7 @@
 // matrices come from the core (camera3d.hpp, via IfsLab3D in bindings_ifs.cpp).
 // Camera: drag to rotate, wheel or pinch to zoom; with the view focused, arrows rotate and + / − zoom.
 import { loadLibrary, addImported, allEntries, findEntry, displayName } from './ifs-library.js';
+import { fromCore } from './core-json.js';
 
 const POINT_CHOICES = [10000, 50000, 200000, 500000, 1000000, 2000000];
 const MAX_CUBES = 400000;
@@ -99,7 +100,7 @@ export async function mount(container, { core, params }) {
   }
 
   function updateStatus() {
-    const cam = lab.camera();
+    const cam = fromCore(lab.camera());
     const what = show === 'points' ? `${fmtInt(count)} points (chaos game)`
       : `level ${ui.level.value}: ${fmtInt(count)} ${count === 1 ? 'cube' : 'cubes'} as one mesh of ${fmtInt(triangles)} visible triangles${coarse ? ` (level ${Number(ui.level.value) - 1} while the camera moves)` : ''}`;
     ui.status.textContent = `${entry ? displayName(entry.name) : ''}: ${what}. Camera yaw ${(cam.yaw * 180 / Math.PI).toFixed(0)}°, pitch ${(cam.pitch * 180 / Math.PI).toFixed(0)}°, distance ${cam.distance.toFixed(2)}.`;
@@ -138,11 +139,11 @@ export async function mount(container, { core, params }) {
     coarse = false;
     if (!entry) return;
     if (show === 'points') {
-      const r = lab.setPoints(Number(ui.points.value));
+      const r = fromCore(lab.setPoints(Number(ui.points.value)));
       if (!r.ok) { showMessage(r.error); return; }
       count = r.count;
     } else {
-      const r = lab.setCubes(Number(ui.level.value));
+      const r = fromCore(lab.setCubes(Number(ui.level.value)));
       if (!r.ok) { showMessage(`${r.error}. Still showing the previous picture.`); return; }
       count = r.count;
       triangles = r.triangles;
@@ -151,11 +152,11 @@ export async function mount(container, { core, params }) {
   }
 
   function loadEntry(e) {
-    const info = lab.setIfs(e.rows, 'given');
+    const info = fromCore(lab.setIfs(e.rows, 'given'));
     if (!info.ok) { showMessage(`“${e.name}” cannot be drawn: ${(info.errors || [info.error]).join('; ')}. The previous IFS is kept.`); return false; }
     entry = e;
     ui.entry.value = e.source + '|' + e.name;
-    const dim = info.dimension;
+    const dim = info.fractal_dimension;
     ui.info.textContent = `${e.rows.length / 13} maps. ` + (dim === null || dim === undefined
       ? 'Similarity dimension: not defined (not every map is a similarity).'
       : `Similarity dimension s ≈ ${dim.toFixed(4)} (Σ rᵢˢ = 1).`);
@@ -195,7 +196,7 @@ export async function mount(container, { core, params }) {
   ui.file.addEventListener('change', async () => {
     const f = ui.file.files && ui.file.files[0];
     if (!f) return;
-    const r = core.ifsParse(await f.text());
+    const r = fromCore(core.ifsParse(await f.text()));
     ui.file.value = '';
     if (!r.ok) { showMessage(`Could not import “${f.name}”: ${r.error}. The previous IFS is kept.`); return; }
     addImported(r.entries, f.name);
