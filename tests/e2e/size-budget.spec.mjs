@@ -1,0 +1,53 @@
+// size-budget.spec.mjs — the download budget: the wasm module plus every JS module the 2D figures
+// (compose, invert, classify) load stays under 300 KiB gzipped (zlib level 9, as tools/bench-site.mjs
+// measures it). The files are the ones Chromium actually fetched for each figure (resource timing),
+// so a new import anywhere in their module graph counts. The IFS labs' totals are printed beside it.
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { labTest, SITE } from './harness.mjs';
+
+const BUDGET = 300 * 1024;
+
+// The wasm and JS files a fresh page fetched for `hash` (site-relative paths).
+async function loadedFiles(lab, hash) {
+  const page = await lab.context.newPage();
+  page.on('pageerror', (e) => lab.errors.push(`pageerror: ${e.message}`));
+  await page.goto(lab.url(hash));
+  await page.waitForFunction(() => window.transformlabReady === true, null, { timeout: 30000 });
+  await page.waitForTimeout(300);       // late dynamic imports of the view
+  const urls = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name).concat(
+    [...document.querySelectorAll('script[src]')].map((s) => s.src)));
+  await page.close();
+  return [...new Set(urls)].map((u) => decodeURIComponent(new URL(u).pathname).replace(/^\//, ''))
+    .filter((f) => /\.(wasm|m?js)$/.test(f));
+}
+
+function gzipTotal(files) {
+  let raw = 0, gz = 0;
+  for (const f of files) {
+    const buf = fs.readFileSync(path.join(SITE, f));
+    raw += buf.length;
+    gz += zlib.gzipSync(buf, { level: 9 }).length;
+  }
+  return { raw, gz };
+}
+const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
+
+labTest('the wasm + JS of the 2D figures stays under 300 KiB gzipped', '', async ({ lab }) => {
+  const figures = new Set();
+  for (const fig of ['compose', 'invert', 'classify']) (await loadedFiles(lab, `#fig=${fig}`)).forEach((f) => figures.add(f));
+  const files = [...figures];
+  assert.ok(files.includes('transformlab.wasm'), `the module was fetched: ${files.join(', ')}`);
+  assert.ok(files.some((f) => f.endsWith('compose.js')), `the figure modules were fetched: ${files.join(', ')}`);
+  const t = gzipTotal(files);
+  console.log(`2D figures: ${files.length} files, ${kib(t.raw)} raw, ${kib(t.gz)} gzipped (budget ${kib(BUDGET)})`);
+  assert.ok(t.gz < BUDGET, `${kib(t.gz)} gzipped is over the ${kib(BUDGET)} budget: ${files.join(', ')}`);
+  for (const fig of ['ifs', 'ifs3d']) {
+    const f = await loadedFiles(lab, `#fig=${fig}`);
+    const s = gzipTotal(f);
+    console.log(`#fig=${fig}: ${f.length} files, ${kib(s.raw)} raw, ${kib(s.gz)} gzipped`);
+  }
+  lab.expectNoErrors();
+});
