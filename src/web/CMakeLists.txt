@@ -32,6 +32,8 @@ target_link_options(transformlab_wasm PRIVATE
 set(TL_SITE "${CMAKE_BINARY_DIR}/site")
 add_custom_target(site ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory "${TL_SITE}"
+  # js/ afresh: a module moved or deleted in web/js must not linger in the site
+  COMMAND ${CMAKE_COMMAND} -E rm -rf "${TL_SITE}/js"
   COMMAND ${CMAKE_COMMAND} -E copy_directory "${CMAKE_SOURCE_DIR}/web" "${TL_SITE}"
   COMMAND ${CMAKE_COMMAND} -E copy_directory "${CMAKE_SOURCE_DIR}/worksheets" "${TL_SITE}/worksheets"
   COMMAND ${CMAKE_COMMAND} -E copy "$<TARGET_FILE_DIR:transformlab_wasm>/transformlab.mjs"

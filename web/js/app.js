@@ -10,7 +10,7 @@ const FIGURES = {
   compose: './compose.js',
   invert: './invert.js',
   classify: './classify.js',
-  ifs: './ifs.js',
+  ifs: './ifs/index.js',
   ifs3d: './ifs3d.js',
 };
 const WORKSHEETS = './worksheet-player.js';

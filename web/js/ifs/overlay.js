@@ -1,4 +1,4 @@
-// ifs-overlay.js — the SVG layer above the 2D IFS canvas: every map fᵢ drawn as the image of the unit
+// ifs/overlay.js — the SVG layer above the 2D IFS canvas: every map fᵢ drawn as the image of the unit
 // square (a numbered, coloured parallelogram) with handles, plus the unit square itself (dashed).
 //   drag inside          translate (e, f)
 //   drag corner f(1,0)   sets the first column (a, c) of the linear part: scale / shear along that edge

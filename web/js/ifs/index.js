@@ -1,0 +1,151 @@
+// ifs/index.js — the 2D IFS lab (#fig=ifs, #fig=ifs&entry=<name>): pick a library entry, watch the chaos
+// game (100 … tens of millions of points, refined on every core while idle) or the deterministic
+// algorithm (levels 0..k, or adaptive), edit the maps by dragging their parallelograms or in the numeric
+// table, import/export .ifs and PNG. All numbers come from the C++ core (IfsLab2D, bindings_ifs.cpp); the
+// density image is tone-mapped by the core and drawn by the C++ WebGL2 renderer as one textured quad.
+//
+// The modules of this folder share one context object `ctx` that mount() builds and wires:
+//   markup.js     the page and its elements (ctx.ui)
+//   model.js      the editable maps and undo/redo (ctx.model; no DOM, no core)
+//   render.js     the render loop: preview frames, idle refinement on the worker pool, status, overlay
+//   editor.js     the numeric table and the drag overlay (ctx.editor, ctx.overlay)
+//   io.js         library entries, .ifs import, .ifs and PNG export
+//   controls.js   algorithm, points, level, tone, undo/redo buttons and keys
+//   overlay.js    the SVG parallelograms and their handles (drag geometry)
+//   format.js     the lab's number formatting (one place); constants.js its fixed numbers
+// Here: the messages, handing the model to the core (applyModel), start-up and unmount.
+import { ChaosPool } from '../ifs-pool.js';
+import { loadLibrary, allEntries, findEntry } from '../ifs-library.js';
+import { fromCore } from '../core-json.js';
+import { DEFAULT_POINTS, POINT_STEPS } from './constants.js';
+import { fmtInt } from './format.js';
+import { renderMarkup } from './markup.js';
+import { IfsModel } from './model.js';
+import { createRenderLoop } from './render.js';
+import { createEditor, createMapOverlay } from './editor.js';
+import { createIo, download } from './io.js';
+import { createControls } from './controls.js';
+
+export { download };
+
+export async function mount(container, { core, params }) {
+  const ui = renderMarkup(container);
+
+  // The message above the picture. `from` tags a message that a later state of the same control
+  // clears (clearMessage(from)); any other message replaces it.
+  function showMessage(text, kind = 'error', from = '') {
+    delete ui.message.dataset.from;
+    ui.message.textContent = text;
+    ui.message.hidden = !text;
+    ui.message.dataset.kind = kind;
+    if (from) ui.message.dataset.from = from;
+  }
+  function clearMessage(from) { if (ui.message.dataset.from === from) showMessage(''); }
+
+  const lab = new core.IfsLab2D('#ifs-canvas');
+  if (!lab.ok()) {
+    showMessage(`WebGL2 is needed for the IFS lab: ${lab.glError()}`);
+    return { unmount() { lab.delete(); } };
+  }
+
+  const ctx = {
+    core, lab, ui, container,
+    pool: new ChaosPool(),
+    model: new IfsModel(),
+    // algo: 'chaos' | 'det' | 'adaptive'; lastInfo: the core's info on the drawn IFS; dead: unmounted
+    state: { algo: 'chaos', targetPoints: DEFAULT_POINTS, dragging: false, dead: false, lastInfo: null },
+    showMessage, clearMessage, applyModel, afterModelChange, endEdit, undo, redo,
+  };
+  const { model, state } = ctx;
+
+  function updateUndoButtons() { ui.undo.disabled = !model.canUndo; ui.redo.disabled = !model.canRedo; }
+  function endEdit() { model.endEdit(); updateUndoButtons(); }
+  function undo() { const changed = model.undo(); updateUndoButtons(); if (changed) afterModelChange({ rebuildEditor: true }); }
+  function redo() { const changed = model.redo(); updateUndoButtons(); if (changed) afterModelChange({ rebuildEditor: true }); }
+
+  // Hand the model to the core. On success it is drawn; on failure the message names the problem and
+  // the last good IFS keeps being drawn.
+  function applyModel() {
+    const info = fromCore(lab.setIfs(model.rows(), model.mode));
+    if (!info.ok) {
+      const errs = info.errors && info.errors.length ? info.errors.join('; ') : info.error;
+      showMessage(`This IFS cannot be drawn: ${errs}. Still showing the last valid IFS.`);
+      return false;
+    }
+    model.accept();
+    const warn = (info.warnings || []).filter(Boolean);
+    if (warn.length) showMessage(`${warn.join('; ')}. Points that run away are counted and dropped, so the picture stays bounded.`, 'warning');
+    else showMessage('');
+    showInfo(info);
+    return true;
+  }
+
+  function showInfo(info) {
+    const dim = info.fractal_dimension;
+    const dimText = dim === null || dim === undefined
+      ? 'Similarity dimension: not defined (not every map is a similarity, as in the fern).'
+      : `Similarity dimension s ≈ ${dim.toFixed(4)} (the s with Σ rᵢˢ = 1).`;
+    ui.info.textContent = `${model.maps.length} maps. ${dimText}`;
+    state.lastInfo = info;
+    ctx.editor.refreshInfo();
+  }
+
+  function afterModelChange({ rebuildEditor = false, reframe = false } = {}) {
+    const ok = applyModel();
+    ui.mode.value = model.mode;
+    if (rebuildEditor) ctx.editor.build(); else ctx.editor.refreshValues();
+    ctx.controls.updateLevelRange();
+    updateUndoButtons();
+    if (ok && reframe) lab.frame(true);
+    ctx.render.restart();
+  }
+
+  ctx.render = createRenderLoop(ctx);
+  ctx.overlay = createMapOverlay(ctx);
+  ctx.editor = createEditor(ctx);
+  ctx.io = createIo(ctx);
+  ctx.controls = createControls(ctx);
+  const ro = new ResizeObserver(() => {
+    if (!model.hasGood) return;
+    const v = fromCore(lab.view());
+    lab.setView(v.xmin, v.xmax, v.ymin, v.ymax);
+    ctx.render.restart();
+  });
+
+  // start-up: library, deep link, first picture
+  try {
+    await loadLibrary(core);
+  } catch (e) {
+    showMessage(String(e.message || e));
+  }
+  ctx.io.fillEntrySelect();
+  lab.setTone(ui.tone.value, Number(ui.gamma.value), Number(ui.brightness.value));
+  ui.points.value = fmtInt(state.targetPoints);
+  ui.pointsSlider.value = String(POINT_STEPS.indexOf(DEFAULT_POINTS));
+  const wanted = params.get('entry');
+  let first = wanted ? findEntry(wanted, 2) : null;
+  const twoD = allEntries(2);
+  if (!first) first = findEntry('sierpinski', 2) || twoD[0];
+  if (first) ctx.io.loadEntry(first, { undoable: false });
+  if (wanted && !findEntry(wanted, 2)) {
+    const in3d = findEntry(wanted, 3);
+    const known = twoD.map((e) => e.name).join(', ');
+    showMessage(in3d
+      ? `“${wanted}” is a 3D entry: open it with #fig=ifs3d&entry=${in3d.name}. Known 2D entries: ${known}.`
+      : `There is no IFS entry called “${wanted}”. Known entries: ${known}. Showing ${first ? first.name : 'nothing'}.`);
+  }
+  updateUndoButtons();
+  ro.observe(ui.stage);
+
+  return {
+    unmount() {
+      state.dead = true;
+      ctx.render.stop();
+      ro.disconnect();
+      ctx.io.dispose();
+      ctx.controls.dispose();
+      ctx.pool.terminate();
+      lab.delete();
+    },
+  };
+}
