@@ -26,26 +26,42 @@ if(NOT EXISTS "${TL_SYSINC}/glm/glm.hpp")
 endif()
 
 # ---- core: pure C++ on GLM, no GL, no emscripten -------------------------------------------------
-file(GLOB TL_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/core/*.cpp")
-add_library(tlcore STATIC ${TL_CORE_SOURCES})
-target_include_directories(tlcore PUBLIC "${CMAKE_SOURCE_DIR}/src/core")
-target_include_directories(tlcore SYSTEM PUBLIC "${TL_SYSINC}")
-target_compile_definitions(tlcore PUBLIC GLM_FORCE_CTOR_INIT)
-# Same bits natively and in wasm for + - * /: no fused multiply-add.
-target_compile_options(tlcore PUBLIC -ffp-contract=off -Wall -Wextra)
+# Every .cpp under src/core (subfolders included) is part of the core. The hot ones — the chaos engine,
+# the tone mapping, the deterministic rasterizer, the cube mesh — form their own object library,
+# tlcore_hot, so that the wasm build can compile the rest for size (see below) without naming files
+# by pattern; tlcore holds both (the objects of tlcore_hot are linked into it).
+file(GLOB_RECURSE TL_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/core/*.cpp")
+set(TL_CORE_HOT_SOURCES
+  "${CMAKE_SOURCE_DIR}/src/core/chaos.cpp" "${CMAKE_SOURCE_DIR}/src/core/tonemap.cpp"
+  "${CMAKE_SOURCE_DIR}/src/core/hutchinson.cpp" "${CMAKE_SOURCE_DIR}/src/core/cube_mesh.cpp")
+list(REMOVE_ITEM TL_CORE_SOURCES ${TL_CORE_HOT_SOURCES})
+
+# What compiling against the core's headers needs (PUBLIC: every user of tlcore gets it).
+add_library(tlcore_usage INTERFACE)
+target_include_directories(tlcore_usage INTERFACE "${CMAKE_SOURCE_DIR}/src/core")
+target_include_directories(tlcore_usage SYSTEM INTERFACE "${TL_SYSINC}")
+target_compile_definitions(tlcore_usage INTERFACE GLM_FORCE_CTOR_INIT)
+# Same bits natively and in wasm for + - * /: no fused multiply-add. This is about results, so it holds
+# for everything that includes the core's headers (inline arithmetic), not only the core's own objects.
+target_compile_options(tlcore_usage INTERFACE -ffp-contract=off)
+
+add_library(tlcore_hot OBJECT ${TL_CORE_HOT_SOURCES})
+add_library(tlcore STATIC ${TL_CORE_SOURCES} $<TARGET_OBJECTS:tlcore_hot>)
+target_link_libraries(tlcore_hot PUBLIC tlcore_usage)
+target_link_libraries(tlcore PUBLIC tlcore_usage)
+foreach(t tlcore tlcore_hot)
+  # warnings are the core's own business: its users choose their own
+  target_compile_options(${t} PRIVATE -Wall -Wextra)
+  # wasm SIMD128 for the chaos engine's vector lanes (chaos.cpp); Chromium has shipped it since 91
+  if(EMSCRIPTEN)
+    target_compile_options(${t} PRIVATE -msimd128)
+  endif()
+endforeach()
 
 if(EMSCRIPTEN)
-  # wasm SIMD128 for the chaos engine's vector lanes (chaos.cpp); Chromium has shipped it since 91
-  target_compile_options(tlcore PRIVATE -msimd128)
-  # Size: the page loads one module for every figure (budget 300 KiB gzipped). Only the chaos
-  # engine, the tone mapping, the deterministic rasterizer and the cube mesh are hot; the rest is
-  # compiled for size.
-  foreach(src IN LISTS TL_CORE_SOURCES)
-    get_filename_component(name "${src}" NAME_WE)
-    if(NOT name MATCHES "^(chaos|tonemap|hutchinson|cube_mesh)$")
-      set_source_files_properties("${src}" PROPERTIES COMPILE_OPTIONS "-Os")
-    endif()
-  endforeach()
+  # Size: the page loads one module for every figure (budget 300 KiB gzipped, e2e.size-budget). Only
+  # tlcore_hot is hot; the rest of the core is compiled for size (-Os after the build type's -O3 wins).
+  target_compile_options(tlcore PRIVATE -Os)
   add_subdirectory(src/web)
 else()
   add_subdirectory(src/cli)

@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # ---- unit tests of the core --------------------------------------------------------------------
-file(GLOB TL_CORE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
+file(GLOB_RECURSE TL_CORE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 add_executable(tl_core_tests ${TL_CORE_TESTS})
 target_link_libraries(tl_core_tests PRIVATE tlcore GTest::gtest_main)
 target_compile_definitions(tl_core_tests PRIVATE TL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

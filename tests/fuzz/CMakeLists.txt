@@ -1,7 +1,12 @@
-# tests/fuzz — libFuzzer targets. The project's native compiler is g++, so each fuzzer is compiled by a
-# separate /usr/bin/clang++ invocation (-fsanitize=fuzzer,address) from its .cpp and the core sources
-# it needs. Tests: fuzz.<name> runs it for a fixed short time; fuzz.<name>.regressions replays every
-# input in <name>_regressions/ (inputs that once crashed it, plus seeds).
+# tests/fuzz — libFuzzer targets. Tests: fuzz.<name> runs it for a fixed short time; fuzz.<name>.regressions
+# replays every input in <name>_regressions/ (inputs that once crashed it, plus seeds).
+#
+# The core these targets link is the core itself, not a hand-kept list: the sources are read from the
+# core targets' SOURCES properties (tlcore and its hot object library tlcore_hot, both filled from the
+# one GLOB_RECURSE in the top CMakeLists.txt). The objects cannot be shared with tlcore: the project's
+# native compiler is g++, and libFuzzer with ASan/UBSan needs clang's instrumentation in every object.
+# So each core source is compiled once here by /usr/bin/clang++ into an archive (only the members a
+# target needs are linked), with a depfile so a header change rebuilds what includes it.
 find_program(TL_CLANGXX NAMES clang++ clang++-14 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT TL_CLANGXX)
   message(WARNING "clang++ not found: fuzz targets are not built (install clang)")
@@ -9,19 +14,48 @@ if(NOT TL_CLANGXX)
 endif()
 set(TL_FUZZ_TIME 20 CACHE STRING "seconds each fuzz target runs in ctest")
 
-set(TL_FUZZ_CORE
-  "${CMAKE_SOURCE_DIR}/src/core/ifs.cpp" "${CMAKE_SOURCE_DIR}/src/core/ifs_file.cpp"
-  "${CMAKE_SOURCE_DIR}/src/core/chaos.cpp" "${CMAKE_SOURCE_DIR}/src/core/hutchinson.cpp")
+get_target_property(core_sources tlcore SOURCES)
+get_target_property(hot_sources tlcore_hot SOURCES)
+set(TL_FUZZ_CORE ${core_sources} ${hot_sources})
+list(FILTER TL_FUZZ_CORE INCLUDE REGEX "\\.cpp$")   # drops tlcore's $<TARGET_OBJECTS:tlcore_hot> entry
+
+# the core's usage requirements (tlcore_usage) spelled for a plain clang++ command line
+set(TL_FUZZ_FLAGS -std=c++17 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -ffp-contract=off -DGLM_FORCE_CTOR_INIT -I "${CMAKE_SOURCE_DIR}/src/core" -isystem "${TL_SYSINC}")
+
+set(core_objects "")
+foreach(src ${TL_FUZZ_CORE})
+  file(RELATIVE_PATH rel "${CMAKE_SOURCE_DIR}" "${src}")
+  set(obj "${CMAKE_CURRENT_BINARY_DIR}/objects/${rel}.o")
+  get_filename_component(obj_dir "${obj}" DIRECTORY)
+  file(MAKE_DIRECTORY "${obj_dir}")
+  add_custom_command(
+    OUTPUT "${obj}"
+    COMMAND "${TL_CLANGXX}" ${TL_FUZZ_FLAGS} -fsanitize=fuzzer-no-link -MD -MF "${obj}.d" -c "${src}" -o "${obj}"
+    DEPENDS "${src}"
+    DEPFILE "${obj}.d"
+    COMMENT "Compiling ${rel} with clang++ for the fuzz targets"
+    VERBATIM)
+  list(APPEND core_objects "${obj}")
+endforeach()
+set(core_archive "${CMAKE_CURRENT_BINARY_DIR}/libtlcore_fuzz.a")
+add_custom_command(
+  OUTPUT "${core_archive}"
+  COMMAND ${CMAKE_COMMAND} -E rm -f "${core_archive}"
+  COMMAND "${CMAKE_AR}" qc "${core_archive}" ${core_objects}
+  COMMAND "${CMAKE_RANLIB}" "${core_archive}"
+  DEPENDS ${core_objects}
+  COMMENT "Archiving the clang-built core for the fuzz targets"
+  VERBATIM)
 
 foreach(src ${TL_FUZZERS})
   get_filename_component(name "${src}" NAME_WE)
   set(exe "${CMAKE_CURRENT_BINARY_DIR}/${name}.bin")
   add_custom_command(
     OUTPUT "${exe}"
-    COMMAND "${TL_CLANGXX}" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -ffp-contract=off -DGLM_FORCE_CTOR_INIT -I "${CMAKE_SOURCE_DIR}/src/core" -isystem "${TL_SYSINC}"
-            "${src}" ${TL_FUZZ_CORE} -o "${exe}"
-    DEPENDS "${src}" ${TL_FUZZ_CORE}
+    COMMAND "${TL_CLANGXX}" ${TL_FUZZ_FLAGS} -fsanitize=fuzzer -MD -MF "${exe}.d" "${src}" "${core_archive}" -o "${exe}"
+    DEPENDS "${src}" "${core_archive}"
+    DEPFILE "${exe}.d"
     COMMENT "Building fuzz target ${name} with clang++ (libFuzzer + ASan + UBSan)"
     VERBATIM)
   add_custom_target(tl_${name} ALL DEPENDS "${exe}")
