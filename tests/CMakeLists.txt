@@ -34,6 +34,9 @@ target_compile_definitions(tl_cli_tests PRIVATE
   TL_BINARY="$<TARGET_FILE:transformlab>" TL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(tl_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60)
 
+# ---- lint: no code reads the text of a message (codes and verdict fields instead) --------------
+add_test(NAME lint.messages COMMAND "${CMAKE_SOURCE_DIR}/tools/lint-messages.sh")
+
 # ---- fuzz targets (clang + libFuzzer), each run for a short fixed time ------------------------
 file(GLOB TL_FUZZERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cpp")
 if(TL_FUZZERS)

@@ -21,21 +21,6 @@ std::string json_text(const json& j, int indent) { return j.dump(indent, ' ', fa
 
 json num_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-std::string errc_name(Errc c) {
-    switch (c) {
-        case Errc::Invalid: return "invalid";
-        case Errc::Syntax: return "syntax";
-        case Errc::Domain: return "domain";
-        case Errc::Singular: return "singular";
-        case Errc::Degenerate: return "degenerate";
-        case Errc::Range: return "range";
-        case Errc::Budget: return "budget";
-        case Errc::NotFound: return "not_found";
-        case Errc::Policy: return "policy";
-    }
-    return "invalid";
-}
-
 json failure_json(const Error& e) {
     return json{{"ok", false}, {"error", e.message}, {"code", errc_name(e.code)}, {"column", e.column}};
 }

@@ -29,7 +29,6 @@ std::string json_text(const nlohmann::json& j, int indent = -1);  // dump(), inv
 nlohmann::json num_or_null(double v);                    // v, or null when not finite
 nlohmann::json failure_json(const Error& e);             // {"ok": false, "error", "code", "column"}
 nlohmann::json failure_json(const std::string& message); // {"ok": false, "error", "code": "invalid", "column": -1}
-std::string errc_name(Errc c);                           // "invalid", "budget", … (the "code" field)
 
 // ---- 2. An IFS: info, rows, a parsed file ----------------------------------------------------------------
 // The warnings shown for an IFS: the reader's, then validation's (a validation NegativeProbability only

@@ -115,21 +115,6 @@ json solve_report(const std::vector<PointPair>& pp, const Mat3& solved) {
     return j;
 }
 
-std::string errc_name(Errc c) {
-    switch (c) {
-        case Errc::Invalid: return "invalid";
-        case Errc::Syntax: return "syntax";
-        case Errc::Domain: return "domain";
-        case Errc::Singular: return "singular";
-        case Errc::Degenerate: return "degenerate";
-        case Errc::Range: return "range";
-        case Errc::Budget: return "budget";
-        case Errc::NotFound: return "not_found";
-        case Errc::Policy: return "policy";
-    }
-    return "invalid";
-}
-
 json error_json(const Error& e) { return json{{"error", e.message}, {"code", errc_name(e.code)}, {"column", e.column}}; }
 
 std::string det_text(const Mat3& m) {

@@ -39,7 +39,6 @@ Result<nlohmann::json> decomposition_report(const Mat3& m);
 // solve_affine (3 pairs) or solve_projective (4 pairs); Errc::Invalid for any other count
 Result<Mat3> solve_pairs(const std::vector<PointPair>& pairs, double tol = kTol);
 nlohmann::json solve_report(const std::vector<PointPair>& pairs, const Mat3& solved);
-std::string errc_name(Errc c);                                // "singular", "degenerate", ...
 nlohmann::json error_json(const Error& e);
 
 // det for people: the number, or words when it is beyond double precision ("too large for double precision

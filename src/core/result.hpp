@@ -25,6 +25,9 @@ enum class Errc {
     Policy,           // an answer a worksheet step does not allow (not a wrong answer)
 };
 
+// The code's name in JSON ("singular", "not_found", …): the "code" field of every failure the core prints.
+std::string errc_name(Errc c);
+
 struct Error {
     Errc code = Errc::Invalid;
     std::string message;   // for people: what is wrong and where

@@ -149,8 +149,9 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       singular.hidden = false;
       singular.innerHTML = '';
       const s1 = document.createElement('p');
+      s1.className = 'sentence';   // the core's message as it is; CSS capitalizes its first letter
       const strong = document.createElement('strong');
-      strong.textContent = inv.error.replace(/^./, (c) => c.toUpperCase());
+      strong.textContent = inv.error;
       s1.append(strong);
       const s2 = document.createElement('p');
       s2.textContent = `${what} Different points land on the same image, so no matrix can send each one back.`;

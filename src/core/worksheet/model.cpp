@@ -194,7 +194,7 @@ struct Reader {
     }
     void fail(const std::string& ptr, const std::string& msg) {
         std::string w = where(ptr);
-        problems.push_back({line(ptr), w.empty() ? msg : w + ": " + msg});
+        problems.push_back({line(ptr), w.empty() ? msg : w + ": " + msg, {}, ""});
     }
 
     // Optional typed members; a wrong type is reported. Return true when present and well typed.
@@ -691,10 +691,10 @@ Loaded load_worksheet(const std::string& json_text) {
     if (doc.is_discarded()) {
         json::sax_parse(json_text, &sax, nlohmann::detail::input_format_t::json, true);
         std::size_t pos = sax.position > 0 ? sax.position - 1 : 0;
-        out.problems.push_back({line_at(json_text, pos), "invalid JSON: " + (sax.message.empty() ? "syntax error" : sax.message)});
+        out.problems.push_back({line_at(json_text, pos), "invalid JSON: " + (sax.message.empty() ? "syntax error" : sax.message), {}, ""});
         return out;
     }
-    Reader rd{json_text, out.problems};
+    Reader rd{json_text, out.problems, {}};
     if (!doc.is_object()) { rd.fail("", "a worksheet must be a JSON object {\"id\": …, \"steps\": […]}"); return out; }
     Worksheet& ws = out.ws;
     rd.unknown_keys(doc, "", {"schema", "id", "title", "section", "intro", "hint_after", "solution_after", "params",
