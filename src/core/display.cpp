@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "expr.hpp"
 
@@ -48,6 +49,21 @@ std::string display_matrix(const Mat3& m, const std::string& indent) {
         out += " ]\n";
     }
     return out;
+}
+
+std::string display_decimals(double v, int decimals) {
+    if (std::fabs(v) < 5e-13) return "0";
+    char buf[48];
+    double r = std::round(v);
+    if (std::fabs(v - r) < 1e-9 * (1 + std::fabs(v))) {
+        std::snprintf(buf, sizeof buf, "%.0f", r);
+        return buf;
+    }
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    std::string s = buf;
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
 }
 
 }  // namespace tl

@@ -22,6 +22,9 @@ std::string display_number(double v);                  // 12 significant digits 
 // A short number for sentences: 6 significant digits. A value below 1e-12 * `scale` is rounding noise next
 // to the other numbers of the sentence and reads "0" (scale = 0: only an exact 0 does).
 std::string display_short(double v, double scale = 0);
+// A worksheet number (feedback, worked solutions, MathML matrices): whole numbers plain, others to at most
+// `decimals` decimals with trailing zeros dropped (0.70710678 -> "0.7071", 2.5 -> "2.5"); below 5e-13 -> "0".
+std::string display_decimals(double v, int decimals = 4);
 // "(x, y)" in short numbers, noise relative to the larger coordinate shown as 0.
 std::string display_point(double x, double y);
 // The matrix as the lecture prints it: three bracketed rows, columns right-aligned, display_number() entries,

@@ -7,6 +7,7 @@
 //   4. Choices
 //   5. IFS maps (coverage overlap with the target)
 //   6. check(): the path of one answer
+#include "display.hpp"
 #include "worksheet/check.hpp"
 
 #include <algorithm>
@@ -299,7 +300,7 @@ Verdict check_ifs(const Step& step, const Reference& ref, const json& answer) {
         const double f = contraction_factor(mine.maps[k], 2);
         if (!(f < 1))
             return diagnosed("non_contractive",
-                             "Map " + std::to_string(k + 1) + " does not shrink (contraction factor " + short_number(f) +
+                             "Map " + std::to_string(k + 1) + " does not shrink (contraction factor " + display_decimals(f) +
                                  " \xE2\x89\xA5 1): every map of an IFS must be a contraction, or the points run away.",
                              static_cast<int>(k));
     }
@@ -314,11 +315,11 @@ Verdict check_ifs(const Step& step, const Reference& ref, const json& answer) {
     if (overlap >= step.threshold) {
         v.status = Verdict::Correct;
         v.headline = "Correct";
-        v.detail = "your attractor covers the target (overlap " + short_number(overlap * 100) + "%).";
+        v.detail = "your attractor covers the target (overlap " + display_decimals(overlap * 100) + "%).";
     } else {
         v.headline = "Not yet";
-        v.detail = "your attractor overlaps the target by " + short_number(std::round(overlap * 100)) + "%; " +
-                   short_number(std::round(step.threshold * 100)) + "% is needed.";
+        v.detail = "your attractor overlaps the target by " + display_decimals(std::round(overlap * 100)) + "%; " +
+                   display_decimals(std::round(step.threshold * 100)) + "% is needed.";
         v.diagnosis = Diagnosis{"low_overlap",
                                 "Compare the two pictures: each map should carry the whole target onto one of its self-similar "
                                 "pieces. Check the scale and where each piece sits (the translation).",

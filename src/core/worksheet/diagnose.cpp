@@ -5,6 +5,7 @@
 //   2. The wrong answer of one built-in mistake (validator, tests)
 //   3. Diagnosing a matrix
 //   4. Diagnosing a point or direction
+#include "display.hpp"
 #include "worksheet/diagnose.hpp"
 
 #include <algorithm>
@@ -253,9 +254,9 @@ std::vector<Diagnosis> diagnose_matrix(const Mat3& given, const Reference& ref, 
     if (!step.projective && is_affine(ref.matrix)) {
         MatrixMatch s = compare_matrix(given, ref.matrix, step.tol, true);
         if (s.correct && std::fabs(s.scale - 1) > 1e-6 && s.scale != 0)
-            add_once(out, {"scaled", "Your matrix is " + short_number(1 / s.scale) + " times the answer",
+            add_once(out, {"scaled", "Your matrix is " + display_decimals(1 / s.scale) + " times the answer",
                            "As homogeneous coordinates that is the same transform, but write it with the bottom row 0 0 1 "
-                           "(divide every entry by " + short_number(1 / s.scale) + ").",
+                           "(divide every entry by " + display_decimals(1 / s.scale) + ").",
                            ". "});
     }
     // the author's custom mistakes first, then the specific built-ins, then the generic ones
@@ -287,8 +288,8 @@ std::vector<Diagnosis> diagnose_point(const Vec3& given, const Reference& ref, c
     };
     if (ref.direction() && same_point(given, ref.point, step.tol, true))  // a negative multiple of the direction
         add_once(out, {"opposite_direction", "That is the opposite direction",
-                       "a direction (w = 0) is the same only up to a positive factor: (" + short_number(-ref.point.x) +
-                           ", " + short_number(-ref.point.y) + ", 0) points the other way. Check the signs of x and y."});
+                       "a direction (w = 0) is the same only up to a positive factor: (" + display_decimals(-ref.point.x) +
+                           ", " + display_decimals(-ref.point.y) + ", 0) points the other way. Check the signs of x and y."});
     for (const auto& mk : step.mistakes) {
         if (!mk.answer) continue;
         auto m = eval_param_transform(*mk.answer, params);
@@ -314,7 +315,7 @@ std::vector<Diagnosis> diagnose_point(const Vec3& given, const Reference& ref, c
     }
     if (!proj && std::fabs(ref.point.z - 1) > 1e-9 && std::fabs(ref.point.z) > 1e-12 &&
         same_point(given, Vec3(ref.point.x, ref.point.y, 1.0), step.tol, false))
-        add_once(out, {"no_divide", "You stopped at (x, y, w) with w = " + short_number(ref.point.z),
+        add_once(out, {"no_divide", "You stopped at (x, y, w) with w = " + display_decimals(ref.point.z),
                        "divide x and y by w to get the point in the plane (homogenize)."});
     // one coordinate with the wrong sign
     for (int i = 0; i < (proj ? 3 : 2); ++i) {

@@ -2,9 +2,9 @@
 // rendered to segments (expressions substituted on the tree), MathML matrices, one variant as JSON.
 //
 // Section index
-//   1. Numbers for people
-//   2. Rendering texts
-//   3. Instantiation and hints
+//   1. Rendering texts
+//   2. Instantiation and hints
+#include "display.hpp"
 #include "worksheet/render.hpp"
 
 #include <cmath>
@@ -17,28 +17,12 @@
 namespace tl::ws {
 using nlohmann::json;
 
-// ---- 1. Numbers for people ---------------------------------------------------------------------
-std::string short_number(double v) {
-    if (std::fabs(v) < 5e-13) return "0";
-    char buf[48];
-    double r = std::round(v);
-    if (std::fabs(v - r) < 1e-9 * (1 + std::fabs(v))) {
-        std::snprintf(buf, sizeof buf, "%.0f", r);
-        return buf;
-    }
-    std::snprintf(buf, sizeof buf, "%.4f", v);
-    std::string s = buf;
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-}
-
 bool is_figure_expression(const std::string& figure, const std::string& key) {
     if (key == "target") return figure != "ifs-target";   // the IFS target is a library entry's name
     return key == "m" || key == "first" || key == "then" || key == "start";
 }
 
-// ---- 2. Rendering texts -----------------------------------------------------------------------------
+// ---- 1. Rendering texts -----------------------------------------------------------------------------
 namespace {
 
 }  // namespace
@@ -49,7 +33,7 @@ std::string plain_matrix(const std::vector<std::vector<double>>& rows) {
     std::string s = "[";
     for (std::size_t r = 0; r < rows.size(); ++r) {
         if (r) s += "; ";
-        for (std::size_t c = 0; c < rows[r].size(); ++c) s += (c ? " " : "") + short_number(rows[r][c]);
+        for (std::size_t c = 0; c < rows[r].size(); ++c) s += (c ? " " : "") + display_decimals(rows[r][c]);
     }
     return s + "]";
 }
@@ -71,7 +55,7 @@ std::string mathml_matrix(const std::vector<std::vector<double>>& rows) {
     for (const auto& row : rows) {
         s += "<mtr>";
         for (double v : row) {
-            std::string t = short_number(v);
+            std::string t = display_decimals(v);
             if (!t.empty() && t[0] == '-') s += "<mtd><mrow><mo>\xE2\x88\x92</mo><mn>" + t.substr(1) + "</mn></mrow></mtd>";
             else s += "<mtd><mn>" + t + "</mn></mtd>";
         }
@@ -141,7 +125,7 @@ std::string plain_of(const json& segs) {
 }
 }  // namespace
 
-// ---- 3. Instantiation and hints ------------------------------------------------------------------------
+// ---- 2. Instantiation and hints ------------------------------------------------------------------------
 Result<Params> variant_params(const Worksheet& ws, std::uint32_t variant, int* failed_constraint) {
     return generate_params(ws.params, ws.constraints, variant, ws.id, failed_constraint);
 }

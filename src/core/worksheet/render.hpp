@@ -42,9 +42,6 @@
 
 namespace tl::ws {
 
-// A number as the worksheets print it for people: whole numbers plain, others to 4 decimals.
-std::string short_number(double v);
-
 // Whether a figure's member holds a transform expression (substituted) rather than a name or a flag.
 bool is_figure_expression(const std::string& figure, const std::string& key);
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "display.hpp"
+
 #include "expr.hpp"
 #include "worksheet/reference.hpp"
 #include "worksheet/render.hpp"
@@ -39,9 +41,9 @@ json product_steps(const Mat3& left, const Mat3& right, const std::string& left_
             for (int k = 0; k < 3; ++k) {
                 double a = at(left, r, k), b = at(right, k, c);
                 terms.push_back({std::fabs(a) < 1e-15 ? 0.0 : a, std::fabs(b) < 1e-15 ? 0.0 : b});
-                text += (k ? " + " : "") + short_number(a) + "\xC2\xB7" + short_number(b);
+                text += (k ? " + " : "") + display_decimals(a) + "\xC2\xB7" + display_decimals(b);
             }
-            text += " = " + short_number(at(res, r, c));
+            text += " = " + display_decimals(at(res, r, c));
             p["entries"].push_back({{"row", r}, {"col", c}, {"terms", terms}, {"text", text}, {"value", at(res, r, c)}});
         }
     return p;
@@ -88,8 +90,8 @@ json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
             if (ref->how == Reference::Solve) {
                 const std::size_t n = ref->solve_from.size();
                 for (std::size_t k = 0; k < n; ++k) {
-                    const std::string X = short_number(ref->solve_from[k].x), Y = short_number(ref->solve_from[k].y);
-                    const std::string U = short_number(ref->solve_to[k].x), V = short_number(ref->solve_to[k].y);
+                    const std::string X = display_decimals(ref->solve_from[k].x), Y = display_decimals(ref->solve_from[k].y);
+                    const std::string U = display_decimals(ref->solve_to[k].x), V = display_decimals(ref->solve_to[k].y);
                     if (n == 3) {
                         out["equations"].push_back("a\xC2\xB7" + X + " + b\xC2\xB7" + Y + " + c = " + U);
                         out["equations"].push_back("d\xC2\xB7" + X + " + e\xC2\xB7" + Y + " + f = " + V);
@@ -112,8 +114,8 @@ json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
             static const char* names[] = {"x'", "y'", "w'"};
             for (int r = 0; r < 3; ++r) {
                 std::string text = names[r] + std::string(" = ");
-                for (int k = 0; k < 3; ++k) text += (k ? " + " : "") + short_number(at(ref->matrix, r, k)) + "\xC2\xB7" + short_number(ref->from[k]);
-                text += " = " + short_number(img[r]);
+                for (int k = 0; k < 3; ++k) text += (k ? " + " : "") + display_decimals(at(ref->matrix, r, k)) + "\xC2\xB7" + display_decimals(ref->from[k]);
+                text += " = " + display_decimals(img[r]);
                 pt["entries"].push_back({{"row", r}, {"text", text}, {"value", img[r]}});
             }
             if (std::fabs(img.z) > 1e-12) pt["homogenized"] = {img.x / img.z, img.y / img.z};

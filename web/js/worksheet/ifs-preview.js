@@ -7,6 +7,7 @@
 //   1. Maps -> Fractint rows (the engine's input)
 //   2. The view: framed around the target's attractor (the core's seeded one-walker points)
 //   3. drawIfsPreview(core, canvas, target, mine) -> { drawn, error }
+import { fromCore } from '../core-json.js';
 export const PREVIEW_SEED = 1;
 const POINTS = 200000;
 const TARGET = [208, 97, 42];   // orange
@@ -27,7 +28,7 @@ export function ifsRows(maps) {
 
 // ---- 2. The view ---------------------------------------------------------------------------------------
 function viewAround(core, rows, width, height) {
-  const pts = core.ifsChaosPoints(rows, 2, PREVIEW_SEED, 4000, 20);
+  const pts = fromCore(core.ifsChaosPoints(rows, 2, PREVIEW_SEED, 4000, 20));
   if (!pts.ok) return { error: pts.error };
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   const p = pts.points;
@@ -37,7 +38,7 @@ function viewAround(core, rows, width, height) {
     x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
   }
   if (!(x1 >= x0 && y1 >= y0)) return { error: 'the attractor has no finite points' };
-  return { view: core.ifsFrameView(x0, x1, y0, y1, width, height, 0.12) };
+  return { view: fromCore(core.ifsFrameView(x0, x1, y0, y1, width, height, 0.12)) };
 }
 
 // ---- 3. Drawing ------------------------------------------------------------------------------------------
@@ -45,7 +46,7 @@ function viewAround(core, rows, width, height) {
 function histogram(core, rows, view, width, height) {
   const job = new core.IfsChaosJob();
   try {
-    const r = job.setup(rows, 2, 'det', view.xmin, view.xmax, view.ymin, view.ymax, width, height, 0, PREVIEW_SEED);
+    const r = fromCore(job.setup(rows, 2, 'det', view.xmin, view.xmax, view.ymin, view.ymax, width, height, 0, PREVIEW_SEED));
     if (!r.ok) return { error: r.error };
     job.run(POINTS);
     return { counts: job.counts().slice() };
