@@ -13,14 +13,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Angle in degrees normalized to (-180, 180].
-double wrap_deg(double d) {
-    d = std::fmod(d, 360.0);
-    if (d > 180.0) d -= 360.0;
-    if (d <= -180.0) d += 360.0;
-    if (std::fabs(d) < 1e-12) d = 0;
-    return d;
-}
 
 double atan2_deg(double y, double x) { return wrap_deg(std::atan2(y, x) * (180.0 / kPi)); }
 

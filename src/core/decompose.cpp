@@ -12,13 +12,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double wrap_deg(double d) {
-    d = std::fmod(d, 360.0);
-    if (d > 180.0) d -= 360.0;
-    if (d <= -180.0) d += 360.0;
-    if (std::fabs(d) < 1e-12) d = 0;
-    return d;
-}
 
 bool finite_result(const Decomposition& r) {
     auto f = [](double v) { return std::isfinite(v); };

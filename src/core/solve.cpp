@@ -120,16 +120,31 @@ Mat3 frame4(const std::vector<Vec2>& p) {
     return m;
 }
 
+// The pairs split into source and image points, both finite, normalized, the sources in general position.
+struct Prepared {
+    std::vector<Vec2> src, dst;
+    Frame fs, fd;
+};
+template <std::size_t N>
+Result<Prepared> prepare(const std::array<PointPair, N>& pairs, double tol, const std::string& undetermined) {
+    Prepared p;
+    for (const auto& pp : pairs) { p.src.push_back(pp.from); p.dst.push_back(pp.to); }
+    if (auto f = check_finite(p.src, "source"); !f) return Result<Prepared>(f.err());
+    if (auto f = check_finite(p.dst, "image"); !f) return Result<Prepared>(f.err());
+    p.fs = normalize(p.src);
+    p.fd = normalize(p.dst);
+    if (auto ok = check_points(p.src, p.fs, "source", true, tol); !ok)
+        return Result<Prepared>::fail(Errc::Degenerate, ok.error() + ", so " + undetermined);
+    return p;
+}
+
 }  // namespace
 
 Result<Mat3> solve_affine(const std::array<PointPair, 3>& pairs, double tol) {
-    std::vector<Vec2> src, dst;
-    for (const auto& pp : pairs) { src.push_back(pp.from); dst.push_back(pp.to); }
-    if (auto f = check_finite(src, "source"); !f) return R(f.err());
-    if (auto f = check_finite(dst, "image"); !f) return R(f.err());
-    const Frame fs = normalize(src), fd = normalize(dst);
-    if (auto ok = check_points(src, fs, "source", true, tol); !ok)
-        return R::fail(Errc::Degenerate, ok.error() + ", so the affine map is not determined");
+    auto pr = prepare(pairs, tol, "the affine map is not determined");
+    if (!pr) return R(pr.err());
+    const std::vector<Vec2>& src = pr->src;
+    const std::vector<Vec2>& dst = pr->dst;
     // Relative to point 1, with the differences scaled by powers of 2 (exact, so the lecture's integer
     // examples come out exact): A (p2 - p1) = q2 - q1, A (p3 - p1) = q3 - q1, t = q1 - A p1.
     auto pow2 = [](double a, double b) { const double m = std::max(std::fabs(a), std::fabs(b)); return m > 0 ? std::ldexp(1.0, std::ilogb(m)) : 1.0; };
@@ -154,13 +169,12 @@ Result<Mat3> solve_affine(const std::array<PointPair, 3>& pairs, double tol) {
 }
 
 Result<Mat3> solve_projective(const std::array<PointPair, 4>& pairs, double tol) {
-    std::vector<Vec2> src, dst;
-    for (const auto& pp : pairs) { src.push_back(pp.from); dst.push_back(pp.to); }
-    if (auto f = check_finite(src, "source"); !f) return R(f.err());
-    if (auto f = check_finite(dst, "image"); !f) return R(f.err());
-    const Frame fs = normalize(src), fd = normalize(dst);
-    if (auto ok = check_points(src, fs, "source", true, tol); !ok)
-        return R::fail(Errc::Degenerate, ok.error() + ", so the homography is not determined");
+    auto pr = prepare(pairs, tol, "the homography is not determined");
+    if (!pr) return R(pr.err());
+    const std::vector<Vec2>& src = pr->src;
+    const std::vector<Vec2>& dst = pr->dst;
+    const Frame& fs = pr->fs;
+    const Frame& fd = pr->fd;
     if (auto ok = check_points(dst, fd, "image", true, tol); !ok)
         return R::fail(Errc::Degenerate, ok.error() + ", so no invertible homography maps onto them");
     // H_n = F_dst F_src^-1 in normalized coordinates (F maps the standard frame to the 4 points).

@@ -20,6 +20,15 @@
 
 namespace tl {
 
+// Angle in degrees normalized to (-180, 180].
+double wrap_deg(double d) {
+    d = std::fmod(d, 360.0);
+    if (d > 180.0) d -= 360.0;
+    if (d <= -180.0) d += 360.0;
+    if (std::fabs(d) < 1e-12) d = 0;
+    return d;
+}
+
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kEps = std::numeric_limits<double>::epsilon();

@@ -23,6 +23,9 @@
 
 namespace tl {
 
+// An angle in degrees normalized to (-180, 180] (|d| < 1e-12 reads 0).
+double wrap_deg(double d);
+
 // ---- 1. Types and element access -------------------------------------------------------------
 using Mat3 = glm::dmat3;
 using Mat2 = glm::dmat2;

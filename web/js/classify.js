@@ -5,7 +5,7 @@
 // Deep link / mount params (URLSearchParams):
 //   #fig=classify&m=R(30) S(2)       the expression for M (default R(30) S(2,1))
 // mount(container, { core, params }) -> { unmount(), editor }
-import { createMatrixEditor } from './matrix-editor.js';
+import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, circlePoints, mapPoints, fmt } from './plot.js';
 import { evalTransform, classify, decompose } from './core.js';
@@ -91,15 +91,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     core, name: 'M', title: 'M', value: evalTransform(core, DEFAULT_M).matrix, onChange: update,
   });
   editor.setExpression(params.get('m') || DEFAULT_M, { silent: true });
-  for (const [expr, label] of PRESETS) {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.className = 'preset';
-    b.textContent = label;
-    b.title = expr;
-    b.addEventListener('click', () => editor.setExpression(expr));
-    el('.presets').appendChild(b);
-  }
+  addPresetButtons(el('.presets'), PRESETS, editor);
   const plot = createPlot(el('.plot-slot'), core, { label: '', className: 'plot-classify' });
   const svg = el('svg.nested');
 

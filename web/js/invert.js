@@ -5,7 +5,7 @@
 // Deep link / mount params (URLSearchParams):
 //   #fig=invert&m=R(30)          the expression for M (default T(2,1) R(30) S(1.5,1))
 // mount(container, { core, params }) -> { unmount(), editor }
-import { createMatrixEditor } from './matrix-editor.js';
+import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
 import { evalTransform, invert, classify, det, compose } from './core.js';
@@ -72,16 +72,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   });
   editor.setExpression(params.get('m') || DEFAULT_M, { silent: true });
 
-  const presets = root.querySelector('.presets');
-  for (const [expr, label] of PRESETS) {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.className = 'preset';
-    b.textContent = label;
-    b.title = expr;
-    b.addEventListener('click', () => editor.setExpression(expr));
-    presets.appendChild(b);
-  }
+  addPresetButtons(root.querySelector('.presets'), PRESETS, editor);
 
   const fwd = createPlot(root.querySelector('.panel-forward .plot-slot'), core, { label: '', className: 'plot-invert' });
   const back = createPlot(root.querySelector('.panel-back .plot-slot'), core, { label: '', className: 'plot-invert' });

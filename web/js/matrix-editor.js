@@ -366,3 +366,16 @@ export function createMatrixEditor(container, opts = {}) {
     destroy() { root.remove(); },
   };
 }
+
+// Buttons that load an expression into an editor: presets = [[expression, label], …] (the figures' presets).
+export function addPresetButtons(container, presets, editor) {
+  for (const [expr, label] of presets) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'preset';
+    b.textContent = label;
+    b.title = expr;
+    b.addEventListener('click', () => editor.setExpression(expr));
+    container.appendChild(b);
+  }
+}
