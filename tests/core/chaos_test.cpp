@@ -7,17 +7,12 @@
 
 #include "chaos.hpp"
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"
 
 using namespace tl;
 
 namespace {
-Ifs library(const std::string& file, const std::string& name) {
-    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/" + file);
-    EXPECT_TRUE(f.ok()) << f.error();
-    auto e = find_entry(f.value(), name);
-    EXPECT_TRUE(e.ok()) << e.error();
-    return e.value();
-}
+Ifs library(const std::string& file, const std::string& name) { return test::library_entry(file, name); }
 Ifs sierpinski() { return library("classic.ifs", "sierpinski"); }
 Ifs fern() { return library("classic.ifs", "fern"); }
 // Inside the triangle (0,0) (1,0) (1/2, sqrt3/2), with a tolerance.

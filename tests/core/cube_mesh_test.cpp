@@ -9,17 +9,12 @@
 #include "cube_mesh.hpp"
 #include "hutchinson.hpp"
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"
 
 using namespace tl;
 
 namespace {
-Ifs library3d(const std::string& name) {
-    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/classic3d.ifs");
-    EXPECT_TRUE(f.ok()) << f.error();
-    auto e = find_entry(f.value(), name);
-    EXPECT_TRUE(e.ok()) << e.error();
-    return e.value();
-}
+Ifs library3d(const std::string& name) { return test::library_entry("classic3d.ifs", name); }
 const Bounds3 kUnit{glm::dvec3(0.0), glm::dvec3(1.0)};
 
 LevelPiece box_piece(glm::dvec3 t, glm::dvec3 s, int first) {  // x ↦ diag(s) x + t

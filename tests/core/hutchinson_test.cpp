@@ -9,17 +9,12 @@
 
 #include "hutchinson.hpp"
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"
 
 using namespace tl;
 
 namespace {
-Ifs library(const std::string& file, const std::string& name) {
-    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/" + file);
-    EXPECT_TRUE(f.ok()) << f.error();
-    auto e = find_entry(f.value(), name);
-    EXPECT_TRUE(e.ok()) << e.error();
-    return e.value();
-}
+Ifs library(const std::string& file, const std::string& name) { return test::library_entry(file, name); }
 double area(const Polygon& p) {
     double a = 0;
     for (size_t i = 0; i < p.size(); ++i) {

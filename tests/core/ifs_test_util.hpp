@@ -3,6 +3,7 @@
 //
 //   slurp(path)             the whole file as a string ("" when it cannot be read)
 //   expect_same(a, b)       two IFS entries have the same name, dimension and maps (exact values)
+//   library_entry(file, name)  an entry of the shipped library worksheets/ifs/<file> (fails the test when absent)
 //   round_trip_file(path)   read a file, write it, read it back: the same entries, and writing is a fixed point
 #pragma once
 #include <gtest/gtest.h>
@@ -15,6 +16,14 @@
 #include "ifs_file.hpp"
 
 namespace tl::test {
+
+inline Ifs library_entry(const std::string& file, const std::string& name) {
+    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/" + file);
+    EXPECT_TRUE(f.ok()) << f.error();
+    auto e = find_entry(f.value(), name);
+    EXPECT_TRUE(e.ok()) << e.error();
+    return e.ok() ? e.value() : Ifs{};
+}
 
 inline std::string slurp(const std::string& path) {
     std::ifstream f(path);

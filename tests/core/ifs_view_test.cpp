@@ -4,18 +4,13 @@
 #include <string>
 
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"
 #include "ifs_view.hpp"
 
 using namespace tl;
 
 namespace {
-Ifs library(const std::string& file, const std::string& name) {
-    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/" + file);
-    EXPECT_TRUE(f.ok()) << f.error();
-    auto e = find_entry(f.value(), name);
-    EXPECT_TRUE(e.ok()) << e.error();
-    return e.value();
-}
+Ifs library(const std::string& file, const std::string& name) { return test::library_entry(file, name); }
 }  // namespace
 
 TEST(StartShape, NamesAndFlatBoxes) {

@@ -6,18 +6,13 @@
 
 #include "chaos.hpp"
 #include "ifs_file.hpp"
+#include "ifs_test_util.hpp"
 #include "raster.hpp"
 
 using namespace tl;
 
 namespace {
-Ifs library3d(const std::string& name) {
-    auto f = read_ifs_file(std::string(TL_SOURCE_DIR) + "/worksheets/ifs/classic3d.ifs");
-    EXPECT_TRUE(f.ok()) << f.error();
-    auto e = find_entry(f.value(), name);
-    EXPECT_TRUE(e.ok()) << e.error();
-    return e.value();
-}
+Ifs library3d(const std::string& name) { return test::library_entry("classic3d.ifs", name); }
 size_t filled(const RgbCanvas& c) {
     size_t n = 0;
     for (size_t i = 0; i < c.rgb.size(); i += 3) n += (c.rgb[i] | c.rgb[i + 1] | c.rgb[i + 2]) != 0;
