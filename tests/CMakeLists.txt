@@ -19,7 +19,8 @@ if(EXISTS "${TL_SHARED_DATA_DIR}/ifs/id.ifs")
   add_executable(tl_shared_data_tests shared_data/real_ifs_files_test.cpp)
   target_link_libraries(tl_shared_data_tests PRIVATE tlcore GTest::gtest_main)
   target_include_directories(tl_shared_data_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")  # ifs_test_util.hpp
-  target_compile_definitions(tl_shared_data_tests PRIVATE TL_SHARED_DATA_DIR="${TL_SHARED_DATA_DIR}")
+  target_compile_definitions(tl_shared_data_tests PRIVATE TL_SHARED_DATA_DIR="${TL_SHARED_DATA_DIR}"
+                                                      TL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(tl_shared_data_tests TEST_PREFIX "shared_data." DISCOVERY_TIMEOUT 60)
 else()
   message(STATUS "No shared data at ${TL_SHARED_DATA_DIR}: the real-file .ifs checks are not built")
