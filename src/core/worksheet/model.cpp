@@ -7,6 +7,7 @@
 //   3. Schema: reading the model with every problem collected; answers typed as they are read
 #include "worksheet/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -54,6 +55,15 @@ struct Scanner {
     const std::string& target;
     std::size_t i = 0;
     std::size_t found = std::string::npos;
+    // Index mode (LineIndex): every pointer's first position is recorded and the scan never stops at one.
+    std::unordered_map<std::string, std::size_t>* all = nullptr;
+
+    bool hit(const std::string& path, std::size_t at) {  // true: stop here (the target is found)
+        if (all) { all->emplace(path, at); return false; }
+        if (path != target) return false;
+        found = at;
+        return true;
+    }
 
     void ws() {
         while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\n' || s[i] == '\r')) ++i;
@@ -80,7 +90,7 @@ struct Scanner {
     bool value(const std::string& path, int depth) {  // false: stop (found or broken)
         ws();
         if (i >= s.size() || depth > 200) return false;
-        if (path == target) { found = i; return false; }
+        if (hit(path, i)) return false;
         char c = s[i];
         if (c == '{') {
             ++i;
@@ -92,7 +102,7 @@ struct Scanner {
                 if (s[i] != '"') return false;
                 std::size_t key_at = i;
                 std::string key = path + "/" + escape_token(str());
-                if (key == target) { found = key_at; return false; }
+                if (hit(key, key_at)) return false;
                 ws();
                 if (i < s.size() && s[i] == ':') ++i;
                 if (!value(key, depth + 1)) return false;
@@ -160,6 +170,27 @@ int line_of(const std::string& json_text, const std::string& pointer) {
     return line_at(json_text, sc.found);
 }
 
+LineIndex::LineIndex(const std::string& json_text) {
+    std::unordered_map<std::string, std::size_t> pos;
+    const std::string none;
+    Scanner sc{json_text, none};
+    sc.all = &pos;
+    sc.value("", 0);
+    std::vector<std::size_t> newlines;   // offsets of every '\n': the line of an offset by binary search
+    for (std::size_t k = 0; k < json_text.size(); ++k)
+        if (json_text[k] == '\n') newlines.push_back(k);
+    lines_.reserve(pos.size());
+    for (const auto& kv : pos) {
+        const auto before = std::lower_bound(newlines.begin(), newlines.end(), kv.second) - newlines.begin();
+        lines_.emplace(kv.first, 1 + static_cast<int>(before));
+    }
+}
+
+int LineIndex::line(const std::string& pointer) const {
+    auto it = lines_.find(pointer);
+    return it == lines_.end() ? 0 : it->second;
+}
+
 // ---- 3. Schema ---------------------------------------------------------------------------------------
 namespace {
 
@@ -167,12 +198,13 @@ struct Reader {
     const std::string& text;
     std::vector<Problem>& problems;
     ParseOptions slots;              // the worksheet's parameter names (set once "params" is read)
+    LineIndex lines{text};           // every pointer's line, scanned once
 
     int line(const std::string& ptr) const {
         // the nearest existing ancestor's line when the member itself is missing
         std::string p = ptr;
         for (;;) {
-            int l = line_of(text, p);
+            int l = lines.line(p);
             if (l > 0 || p.empty()) return l > 0 ? l : 1;
             auto slash = p.rfind('/');
             p = slash == std::string::npos ? "" : p.substr(0, slash);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -118,5 +119,16 @@ Loaded load_worksheet(const std::string& json_text);
 // The line of a JSON pointer ("/steps/2/answer") in the text: a light scan that tracks the
 // structure (strings, objects, arrays) without a second parser. 0 when not found.
 int line_of(const std::string& json_text, const std::string& pointer);
+
+// The lines of every JSON pointer of one text, from a single scan: line_of() for many pointers of the same
+// text (the schema reader and the validator ask one per step, answer and mistake; asking line_of() each
+// time rescans the text and makes a worksheet of n steps cost n^2). Same answers as line_of().
+class LineIndex {
+public:
+    explicit LineIndex(const std::string& json_text);
+    int line(const std::string& pointer) const;   // 0 when not found
+private:
+    std::unordered_map<std::string, int> lines_;
+};
 
 }  // namespace tl::ws

@@ -82,7 +82,8 @@ void check_texts(const Step& st, const Params& p, std::uint32_t v, const std::st
 
 std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& json_text, int variants) {
     Problems out;
-    const int params_line = line_of(json_text, "/params");
+    const LineIndex lines(json_text);   // one scan; line_of() per problem would rescan the text each time
+    const int params_line = lines.line("/params");
     for (int v = 1; v <= variants; ++v) {
         const auto uv = static_cast<std::uint32_t>(v);
         int failed_constraint = -1;
@@ -98,7 +99,7 @@ std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& 
         {
             std::string err;
             render_text(ws.intro, p, &err);
-            if (!err.empty()) out.add(line_of(json_text, "/intro"), "", "intro: " + err, v);
+            if (!err.empty()) out.add(lines.line("/intro"), "", "intro: " + err, v);
         }
         for (std::size_t k = 0; k < ws.steps.size(); ++k) {
             const Step& st = ws.steps[k];
@@ -112,7 +113,7 @@ std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& 
                     if (is_figure_expression(name, it.key()) && it->is_string()) {
                         auto e = parse_transform(it->get<std::string>(), slots);
                         auto m = e ? eval_param_transform(*e, p) : Result<Mat3>(e.err());
-                        if (!m) out.add(line_of(json_text, sptr + "/figure/" + it.key()), where, "figure." + it.key() + ": " + m.error(), v);
+                        if (!m) out.add(lines.line(sptr + "/figure/" + it.key()), where, "figure." + it.key() + ": " + m.error(), v);
                     }
             }
             if (st.kind == StepKind::Explore) continue;
@@ -124,7 +125,7 @@ std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& 
                 Mat3 prod(1.0);
                 for (const auto& f : ref->factor_matrices) prod = prod * f;
                 if (!compare_matrix(prod, ref->matrix, Tolerance{1e-9, 1e-9}, true).correct)
-                    out.add(line_of(json_text, sptr + "/answer/factors"), where, "the \"factors\" do not multiply to the answer", v);
+                    out.add(lines.line(sptr + "/answer/factors"), where, "the \"factors\" do not multiply to the answer", v);
             }
             // the reference passes, in every accepted form
             auto expect_correct = [&](const json& answer, const std::string& what) {
@@ -149,7 +150,7 @@ std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& 
                     for (const auto& sc : shortcut_answers(st, p)) {
                         Verdict r = check(ws, uv, static_cast<int>(k), {{"expression", print(sc)}}, 0);
                         if (r.ok && r.status != Verdict::Refused && r.status != Verdict::InputError)
-                            out.add(line_of(json_text, sptr), where,
+                            out.add(lines.line(sptr), where,
                                     "the shortcut " + print(sc) + " is not refused (" + (r.correct() ? "it passes" : "it is only marked wrong") +
                                         "): set \"answer_policy\"",
                                     v);
@@ -171,7 +172,7 @@ std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& 
                     }
                     if (ref->choice.empty()) out.add(aline, where, "no option is right (for \"preserves\", option ids are property names)", v);
                     if (!st.multiple && ref->choice.size() > 1) out.add(aline, where, "several options are right: set \"multiple\": true", 0);
-                    const int oline = line_of(json_text, sptr + "/options");
+                    const int oline = lines.line(sptr + "/options");
                     if (ref->how == Reference::Preserves)
                         for (const auto& op : st.options)
                             if (!known_properties().count(op.id)) {
