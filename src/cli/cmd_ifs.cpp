@@ -5,13 +5,15 @@
 //   ifs-info FILE.ifs [--json]        entries, maps, probabilities, contraction factors, dimension, warnings
 //   bench    [--json]                 chaos-game throughput: one-walker baseline vs the lab's engine
 //   points   FILE.ifs [--entry NAME] [--n N] [--seed S]   first N chaos-game points (parity reference)
-// Exit 0 ok, 2 bad input (message on stderr: file, line, column).
+// Exit 0 ok, 2 bad input (message on stderr: file, line, column; option and its range), 1 when the output
+// cannot be written (the path and the system's error). Limits: limits.hpp.
 // This file holds the one STB_IMAGE_WRITE_IMPLEMENTATION of the tool.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -26,11 +28,15 @@
 
 #include "chaos.hpp"
 #include "commands.hpp"
+#include "display.hpp"
 #include "hutchinson.hpp"
 #include "ifs.hpp"
 #include "ifs_file.hpp"
 #include "ifs_json.hpp"
 #include "ifs_view.hpp"
+#include "io.hpp"
+#include "limits.hpp"
+#include "options.hpp"
 #include "raster.hpp"
 #include "tonemap.hpp"
 
@@ -43,9 +49,54 @@ int bad(const std::string& msg) {
     return kBadInput;
 }
 
+// A system error (an output that cannot be written): message on stderr, exit code 1.
+int failed(const std::string& msg) {
+    std::cerr << "error: " << msg << "\n";
+    exit_code() = kError;
+    return kError;
+}
+
+// A .ifs file: a regular file of at most kMaxInputBytes (io.hpp), parsed by the core's reader.
+Result<IfsFile> read_ifs_input(const std::string& path) {
+    auto text = read_input_file(path);
+    if (!text) return Result<IfsFile>(text.err());
+    auto r = read_ifs(text.value());
+    if (!r) return Result<IfsFile>::fail(r.code(), path + ": " + r.error(), r.column());
+    return r;
+}
+
+// Writes the PNG and checks every write and the close: "" when it was written, else the reason.
+std::string write_png(const std::string& path, int w, int h, const uint8_t* rgba) {
+    errno = 0;
+    FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return "cannot write " + path + ": " + std::strerror(errno);
+    struct Sink { FILE* f; bool ok; int err; } sink{f, true, 0};
+    const int made = stbi_write_png_to_func(
+        [](void* ctx, void* data, int size) {
+            auto* k = static_cast<Sink*>(ctx);
+            if (!k->ok) return;
+            errno = 0;
+            if (std::fwrite(data, 1, size_t(size), k->f) != size_t(size)) { k->ok = false; k->err = errno; }
+        },
+        &sink, w, h, 4, rgba, w * 4);
+    errno = 0;
+    if (sink.ok && std::fflush(f) != 0) { sink.ok = false; sink.err = errno; }
+    errno = 0;
+    if (std::fclose(f) != 0 && sink.ok) { sink.ok = false; sink.err = errno; }
+    if (!made) return "cannot write " + path + ": the PNG could not be encoded";
+    if (!sink.ok) return "cannot write " + path + (sink.err ? std::string(": ") + std::strerror(sink.err) : std::string());
+    return "";
+}
+
+// "x 0..1, y -2..3" in the core's short numbers.
+std::string view_text(const Bounds2& v) {
+    return "x " + display_short(v.xmin) + ".." + display_short(v.xmax) + ", y " + display_short(v.ymin) + ".." +
+           display_short(v.ymax);
+}
+
 // Reads the file and picks the entry (first one when name is empty).
 bool load_entry(const std::string& path, const std::string& name, Ifs& out) {
-    auto f = read_ifs_file(path);
+    auto f = read_ifs_input(path);
     if (!f) { bad(f.error()); return false; }
     if (f->entries.empty()) { bad(path + ": the file has no entries"); return false; }
     if (name.empty()) { out = f->entries.front(); return true; }
@@ -62,7 +113,8 @@ struct RenderArgs {
     uint64_t points = 0, seed = 1;
     int deterministic = -1;
     bool adaptive = false;                 // adaptive deterministic pieces (2D), down to piece_size pixels
-    std::string piece_size, max_pieces;    // parsed in render() (defaults 1 pixel, kDefaultPieceCap)
+    double piece_size = 1;                 // pixels
+    uint64_t max_pieces = kDefaultPieceCap;
     bool piece_size_given = false, max_pieces_given = false;
     double gamma = 2.2, brightness = 1.0, yaw = 30, pitch = 20;
 };
@@ -78,35 +130,23 @@ int render(const RenderArgs& a) {
     const bool shaded = ifs.dim == 3 && (a.colour.empty() || a.colour == "shaded");
     auto tone = parse_tone_mode(a.colour.empty() || a.colour == "shaded" ? "color" : a.colour);
     if (!tone) return bad(tone.error() + " (3D also: shaded)");
-    if (a.size < 1 || a.size > 16384) return bad("--size " + std::to_string(a.size) + ": must be 1..16384");
-    if (a.points > 20000000000ull) return bad("--points " + std::to_string(a.points) + ": at most 2e10");
+    // --size, --points, … are checked when parsed (options.hpp); the pixel count is the memory (limits.hpp)
+    if (uint64_t(a.size) * uint64_t(a.size) > kMaxRenderPixels)
+        return bad("--size " + std::to_string(a.size) + ": at most " + std::to_string(kMaxRenderPixels) + " pixels");
     Validation v = validate(ifs);
     if (!v.ok()) return bad(a.file + ": entry '" + ifs.name + "': " + v.message());
     for (const auto& w : reported_warnings(ifs, v)) std::cerr << "warning: entry '" << ifs.name << "': " << w.message << "\n";
 
     double piece_px = 1;
     size_t cap = kDefaultPieceCap;
-    if (a.piece_size_given && !a.adaptive) return bad("--piece-size " + a.piece_size + ": only with --adaptive");
-    if (a.max_pieces_given && !a.adaptive) return bad("--max-pieces " + a.max_pieces + ": only with --adaptive");
+    if (a.piece_size_given && !a.adaptive) return bad("--piece-size: only with --adaptive");
+    if (a.max_pieces_given && !a.adaptive) return bad("--max-pieces: only with --adaptive");
     if (a.adaptive) {
         if (a.deterministic >= 0) return bad("--adaptive and --deterministic K exclude each other: choose one");
         if (ifs.dim != 2)
             return bad("--adaptive draws 2D IFS only; entry '" + ifs.name + "' is 3D: use --deterministic K");
-        if (a.piece_size_given) {
-            char* end = nullptr;
-            const double v = std::strtod(a.piece_size.c_str(), &end);
-            if (end == a.piece_size.c_str() || *end != '\0' || !std::isfinite(v) || !(v > 0))
-                return bad("--piece-size '" + a.piece_size + "': must be a number of pixels > 0 (e.g. 1 or 0.5)");
-            piece_px = v;
-        }
-        if (a.max_pieces_given) {
-            const bool digits = !a.max_pieces.empty() && a.max_pieces.size() <= 10 &&
-                                a.max_pieces.find_first_not_of("0123456789") == std::string::npos;
-            const unsigned long long v = digits ? std::strtoull(a.max_pieces.c_str(), nullptr, 10) : 0;
-            if (v < 1 || v > 1000000000ull)
-                return bad("--max-pieces '" + a.max_pieces + "': must be a whole number 1..1000000000");
-            cap = size_t(v);
-        }
+        piece_px = a.piece_size;          // > 0 and finite (checked when parsed)
+        cap = size_t(a.max_pieces);       // 1..kMaxAdaptivePieces
     }
 
     const glm::dmat4 proj = ifs.dim == 3 ? oblique_projection(a.yaw, a.pitch) : glm::dmat4(1.0);
@@ -135,11 +175,10 @@ int render(const RenderArgs& a) {
         o.view = view;
         auto img = render3d_shaded(ifs, o);
         if (!img) return bad(img.error());
-        if (!stbi_write_png(a.out.c_str(), W, H, 4, img->rgba.data(), W * 4)) return bad("cannot write " + a.out);
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: %dx%d, 3D shaded, view x %.6g..%.6g, y %.6g..%.6g, %zu pixels covered\n",
-                      a.out.c_str(), W, H, img->view.xmin, img->view.xmax, img->view.ymin, img->view.ymax, img->covered);
-        std::cout << buf;
+        const std::string werr = write_png(a.out, W, H, img->rgba.data());
+        if (!werr.empty()) return failed(werr);
+        std::cout << a.out << ": " << W << "x" << H << ", 3D shaded, view " << view_text(img->view) << ", "
+                  << img->covered << " pixels covered\n";
         return 0;
     }
     ImageRequest q;
@@ -165,13 +204,11 @@ int render(const RenderArgs& a) {
     }
     const Histogram& h = img->hist;
     std::string adaptive_note;
-    if (a.adaptive) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "adaptive: %zu pieces, each at most %.6g px (%.6g) across, levels %d..%d\n",
-                      img->adaptive.stats.pieces, piece_px, piece_px * pixel_size(h.view, W, H),
-                      img->adaptive.stats.min_level, img->adaptive.stats.max_level);
-        adaptive_note = buf;
-    }
+    if (a.adaptive)
+        adaptive_note = "adaptive: " + std::to_string(img->adaptive.stats.pieces) + " pieces, each at most " +
+                        display_short(piece_px) + " px (" + display_short(piece_px * pixel_size(h.view, W, H)) +
+                        ") across, levels " + std::to_string(img->adaptive.stats.min_level) + ".." +
+                        std::to_string(img->adaptive.stats.max_level) + "\n";
     if (q.algorithm == ImageAlgorithm::Chaos && h.runaway > 0)
         std::cerr << "warning: " << h.runaway << " runaway points were dropped\n";
     ToneOptions t;
@@ -180,60 +217,69 @@ int render(const RenderArgs& a) {
     t.brightness = a.brightness;
     if (a.deterministic >= 0 || a.adaptive) t.gamma = 1e9;  // flat fill: every covered pixel at full colour
     std::vector<uint8_t> rgba = tonemap(h, t);
-    if (!stbi_write_png(a.out.c_str(), W, H, 4, rgba.data(), W * 4)) return bad("cannot write " + a.out);
-    const Bounds2& vw = h.view;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "%s: %dx%d, view x %.6g..%.6g, y %.6g..%.6g, %zu pixels covered\n", a.out.c_str(),
-                  W, H, vw.xmin, vw.xmax, vw.ymin, vw.ymax, h.covered());
-    std::cout << buf << adaptive_note;
+    const std::string werr = write_png(a.out, W, H, rgba.data());
+    if (!werr.empty()) return failed(werr);
+    std::cout << a.out << ": " << W << "x" << H << ", view " << view_text(h.view) << ", " << h.covered()
+              << " pixels covered\n"
+              << adaptive_note;
     return 0;
 }
 
 // ---- ifs-info ----------------------------------------------------------------------------------------------
 
+// A number of the report, or what stands for one the core could not compute (JSON null: beyond double range).
+std::string info_number(const nlohmann::json& x) {
+    return x.is_number() ? display_short(x.get<double>()) : std::string("(beyond double range)");
+}
+std::string pad_left(const std::string& t, size_t w) { return t.size() >= w ? t : std::string(w - t.size(), ' ') + t; }
+
+// Exit 2 when an entry has errors (the report is printed all the same, errors included).
 int ifs_info(const std::string& path, bool json) {
-    auto f = read_ifs_file(path);
+    auto f = read_ifs_input(path);
     if (!f) return bad(f.error());
     nlohmann::json out;
     out["file"] = path;
     out["entries"] = nlohmann::json::array();
     for (const Ifs& ifs : f->entries) out["entries"].push_back(ifs_info_json(ifs));   // the same JSON the page shows
+    size_t with_errors = 0;
+    for (const auto& e : out["entries"]) with_errors += e["errors"].empty() ? 0 : 1;
+    auto finish = [&] {
+        if (with_errors == 0) return 0;
+        std::cerr << "error: " << path << ": " << with_errors << " of " << f->entries.size()
+                  << " entries have errors (see above)\n";
+        exit_code() = kBadInput;
+        return kBadInput;
+    };
     if (json) {
         std::cout << json_text(out, 2) << "\n";
-        return 0;
+        return finish();
     }
     std::cout << path << ": " << f->entries.size() << " entries\n";
     for (const auto& e : out["entries"]) {
         std::cout << "\n" << e["name"].get<std::string>() << " (" << e["dim"].get<int>() << "D, " << e["maps"].size()
                   << " maps)";
-        if (e["fractal_dimension"].is_number()) {
-            char b[64];
-            std::snprintf(b, sizeof b, "  similarity dimension %.6f", e["fractal_dimension"].get<double>());
-            std::cout << b;
-        }
+        if (e["fractal_dimension"].is_number())
+            std::cout << "  similarity dimension " << display_short(e["fractal_dimension"].get<double>());
         std::cout << "\n";
         for (size_t i = 0; i < e["maps"].size(); ++i) {
-            char b[64];
             std::cout << "  map " << i + 1 << ":";
-            for (const auto& x : e["maps"][i]) {
-                std::snprintf(b, sizeof b, " %10.6g", x.is_number() ? x.get<double>() : NAN);
-                std::cout << b;
-            }
-            const double p = i < e["probabilities"].size() ? e["probabilities"][i].get<double>() : 0.0;
-            std::snprintf(b, sizeof b, "   p %.4f  contraction %.4f", p,
-                          e["contraction"][i].is_number() ? e["contraction"][i].get<double>() : NAN);
-            std::cout << b << "\n";
+            for (const auto& x : e["maps"][i]) std::cout << " " << pad_left(info_number(x), 10);
+            const nlohmann::json p = i < e["probabilities"].size() ? e["probabilities"][i] : nlohmann::json(0.0);
+            const nlohmann::json c = i < e["contraction"].size() ? e["contraction"][i] : nlohmann::json(nullptr);
+            std::cout << "   p " << info_number(p) << "  contraction " << info_number(c) << "\n";
         }
         for (const auto& w : e["warnings"]) std::cout << "  warning: " << w.get<std::string>() << "\n";
         for (const auto& w : e["errors"]) std::cout << "  error: " << w.get<std::string>() << "\n";
     }
-    return 0;
+    return finish();
 }
 
 // ---- bench -----------------------------------------------------------------------------------------------------
 int bench(bool json, uint64_t points, int reps, int walkers) {
-    if (points < 100000 || points > 2000000000ull) return bad("--points must be 1e5..2e9");
-    if (reps < 1 || reps > 50) return bad("--reps must be 1..50");
+    // each option's range is checked when parsed (options.hpp); here their product, the work of the bench
+    if (points * uint64_t(reps) > kMaxBenchWork)
+        return bad("--points x --reps: at most " + std::to_string(kMaxBenchWork) + " points in all (" +
+                   std::to_string(points) + " x " + std::to_string(reps) + " asked)");
     // Barnsley fern (the same coefficients as worksheets/ifs/classic.ifs), 1024x1024 histogram.
     Ifs fern;
     fern.name = "fern";
@@ -290,14 +336,13 @@ int bench(bool json, uint64_t points, int reps, int walkers) {
         std::cout << out.dump(2) << "\n";
         return 0;
     }
-    char b[1024];
-    std::snprintf(b, sizeof b,
-                  "chaos game, Barnsley fern, 1024x1024 histogram, %llu points per run, median of %d runs\n"
-                  "  one walker (scalar, double, cumulative table): %8.1f Mpts/s (best %.1f)\n"
-                  "  engine (%d walkers, float, branch-free pick):   %8.1f Mpts/s (best %.1f)\n"
-                  "  engine / one walker: %.2fx\n",
-                  static_cast<unsigned long long>(points), reps, m1, b1, eng.value().options().walkers, me, be, me / m1);
-    std::cout << b;
+    auto d = [](double v) { return display_decimals(v, 1); };
+    std::cout << "chaos game, Barnsley fern, 1024x1024 histogram, " << points << " points per run, median of " << reps
+              << " runs\n"
+              << "  one walker (scalar, double, cumulative table): " << d(m1) << " Mpts/s (best " << d(b1) << ")\n"
+              << "  engine (" << eng.value().options().walkers << " walkers, float, branch-free pick):   " << d(me)
+              << " Mpts/s (best " << d(be) << ")\n"
+              << "  engine / one walker: " << display_decimals(me / m1, 2) << "x\n";
     return 0;
 }
 
@@ -315,8 +360,7 @@ int points_cmd(const std::string& path, const std::string& entry, uint64_t n, ui
     if (histogram != 0) {   // the engine's run() into a SIZE² histogram framed on the attractor (parity of run())
         if (!engine) return bad("--histogram needs --engine");
         if (ifs.dim != 2) return bad("--histogram: 2D entries only");
-        if (histogram < 16 || histogram > 4096) return bad("--histogram " + std::to_string(histogram) + ": 16..4096");
-        if (n > 200000000) return bad("--n: at most 200,000,000 points with --histogram");
+        if (n > kMaxHistogramPoints) return bad("--n: at most " + std::to_string(kMaxHistogramPoints) + " points with --histogram");
         auto b = attractor_bounds(ifs, 200000, 1);
         if (!b) return bad(b.error());
         const Bounds2 v = frame_view(b.value(), histogram, histogram, 0.05);
@@ -336,7 +380,7 @@ int points_cmd(const std::string& path, const std::string& entry, uint64_t n, ui
         std::cout << out.dump() << "\n";
         return 0;
     }
-    if (n > 10000000) return bad("--n: at most 10,000,000 points");
+    if (n > kMaxPrintedPoints) return bad("--n: at most " + std::to_string(kMaxPrintedPoints) + " points (without --histogram)");
     nlohmann::json out;
     out["entry"] = ifs.name;
     out["dim"] = ifs.dim;
@@ -366,28 +410,31 @@ void register_ifs_commands(CLI::App& app) {
     // render
     auto ra = std::make_shared<RenderArgs>();
     CLI::App* r = app.add_subcommand("render", "render an IFS attractor to a PNG (chaos game, --deterministic K or --adaptive)");
-    r->add_option("file", ra->file, "a Fractint .ifs file")->required();
+    r->add_option("file", ra->file, "a Fractint .ifs file (a regular file of at most 16 MiB)")->required();
     r->add_option("--entry", ra->entry, "entry name (default: the first entry)");
     r->add_option("--out", ra->out, "output PNG")->required();
-    r->add_option("--size", ra->size, "image width = height in pixels (default 512)");
-    r->add_option("--points", ra->points, "chaos-game points (default 40 per pixel, at least 1e6)");
-    r->add_option("--seed", ra->seed, "random seed (default 1)");
-    r->add_option("--burn-in", ra->burn_in, "unplotted iterations per walker (default 20)");
-    r->add_option("--walkers", ra->walkers, "independent walkers (default 8)");
-    r->add_option("--deterministic", ra->deterministic, "draw level K of the deterministic algorithm instead");
+    add_whole(r, "--size", ra->size, 1, kMaxRenderSize,
+              "image width = height in pixels (default 512; at most 4096 x 4096 = 16.8 Mpx, about 0.5 GB)");
+    add_whole(r, "--points", ra->points, uint64_t(1), kMaxRenderPoints, "chaos-game points (default 40 per pixel, at least 1e6)");
+    add_whole(r, "--seed", ra->seed, uint64_t(0), UINT64_MAX, "random seed (default 1)");
+    add_whole(r, "--burn-in", ra->burn_in, 0, kMaxBurnIn, "unplotted iterations per walker (default 20)");
+    add_whole(r, "--walkers", ra->walkers, 1, kMaxWalkers, "independent walkers (default 8)");
+    add_whole(r, "--deterministic", ra->deterministic, 0, kMaxDeterministicLevel, "draw level K of the deterministic algorithm instead");
     r->add_flag("--adaptive", ra->adaptive,
                 "2D: the adaptive deterministic algorithm instead: subdivide every piece until it is at most "
                 "--piece-size pixels across (agrees with the chaos game even where fixed levels stay coarse, e.g. the fern)");
-    CLI::Option* piece_size = r->add_option("--piece-size", ra->piece_size, "with --adaptive: largest piece size in pixels (default 1)")->type_name("PX");
-    CLI::Option* max_pieces = r->add_option("--max-pieces", ra->max_pieces, "with --adaptive: piece cap, an error beyond it (default 2000000)")->type_name("N");
+    CLI::Option* piece_size = add_real(r, "--piece-size", ra->piece_size, 0, kMaxPieceSize, true,
+                                       "with --adaptive: largest piece size in pixels (default 1)");
+    CLI::Option* max_pieces = add_whole(r, "--max-pieces", ra->max_pieces, uint64_t(1), kMaxAdaptivePieces,
+                                        "with --adaptive: piece cap, an error beyond it (default 2000000)");
     r->add_option("--start", ra->start, "deterministic/adaptive start shape: box (attractor's bounding box, default), square, triangle");
     r->add_option("--bounds", ra->bounds, "view window xmin,xmax,ymin,ymax (default: frame the attractor)");
     r->add_option("--mode", ra->mode, "probabilities: given (default), equal, det");
     r->add_option("--colour,--color", ra->colour, "color (by map, 2D default), density, ink (black on white), shaded (3D default: depth-buffered, lit)");
-    r->add_option("--gamma", ra->gamma, "tone-mapping gamma (default 2.2)");
-    r->add_option("--brightness", ra->brightness, "tone-mapping brightness (default 1)");
-    r->add_option("--yaw", ra->yaw, "3D: view yaw in degrees (default 30)");
-    r->add_option("--pitch", ra->pitch, "3D: view pitch in degrees (default 20)");
+    add_real(r, "--gamma", ra->gamma, kMinGamma, kMaxGamma, false, "tone-mapping gamma (default 2.2)");
+    add_real(r, "--brightness", ra->brightness, 0, kMaxBrightness, true, "tone-mapping brightness (default 1)");
+    add_real(r, "--yaw", ra->yaw, -kMaxYaw, kMaxYaw, false, "3D: view yaw in degrees (default 30)");
+    add_real(r, "--pitch", ra->pitch, -kMaxPitch, kMaxPitch, false, "3D: view pitch in degrees (default 20)");
     r->callback([ra, piece_size, max_pieces] {
         ra->piece_size_given = piece_size->count() > 0;
         ra->max_pieces_given = max_pieces->count() > 0;
@@ -397,8 +444,8 @@ void register_ifs_commands(CLI::App& app) {
     // ifs-info
     auto ipath = std::make_shared<std::string>();
     auto ijson = std::make_shared<bool>(false);
-    CLI::App* i = app.add_subcommand("ifs-info", "entries, maps, probabilities, contraction factors, dimension");
-    i->add_option("file", *ipath, "a Fractint .ifs file")->required();
+    CLI::App* i = app.add_subcommand("ifs-info", "entries, maps, probabilities, contraction factors, dimension (exit 2 when an entry has errors)");
+    i->add_option("file", *ipath, "a Fractint .ifs file (a regular file of at most 16 MiB)")->required();
     i->add_flag("--json", *ijson, "print JSON");
     i->callback([ipath, ijson] { ifs_info(*ipath, *ijson); });
 
@@ -407,23 +454,25 @@ void register_ifs_commands(CLI::App& app) {
     auto ba = std::make_shared<BenchArgs>();
     CLI::App* b = app.add_subcommand("bench", "chaos-game throughput (Mpts/s): one-walker baseline vs the engine");
     b->add_flag("--json", ba->json, "print JSON {\"native_one_walker_mpts\": ..., \"native_engine_mpts\": ...}");
-    b->add_option("--points", ba->points, "points per run (default 4e7)");
-    b->add_option("--reps", ba->reps, "repetitions, the median is reported (default 5)");
-    b->add_option("--walkers", ba->walkers, "engine walkers (default 8)");
+    add_whole(b, "--points", ba->points, kMinBenchPoints, kMaxBenchPoints, "points per run (default 4e7; --points x --reps at most 2e9)");
+    add_whole(b, "--reps", ba->reps, 1, kMaxBenchReps, "repetitions, the median is reported (default 5)");
+    add_whole(b, "--walkers", ba->walkers, 1, kMaxWalkers, "engine walkers (default 8)");
     b->callback([ba] { bench(ba->json, ba->points, ba->reps, ba->walkers); });
 
     // points
     struct PointsArgs { std::string file, entry; uint64_t n = 10, seed = 1; int burn_in = 20; bool engine = false; int walkers = 8; int histogram = 0; };
     auto pa = std::make_shared<PointsArgs>();
     CLI::App* p = app.add_subcommand("points", "print the first N chaos-game points as JSON (native/wasm parity reference)");
-    p->add_option("file", pa->file, "a Fractint .ifs file")->required();
+    p->add_option("file", pa->file, "a Fractint .ifs file (a regular file of at most 16 MiB)")->required();
     p->add_option("--entry", pa->entry, "entry name (default: the first entry)");
-    p->add_option("--n", pa->n, "number of points (default 10)");
-    p->add_option("--seed", pa->seed, "random seed (default 1)");
-    p->add_option("--burn-in", pa->burn_in, "unplotted iterations first (default 20)");
+    add_whole(p, "--n", pa->n, uint64_t(0), kMaxHistogramPoints,
+              "number of points (default 10; at most 1e7 printed, 2e8 with --histogram)");
+    add_whole(p, "--seed", pa->seed, uint64_t(0), UINT64_MAX, "random seed (default 1)");
+    add_whole(p, "--burn-in", pa->burn_in, 0, kMaxBurnIn, "unplotted iterations first (default 20)");
     p->add_flag("--engine", pa->engine, "the float engine's points (walkers round-robin) instead of the double reference");
-    p->add_option("--walkers", pa->walkers, "engine walkers (default 8)");
-    p->add_option("--histogram", pa->histogram, "with --engine: run N points into a SIZE x SIZE histogram framed on the attractor and print its fingerprint");
+    add_whole(p, "--walkers", pa->walkers, 1, kMaxWalkers, "engine walkers (default 8)");
+    add_whole(p, "--histogram", pa->histogram, kMinHistogramSize, kMaxHistogramSize,
+              "with --engine: run N points into a SIZE x SIZE histogram framed on the attractor and print its fingerprint");
     p->callback([pa] { points_cmd(pa->file, pa->entry, pa->n, pa->seed, pa->burn_in, pa->engine, pa->walkers, pa->histogram); });
 }
 

@@ -17,6 +17,8 @@
 
 #include "worksheet/api.hpp"
 #include "commands.hpp"
+#include "io.hpp"
+#include "options.hpp"
 #include "worksheet/validate.hpp"
 
 namespace fs = std::filesystem;
@@ -24,12 +26,11 @@ using nlohmann::json;
 
 namespace {
 
-bool read_file(const fs::path& p, std::string& out) {
-    std::ifstream f(p, std::ios::binary);
-    if (!f) return false;
-    std::stringstream ss;
-    ss << f.rdbuf();
-    out = ss.str();
+// A regular file of at most kMaxInputBytes (io.hpp); `why` says what went wrong otherwise.
+bool read_file(const fs::path& p, std::string& out, std::string& why) {
+    auto r = tl::cli::read_input_file(p.string());
+    if (!r) { why = r.error(); return false; }
+    out = std::move(r.value());
     return true;
 }
 
@@ -44,7 +45,8 @@ void report(const std::string& file, int line, const std::string& msg, Counts& c
 std::pair<std::string, std::string> validate_file(const fs::path& p, int variants, bool quiet, Counts& c, json& summary) {
     std::string text, file = p.generic_string();
     ++c.files;
-    if (!read_file(p, text)) { report(file, 1, "cannot read the file", c); return {}; }
+    std::string why;
+    if (!read_file(p, text, why)) { report(file, 1, why, c); return {}; }
     tl::ws::Loaded l = tl::ws::load_worksheet(text);
     std::vector<tl::ws::Problem> problems = l.problems;
     if (l.ok()) problems = tl::ws::validate_worksheet(l.ws, text, variants);
@@ -70,7 +72,8 @@ std::pair<std::string, std::string> validate_file(const fs::path& p, int variant
 void validate_index(const fs::path& index, const std::map<std::string, std::pair<std::string, std::string>>& found,
                     Counts& c) {
     std::string text, file = index.generic_string();
-    if (!read_file(index, text)) { report(file, 1, "cannot read the file", c); return; }
+    std::string why;
+    if (!read_file(index, text, why)) { report(file, 1, why, c); return; }
     json doc = json::parse(text, nullptr, false);
     if (doc.is_discarded() || !doc.is_object() || !doc.contains("worksheets") || !doc["worksheets"].is_array()) {
         report(file, 1, "index.json must be {\"worksheets\": [{\"id\": …, \"file\": …, \"title\": …}, …]}", c);
@@ -105,8 +108,7 @@ void tl::cli::register_worksheet_commands(CLI::App& app) {
     static int variants = 6;
     static bool json_out = false, quiet = false;
     cmd->add_option("PATH", paths, "worksheet files or folders (default: worksheets/)");
-    cmd->add_option("--variants", variants, "variants to check per worksheet (1 = the lecture's numbers)")
-        ->check(CLI::Range(1, 200));
+    tl::cli::add_whole(cmd, "--variants", variants, 1, 200, "variants to check per worksheet (1 = the lecture's numbers; default 6)");
     cmd->add_flag("--json", json_out, "print a JSON summary on stdout");
     cmd->add_flag("-q,--quiet", quiet, "print only problems");
     cmd->callback([]() {
@@ -131,7 +133,7 @@ void tl::cli::register_worksheet_commands(CLI::App& app) {
                 if (files.empty() || (files.size() == 1 && !index.empty()))
                     report(path.generic_string(), 1, "no worksheet (*.json) in this folder", c);
                 if (!index.empty()) validate_index(index, found, c);
-            } else if (fs::is_regular_file(path, ec)) {
+            } else if (fs::exists(path, ec)) {   // a file, or a device/pipe that read_input_file refuses by name
                 validate_file(path, variants, quiet || json_out, c, summary);
             } else {
                 report(p, 1, "no such file or folder" + std::string(paths.empty() ? " (run from the repository root, or give a PATH)" : ""), c);

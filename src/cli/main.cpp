@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "io.hpp"
 
 int& tl::cli::exit_code() {
     static int code = 0;
@@ -24,5 +25,7 @@ int main(int argc, char** argv) {
         app.exit(e);
         return tl::cli::kBadInput;
     }
+    // every subcommand prints to stdout: a lost write (a full disk, /dev/full, a closed pipe) is an error
+    if (!tl::cli::flush_stdout() && tl::cli::exit_code() == 0) return tl::cli::kError;
     return tl::cli::exit_code();
 }

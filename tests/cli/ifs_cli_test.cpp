@@ -170,7 +170,7 @@ TEST(CliRender, AdaptiveBadValuesExit2) {
     for (const char* v : {"0", "-1", "nan", "inf", "abc", "1x", ""}) {
         auto r = run_cli({"render", kLib, "--entry", "fern", "--out", out, "--adaptive", "--piece-size", v});
         EXPECT_EQ(r.code, 2) << "'" << v << "'";
-        EXPECT_NE(r.err.find("--piece-size '" + std::string(v) + "': must be a number of pixels > 0"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("--piece-size: must be a finite number greater than 0"), std::string::npos) << r.err;
     }
     auto cap = run_cli({"render", kLib, "--entry", "fern", "--out", out, "--adaptive", "--max-pieces", "100"});
     EXPECT_EQ(cap.code, 2);
@@ -305,7 +305,7 @@ TEST(CliIfsInfo, RealFilesWarnings3DAndText) {
     EXPECT_TRUE(saw3d);
     auto text = run_cli({"ifs-info", kLib3});
     ASSERT_EQ(text.code, 0);
-    EXPECT_NE(text.out.find("menger (3D, 20 maps)  similarity dimension 2.726833"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("menger (3D, 20 maps)  similarity dimension 2.72683"), std::string::npos) << text.out;
     auto bad = run_cli({"ifs-info", write_tmp("bad2.ifs", "a {\n 1 2 3\n}")});
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("line 3, column 1"), std::string::npos) << bad.err;
@@ -363,11 +363,11 @@ TEST(CliPoints, EngineHistogramFingerprint) {
     // bad values: a message naming the option, exit 2
     struct Bad { std::vector<std::string> args; const char* says; };
     for (const Bad& x : {Bad{{"points", kLib, "--entry", "fern", "--histogram", "256"}, "--histogram needs --engine"},
-                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "8"}, "--histogram 8: 16..4096"},
-                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "5000"}, "--histogram 5000: 16..4096"},
+                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "8"}, "--histogram: must be a whole number from 16 to 4096, not 8"},
+                         Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "5000"}, "--histogram: must be a whole number from 16 to 4096, not 5000"},
                          Bad{{"points", kLib3, "--entry", "menger", "--engine", "--histogram", "256"}, "2D entries only"},
                          Bad{{"points", kLib, "--entry", "fern", "--engine", "--histogram", "256", "--n", "300000000"},
-                             "at most 200,000,000"}}) {
+                             "--n: must be a whole number from 0 to 200000000, not 300000000"}}) {
         auto r = run_cli(x.args);
         EXPECT_EQ(r.code, 2) << x.says;
         EXPECT_NE(r.err.find(x.says), std::string::npos) << r.err;
