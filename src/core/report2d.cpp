@@ -60,9 +60,19 @@ Result<json> image_report(const Mat3& m, Vec3 input) {
     if (im.vanishes)
         return Result<json>::fail(Errc::Singular, "the image is (0, 0, 0), which is no point and no direction: the matrix is "
                                                   "singular and sends this input nowhere");
-    if (!std::isfinite(im.homogeneous.x) || !std::isfinite(im.homogeneous.y) || !std::isfinite(im.homogeneous.z))
-        return Result<json>::fail(Errc::Range, "the image is beyond double precision (above about 1.8e308): scale the "
-                                               "matrix or the point");
+    {
+        // name the coordinates that overflowed: "x", "x and y", "x, y and w" (the homogeneous image)
+        std::vector<std::string> over;
+        if (!std::isfinite(im.homogeneous.x)) over.push_back("x");
+        if (!std::isfinite(im.homogeneous.y)) over.push_back("y");
+        if (!std::isfinite(im.homogeneous.z)) over.push_back("w");
+        if (!over.empty()) {
+            std::string names = over[0];
+            for (size_t k = 1; k < over.size(); ++k) names += (k + 1 == over.size() ? " and " : ", ") + over[k];
+            return Result<json>::fail(Errc::Range, "the image's " + names + " coordinate" + (over.size() > 1 ? "s are" : " is") +
+                                                       " beyond double precision (above about 1.8e308): scale the matrix or the point");
+        }
+    }
     json j;
     j["input"] = triple_json(input);
     j["homogeneous"] = triple_json(im.homogeneous);

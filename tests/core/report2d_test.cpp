@@ -80,6 +80,15 @@ TEST(Report2d, ImageReportPointDirectionAndNothing) {
     auto huge = image_report(scale(1e300), Vec3(1e300, 1, 1));
     ASSERT_FALSE(huge.ok());
     EXPECT_EQ(huge.code(), Errc::Range);
+    // the message names the coordinates that overflowed (it printed "(inf, inf)" before the check)
+    EXPECT_NE(huge.error().find("the image's x coordinate is beyond double precision"), std::string::npos) << huge.error();
+    auto both = image_report(scale(10), Vec3(1e308, 1e308, 1));
+    ASSERT_FALSE(both.ok());
+    EXPECT_NE(both.error().find("the image's x and y coordinates are"), std::string::npos) << both.error();
+    for (const auto* r : {&huge, &both}) {
+        EXPECT_EQ(r->error().find("inf"), std::string::npos);
+        EXPECT_EQ(r->error().find("nan"), std::string::npos);
+    }
 }
 
 TEST(Report2d, ApiReturnsTheSameJsonAsTheReports) {
