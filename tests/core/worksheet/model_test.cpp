@@ -32,6 +32,40 @@ TEST(Worksheet, LineOfFindsPointers) {
     EXPECT_EQ(line_of("{\"a\": \"}\\\"{\", \"b\": 1}", "/b"), 1);  // braces inside strings are skipped
 }
 
+// LineIndex (one scan for every pointer: what the schema reader and validate use) answers as line_of does,
+// duplicate keys included (the first one counts), on the shipped worksheets and a broken text.
+TEST(Worksheet, LineIndexAgreesWithLineOf) {
+    std::string text = "{\n  \"id\": \"x\",\n  \"steps\": [\n    {\"kind\": \"matrix\"},\n    {\n      \"kind\": \"point\"\n    }\n  ],\n  \"id\": 2\n}\n";
+    const LineIndex ix(text);
+    for (const char* p : {"", "/id", "/steps", "/steps/0", "/steps/0/kind", "/steps/1", "/steps/1/kind", "/steps/2", "/nothing"})
+        EXPECT_EQ(ix.line(p), line_of(text, p)) << p;
+    EXPECT_EQ(ix.line("/id"), 2);
+    const std::string broken = "{\"a\": [1, 2,\n \"b\": {";
+    const LineIndex bx(broken);
+    for (const char* p : {"/a", "/a/0", "/a/1", "/a/2", "/b"}) EXPECT_EQ(bx.line(p), line_of(broken, p)) << p;
+    int pointers = 0;
+    for (const auto& e : fs::directory_iterator(fs::path(TL_SOURCE_DIR) / "worksheets")) {
+        if (e.path().extension() != ".json") continue;
+        std::ifstream f(e.path());
+        std::stringstream ss;
+        ss << f.rdbuf();
+        const std::string t = ss.str();
+        const LineIndex wx(t);
+        const json flat = json::parse(t).flatten();
+        for (const auto& item : flat.items()) {   // every leaf and each of its ancestors
+            std::string ptr = item.key();
+            for (;;) {
+                EXPECT_EQ(wx.line(ptr), line_of(t, ptr)) << e.path() << " " << ptr;
+                ++pointers;
+                const auto slash = ptr.rfind('/');
+                if (slash == std::string::npos || slash == 0) break;
+                ptr = ptr.substr(0, slash);
+            }
+        }
+    }
+    EXPECT_GT(pointers, 1000);
+}
+
 TEST(Worksheet, EveryBrokenFileGivesItsMessageOnItsLine) {
     int files = 0;
     for (const auto& e : fs::directory_iterator(kBad)) {
