@@ -25,7 +25,6 @@ namespace tl {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxDepth = 100;  // nesting limit (parentheses, inv, functions), so no input can exhaust the stack
 
 // ---- 1. Numbers as text ----------------------------------------------------------------------------
 
@@ -248,6 +247,7 @@ public:
 
     std::string error;
     int error_col = -1;
+    Errc error_code = Errc::Syntax;
 
     bool failed() const { return !error.empty(); }
 
@@ -261,6 +261,19 @@ public:
             error_col = col;
         }
         return false;
+    }
+
+    static std::string too_nested() {
+        return "nested too deeply (more than " + std::to_string(kMaxExprNesting) + " levels)";
+    }
+
+    // Counts one more tree node (at column `col`); past kMaxExprNodes the parse stops with the error, so
+    // no tree larger than that is ever built.
+    bool node(int col) {
+        if (++nodes_ <= kMaxExprNodes) return true;
+        if (error.empty()) error_code = Errc::Range;
+        return fail(col, "the expression is too large: more than " + std::to_string(kMaxExprNodes) +
+                             " parts (numbers, operators, functions, transforms); write it shorter");
     }
 
     std::string describe(const Token& t) const {
@@ -277,6 +290,7 @@ public:
         if (u.type == Tok::Ident && (u.name == "rad" || u.name == "deg")) {
             if (u.name == "rad" && !angle)
                 return fail(u.col, "'rad' only goes after an angle (the angle of R or Rl, or inside sin, cos, tan)" + where);
+            if (!node(u.col)) return false;
             NumExpr n;
             n.op = u.name == "rad" ? NumExpr::Rad : NumExpr::Deg;
             n.col = u.col;
@@ -293,6 +307,7 @@ public:
             const Token& o = cur();
             if (o.type != Tok::Op || (o.op != '+' && o.op != '-')) return true;
             if (matrix && o.space_before && !o.space_after) return true;  // "[1 -2]": a new entry
+            if (!node(o.col)) return false;
             ++pos_;
             NumExpr rhs;
             if (!term(rhs, angle, where)) return false;
@@ -305,6 +320,7 @@ public:
         for (;;) {
             const Token& o = cur();
             if (o.type != Tok::Op || (o.op != '*' && o.op != '/')) return true;
+            if (!node(o.col)) return false;
             ++pos_;
             NumExpr rhs;
             if (!unary(rhs, angle, where)) return false;
@@ -315,13 +331,14 @@ public:
     bool unary(NumExpr& out, bool angle, const std::string& where) {
         const Token& o = cur();
         if (o.type == Tok::Op && (o.op == '-' || o.op == '+')) {
-            if (++depth_ > kMaxDepth) return fail(o.col, "nested too deeply (more than 100 levels)");
+            if (++depth_ > kMaxExprNesting) return fail(o.col, too_nested());
             ++pos_;
             NumExpr inner;
             bool ok = unary(inner, angle, where);
             --depth_;
             if (!ok) return false;
             if (o.op == '+') { out = std::move(inner); return true; }
+            if (!node(o.col)) return false;
             NumExpr n;
             n.op = NumExpr::Neg;
             n.col = o.col;
@@ -336,7 +353,8 @@ public:
         if (!atom(out, angle, where)) return false;
         const Token& o = cur();
         if (o.type == Tok::Op && o.op == '^') {
-            if (++depth_ > kMaxDepth) return fail(o.col, "nested too deeply (more than 100 levels)");
+            if (++depth_ > kMaxExprNesting) return fail(o.col, too_nested());
+            if (!node(o.col)) return false;
             ++pos_;
             NumExpr rhs;
             bool ok = unary(rhs, angle, where);
@@ -350,6 +368,7 @@ public:
     bool atom(NumExpr& out, bool angle, const std::string& where) {
         const Token& t = cur();
         if (t.type == Tok::Num) {
+            if (!node(t.col)) return false;
             out = NumExpr{};
             out.op = NumExpr::Lit;
             out.value = t.value;
@@ -360,6 +379,7 @@ public:
         if (t.type == Tok::Op && t.op == '(') return parenthesized(t, [&] { return numexpr(out, angle, false, where); });
         if (t.type == Tok::Ident) {
             if (t.name == "pi") {
+                if (!node(t.col)) return false;
                 out = NumExpr{};
                 out.op = NumExpr::Pi;
                 out.col = t.col;
@@ -369,6 +389,7 @@ public:
             if (t.name == "rad" || t.name == "deg")
                 return fail(t.col, "'" + t.text + "' must follow a number, as in pi/4 rad" + where);
             if (is_param(t.name)) {
+                if (!node(t.col)) return false;
                 out = NumExpr{};
                 out.op = NumExpr::Param;
                 out.fn = t.name;
@@ -385,7 +406,8 @@ public:
             ++pos_;
             if (!(cur().type == Tok::Op && cur().op == '('))
                 return fail(cur().col, "expected '(' after " + t.name + ", as in " + t.name + (ar == 2 ? "(y, x)" : "(x)"));
-            if (++depth_ > kMaxDepth) return fail(cur().col, "nested too deeply (more than 100 levels)");
+            if (++depth_ > kMaxExprNesting) return fail(cur().col, too_nested());
+            if (!node(t.col)) return false;
             ++pos_;
             out = NumExpr{};
             out.op = NumExpr::Call;
@@ -444,6 +466,7 @@ public:
             kids.push_back(std::move(n));
         }
         if (kids.size() == 1) { out = std::move(kids[0]); return true; }
+        if (!node(kids[0].col)) return false;
         out = Expr{};
         out.kind = Expr::Product;
         out.col = kids[0].col;
@@ -463,6 +486,7 @@ public:
         if (n.type != Tok::Num || n.value != std::floor(n.value) || n.value > 1e6)
             return fail(n.col, "a transform can only be raised to a whole power up to 1000000, as in R(30)^3 or T(1, 2)^-1; found " +
                                    describe(n));
+        if (!node(c.col)) return false;
         Expr p;
         p.kind = Expr::Power;
         p.col = c.col;
@@ -485,7 +509,7 @@ public:
                 ++pos_;
                 if (!(cur().type == Tok::Op && cur().op == '('))
                     return fail(cur().col, "expected '(' after inv, as in inv(T(3, 1))");
-                if (++depth_ > kMaxDepth) return fail(cur().col, "nested too deeply (more than 100 levels)");
+                if (++depth_ > kMaxExprNesting) return fail(cur().col, too_nested());
                 const int open = cur().col;
                 ++pos_;
                 Expr inner;
@@ -496,6 +520,7 @@ public:
                     return fail(cur().col, "expected ')' to close inv( at column " + std::to_string(open) + ", found " +
                                                describe(cur()));
                 ++pos_;
+                if (!node(t.col)) return false;
                 out = Expr{};
                 out.kind = Expr::Inv;
                 out.col = t.col;
@@ -512,6 +537,7 @@ public:
                                        "parentheses, as in R(" + t.text + (t.name == "pi" ? "/4 rad)" : "(...))"));
                 return fail(t.col, "unknown transform '" + t.text + "'; known: " + kKnownTransforms + suggestion(t.name));
             }
+            if (!node(t.col)) return false;
             ++pos_;
             out = Expr{};
             out.kind = Expr::Call;
@@ -580,6 +606,7 @@ public:
 
     bool matrix(Expr& out) {
         const Token& open = cur();
+        if (!node(open.col)) return false;
         ++pos_;
         out = Expr{};
         out.kind = Expr::Matrix;
@@ -625,7 +652,7 @@ public:
     // "(" inner ")" where `open` is the '(' token: nesting counted, the ')' required.
     template <class F>
     bool parenthesized(const Token& open, F&& inner) {
-        if (++depth_ > kMaxDepth) return fail(open.col, "nested too deeply (more than 100 levels)");
+        if (++depth_ > kMaxExprNesting) return fail(open.col, too_nested());
         ++pos_;
         const bool ok = inner();
         --depth_;
@@ -655,6 +682,7 @@ private:
     const ParseOptions& opt_;
     size_t pos_ = 0;
     int depth_ = 0;
+    int nodes_ = 0;
 };
 
 // ---- 5. Evaluator ----------------------------------------------------------------------------------
@@ -921,12 +949,59 @@ std::string print_node(const Expr& n) {
     return "";
 }
 
-// Parses a whole transform expression into `out`; on failure fills msg/col.
-bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr& out, std::string& msg, int& col) {
+// ---- Limits: the length before lexing, the depth after parsing (the node count is the parser's) -----
+// A text longer than kMaxExprChars characters: the message, with the column of the first one too many.
+bool too_long(const std::string& text, std::string& msg, int& col) {
+    long chars = 0;
+    for (unsigned char c : text) chars += (c & 0xC0) != 0x80;  // UTF-8 continuation bytes are no characters
+    if (chars <= kMaxExprChars) return false;
+    col = kMaxExprChars + 1;
+    msg = "column " + std::to_string(col) + ": the expression is too long: " + std::to_string(chars) +
+          " characters, more than the " + std::to_string(kMaxExprChars) + " allowed";
+    return true;
+}
+
+// The depth of a tree without recursion (a transform's numbers are one level below it); when `limit` is
+// reached, `over_col` gets the column of the first node (left to right, shallowest first) past it.
+int tree_depth(const Expr* e, const NumExpr* n, int limit = -1, int* over_col = nullptr) {
+    struct Item { const Expr* e; const NumExpr* n; int d; };
+    std::vector<Item> stack{{e, n, 1}};
+    int deepest = 0;
+    while (!stack.empty()) {
+        const Item it = stack.back();
+        stack.pop_back();
+        deepest = std::max(deepest, it.d);
+        if (over_col && it.d == limit + 1 && *over_col < 0) *over_col = it.e ? it.e->col : it.n->col;
+        if (it.e) {  // kids pushed right to left: visited left to right
+            for (auto k = it.e->kids.rbegin(); k != it.e->kids.rend(); ++k) stack.push_back({&*k, nullptr, it.d + 1});
+            for (auto a = it.e->args.rbegin(); a != it.e->args.rend(); ++a) stack.push_back({nullptr, &*a, it.d + 1});
+        } else {
+            for (auto k = it.n->kids.rbegin(); k != it.n->kids.rend(); ++k) stack.push_back({nullptr, &*k, it.d + 1});
+        }
+    }
+    return deepest;
+}
+
+// A parsed tree deeper than kMaxExprDepth: the message naming the limit and where it is crossed.
+bool too_deep(const Expr* e, const NumExpr* n, std::string& msg, int& col) {
+    int over = -1;
+    if (tree_depth(e, n, kMaxExprDepth, &over) <= kMaxExprDepth) return false;
+    col = over;
+    msg = "column " + std::to_string(col) + ": the expression is nested or chained too deeply: more than " +
+          std::to_string(kMaxExprDepth) + " levels (each operator of a chain such as 1+1+1 is one level); write it shorter";
+    return true;
+}
+
+// Parses a whole transform expression into `out`; on failure fills msg/col/code.
+bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr& out, std::string& msg, int& col,
+                          Errc& code) {
+    code = Errc::Range;
+    if (too_long(text, msg, col)) return false;
+    code = Errc::Syntax;
     LexResult lx = lex(text);
     if (!lx.error.empty()) { msg = lx.error; col = lx.error_col; return false; }
     Parser p(std::move(lx.tokens), opt);
-    if (!p.product(out)) { msg = p.error; col = p.error_col; return false; }
+    if (!p.product(out)) { msg = p.error; col = p.error_col; code = p.error_code; return false; }
     if (!p.at_end()) {
         const Token& t = p.cur();
         if (t.type == Tok::Op && t.op == ')') p.fail(t.col, "unexpected ')': there is no '(' for it to close");
@@ -936,15 +1011,20 @@ bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr
         col = p.error_col;
         return false;
     }
+    if (too_deep(&out, nullptr, msg, col)) { code = Errc::Range; return false; }
     return true;
 }
 
-bool parse_number_tree(const std::string& text, const ParseOptions& opt, NumExpr& n, std::string& msg, int& col) {
+bool parse_number_tree(const std::string& text, const ParseOptions& opt, NumExpr& n, std::string& msg, int& col,
+                       Errc& code) {
+    code = Errc::Range;
+    if (too_long(text, msg, col)) return false;
+    code = Errc::Syntax;
     LexResult lx = lex(text);
     if (!lx.error.empty()) { msg = lx.error; col = lx.error_col; return false; }
     Parser p(std::move(lx.tokens), opt);
     if (p.at_end()) { msg = "column 1: empty: expected a number such as 2, 1/2, sqrt(2)/2 or cos(45)"; col = 1; return false; }
-    if (!p.numexpr(n, false, false, "")) { msg = p.error; col = p.error_col; return false; }
+    if (!p.numexpr(n, false, false, "")) { msg = p.error; col = p.error_col; code = p.error_code; return false; }
     if (!p.at_end()) {
         const Token& t = p.cur();
         p.fail(t.col, "unexpected " + p.describe(t) + " after the number" + p.implicit_hint(t));
@@ -952,6 +1032,7 @@ bool parse_number_tree(const std::string& text, const ParseOptions& opt, NumExpr
         col = p.error_col;
         return false;
     }
+    if (too_deep(nullptr, &n, msg, col)) { code = Errc::Range; return false; }
     return true;
 }
 
@@ -996,7 +1077,8 @@ Result<Tree> parsed(const std::string& text, const ParseOptions& opt, Parse&& pa
     Tree n;
     std::string msg;
     int col = -1;
-    if (!parse(text, opt, n, msg, col)) return Result<Tree>::fail(Errc::Syntax, msg, col);
+    Errc code = Errc::Syntax;
+    if (!parse(text, opt, n, msg, col, code)) return Result<Tree>::fail(code, msg, col);
     return n;
 }
 }  // namespace
@@ -1023,7 +1105,19 @@ Result<Tree> substituted(const Tree& t, const Params& values, Subst&& subst) {
 Result<Expr> substitute(const Expr& e, const Params& values) { return substituted(e, values, subst_expr); }
 Result<NumExpr> substitute(const NumExpr& n, const Params& values) { return substituted(n, values, subst_num); }
 
+namespace {
+// A hand-built tree too deep to walk (parsed trees, and the checker's rewrites of them, never are).
+std::string too_deep_to_walk(int d) {
+    return "the expression is " + std::to_string(d) + " levels deep, more than the " + std::to_string(kMaxExprWalkDepth) +
+           " that can be evaluated";
+}
+}  // namespace
+
+int depth(const Expr& e) { return tree_depth(&e, nullptr); }
+int depth(const NumExpr& n) { return tree_depth(nullptr, &n); }
+
 Result<Mat3> evaluate(const Expr& e, const Params& values) {
+    if (const int d = depth(e); d > kMaxExprWalkDepth) return Result<Mat3>::fail(Errc::Range, too_deep_to_walk(d));
     Mat3 m;
     EvalError err;
     err.values = &values;
@@ -1035,6 +1129,7 @@ Result<Mat3> evaluate(const Expr& e, const Params& values) {
 }
 
 Result<double> evaluate(const NumExpr& n, const Params& values) {
+    if (const int d = depth(n); d > kMaxExprWalkDepth) return Result<double>::fail(Errc::Range, too_deep_to_walk(d));
     double v = 0;
     EvalError err;
     err.values = &values;

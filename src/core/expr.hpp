@@ -28,6 +28,20 @@
 
 namespace tl {
 
+// ---- Limits (hostile inputs) -------------------------------------------------------------------
+// Every walk over a tree (evaluate, print, substitute, walk, factors, copies, destructors, the worksheet
+// checker's rewrites) recurses once per level, so no tree may be deeper than the stack allows. The
+// parser enforces these limits before any walk sees a tree; each refusal is an Error with Errc::Range
+// and the column where the limit was crossed. Sized for the wasm build (1 MiB stack, see
+// src/web/CMakeLists.txt), where about 4,000 levels still evaluate, with a wide margin below that.
+constexpr int kMaxExprChars = 4096;  // characters in one expression (a longer text is refused unread)
+constexpr int kMaxExprNodes = 1000;  // tree nodes: numbers, operators, functions, transforms, matrices
+constexpr int kMaxExprDepth = 200;   // tree depth; a chain counts one level per operator (1+1+1: 3 levels)
+constexpr int kMaxExprNesting = 100; // parentheses, inv(...), functions, unary minus, ^ inside each other
+// evaluate() refuses a tree deeper than this instead of walking it: only a tree built by hand can be
+// (the worksheet checker's rewrites of a parsed tree add a level or two).
+constexpr int kMaxExprWalkDepth = 2 * kMaxExprDepth;
+
 // Values of named parameters (a worksheet variant's numbers: "tx" -> 3).
 using Params = std::map<std::string, double>;
 
@@ -62,7 +76,7 @@ struct ParseOptions {
     std::vector<std::string> params; // names read as parameter slots (worksheet files); none elsewhere
 };
 
-// Parse without evaluating. Errors carry Errc::Syntax and the column.
+// Parse without evaluating. Errors carry Errc::Syntax and the column (Errc::Range for the limits above).
 Result<Expr> parse_transform(const std::string& text, const ParseOptions& opt = {});
 Result<NumExpr> parse_number(const std::string& text, const ParseOptions& opt = {});
 
@@ -72,9 +86,14 @@ Result<Expr> substitute(const Expr& e, const Params& values);
 Result<NumExpr> substitute(const NumExpr& n, const Params& values);
 
 // Evaluation: never NaN or Inf (division by zero, sqrt(-1), overflow, inv of a singular matrix are
-// errors with the column). A parameter slot is looked up in `values` (an error when absent).
+// errors with the column). A parameter slot is looked up in `values` (an error when absent). A tree
+// deeper than kMaxExprDepth (one built by hand; parsed ones never are) is refused, not walked.
 Result<Mat3> evaluate(const Expr& e, const Params& values = {});
 Result<double> evaluate(const NumExpr& n, const Params& values = {});
+// The depth of a tree (a leaf is 1; a number inside a transform counts the levels above it), measured
+// without recursion.
+int depth(const Expr& e);
+int depth(const NumExpr& n);
 
 // The canonical spelling: "T(3,1)S(2.0)" -> "T(3, 1) S(2)"; parse(print(x)) gives the same tree, so
 // evaluating it gives the same bits; parameter slots print as their names.

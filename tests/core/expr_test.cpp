@@ -436,3 +436,134 @@ TEST(ExprTree, VisitorSeesEveryNodeAndBuildersRoundTrip) {
     auto prod = tl::product_of({tl::inverse_node(*tl::parse_transform("T(1,0)")), *tl::parse_transform("S(2)")});
     EXPECT_EQ(tl::print(prod), "inv(T(1, 0)) S(2)");
 }
+
+// ---- Limits: hostile inputs (long flat chains, many parts, deep trees) never exhaust the stack ---------
+namespace {
+// "1<op>1<op>…" with `terms` terms.
+std::string chain(int terms, const std::string& op) {
+    std::string s = "1";
+    for (int i = 1; i < terms; ++i) s += op + "1";
+    return s;
+}
+void expect_limit(const Result<Mat3>& r, int col, const std::string& part) {
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.code(), Errc::Range) << r.error();
+    EXPECT_EQ(r.err().column, col) << r.error();
+    EXPECT_NE(r.error().find(part), std::string::npos) << r.error();
+    EXPECT_EQ(r.error().find("nan"), std::string::npos) << r.error();
+}
+}  // namespace
+
+TEST(ExprLimits, ThirtyThousandTermChainsAreRefusedByLength) {
+    for (const std::string op : {"+", "*", "-", " - ", "/"}) {
+        const std::string c = chain(30000, op);
+        expect_limit(eval_transform("T(" + c + ",0)"), kMaxExprChars + 1, "too long");
+        expect_limit(eval_transform("T(" + c + ",0)"), kMaxExprChars + 1, std::to_string(kMaxExprChars));
+        auto n = eval_number(c);
+        ASSERT_FALSE(n.ok());
+        EXPECT_EQ(n.code(), Errc::Range);
+        EXPECT_EQ(n.err().column, kMaxExprChars + 1);
+        EXPECT_EQ(normalize_transform("T(" + c + ",0)"), "");
+        EXPECT_FALSE(parse_number(c).ok());
+    }
+    // transforms: a 30,000-factor product, and the same inside inv(...)
+    std::string p;
+    for (int i = 0; i < 30000; ++i) p += "R(1)";
+    expect_limit(eval_transform(p), kMaxExprChars + 1, "too long");
+    expect_limit(eval_transform("inv(" + p + ")"), kMaxExprChars + 1, "too long");
+    // characters, not bytes: 4096 × "π" (2 bytes each) is exactly at the limit, one more is over
+    std::string pis = "T(";
+    for (int i = 0; i < 2046; ++i) pis += i ? "+π" : "π";
+    pis += ",0)";   // 2 + 4091 + 3 = 4096 characters
+    EXPECT_NE(eval_transform(pis).error().find("too large: more than"), std::string::npos) << eval_transform(pis).error();
+    expect_limit(eval_transform(pis + " "), kMaxExprChars + 1, "4097 characters");
+}
+
+TEST(ExprLimits, ManyPartsAreRefusedAtThePartPastTheLimit) {
+    // 1+1+…: node k sits at column k + 1 after "T(" (the T itself is node 1)
+    const std::string c = chain(600, "+");  // 1199 nodes, 1199 characters: under the length limit
+    expect_limit(eval_transform("T(" + c + ",0)"), kMaxExprNodes + 1 + 1, "more than " + std::to_string(kMaxExprNodes) + " parts");
+    std::string p;
+    for (int i = 0; i < 600; ++i) p += "S(1)";  // 1200 nodes: factor 501's S is node 1001
+    expect_limit(eval_transform(p), 2001, "too large");
+    EXPECT_EQ(eval_number(chain(600, "*")).code(), Errc::Range);
+    // a matrix whose entries together are too many
+    const std::string e = "(" + chain(180, "+") + ")";  // 359 nodes each
+    auto m = eval_transform("[" + e + " 0 0; 0 " + e + " 0; 0 0 " + e + "]");
+    ASSERT_FALSE(m.ok());
+    EXPECT_EQ(m.code(), Errc::Range);
+    EXPECT_GT(m.err().column, static_cast<int>(2 * e.size()));   // in the third long entry
+    EXPECT_NE(m.error().find("parts"), std::string::npos) << m.error();
+}
+
+TEST(ExprLimits, DeepChainsAreRefusedAndTheDeepestAllowedWorks) {
+    // a number cell: a chain of n terms is n levels deep
+    auto ok = eval_number(chain(kMaxExprDepth, "+"));
+    ASSERT_TRUE(ok.ok()) << ok.error();
+    EXPECT_EQ(ok.value(), kMaxExprDepth);
+    auto over = eval_number(chain(kMaxExprDepth + 1, "+"));
+    ASSERT_FALSE(over.ok());
+    EXPECT_EQ(over.code(), Errc::Range);
+    EXPECT_NE(over.error().find("more than " + std::to_string(kMaxExprDepth) + " levels"), std::string::npos) << over.error();
+    EXPECT_EQ(over.err().column, 1);   // the first 1: the deepest node of the left-deep chain
+    for (const std::string op : {"*", "-", "/"}) {
+        EXPECT_TRUE(eval_number(chain(kMaxExprDepth, op)).ok()) << op;
+        EXPECT_EQ(eval_number(chain(kMaxExprDepth + 1, op)).code(), Errc::Range) << op;
+    }
+    // inside a transform the T is one more level
+    EXPECT_TRUE(eval_transform("T(" + chain(kMaxExprDepth - 1, "-") + ",0)").ok());
+    expect_limit(eval_transform("T(" + chain(kMaxExprDepth, "-") + ",0)"), 3, "too deeply");
+    // the deepest allowed tree parses, evaluates, prints, normalizes, substitutes, copies and is walked
+    auto t = parse_transform("T(" + chain(kMaxExprDepth - 1, "-") + ",0)");
+    ASSERT_TRUE(t.ok());
+    EXPECT_EQ(depth(*t), kMaxExprDepth);
+    EXPECT_EQ(at(evaluate(*t).value(), 0, 2), 2.0 - (kMaxExprDepth - 1));
+    EXPECT_EQ(print(*t), "T(" + chain(kMaxExprDepth - 1, " - ") + ", 0)");
+    EXPECT_TRUE(substitute(*t, {}).ok());
+    Expr copy = *t;
+    EXPECT_EQ(factors(copy).size(), 1u);
+}
+
+TEST(ExprLimits, NestedChainsCountTheirLevelsTogether) {
+    // ((1)+1+1+1)+1+1+1…: each of 70 parentheses adds the 3 levels of its chain: 211 levels, while the
+    // parts (421) and the nesting (70) are within their limits
+    std::string s = std::string(70, '(') + "1";
+    for (int i = 0; i < 70; ++i) s += ")+1+1+1";
+    ASSERT_LT(static_cast<int>(s.size()), kMaxExprChars);
+    auto r = eval_number(s);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.code(), Errc::Range);
+    EXPECT_NE(r.error().find("too deeply"), std::string::npos) << r.error();
+    // 40 of them (121 levels) are fine
+    std::string f = std::string(40, '(') + "1";
+    for (int i = 0; i < 40; ++i) f += ")+1+1+1";
+    EXPECT_EQ(eval_number(f).value(), 121);
+    // nesting alone keeps its own limit and message
+    EXPECT_NE(eval_number(std::string(150, '-') + "1").error().find("nested too deeply (more than 100 levels)"), std::string::npos);
+    EXPECT_NE(eval_number("2^" + chain(150, "^")).error().find("nested too deeply"), std::string::npos);
+    std::string invs;
+    for (int i = 0; i < 150; ++i) invs += "inv(";
+    EXPECT_NE(eval_transform(invs + "I" + std::string(150, ')')).error().find("nested too deeply"), std::string::npos);
+}
+
+TEST(ExprLimits, HandBuiltTreesTooDeepToWalkAreRefusedByEvaluate) {
+    NumExpr n = number_literal(1);
+    for (int i = 0; i < kMaxExprWalkDepth; ++i) {
+        NumExpr neg;
+        neg.op = NumExpr::Neg;
+        neg.kids.push_back(std::move(n));
+        n = std::move(neg);
+    }
+    EXPECT_EQ(depth(n), kMaxExprWalkDepth + 1);
+    auto r = evaluate(n);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.code(), Errc::Range);
+    EXPECT_NE(r.error().find(std::to_string(kMaxExprWalkDepth)), std::string::npos) << r.error();
+    Expr e;
+    e.kind = Expr::Call;
+    e.name = "S";
+    e.args.push_back(std::move(n));
+    EXPECT_EQ(evaluate(e).code(), Errc::Range);
+    e.args[0] = number_literal(2);
+    EXPECT_TRUE(evaluate(e).ok());
+}
