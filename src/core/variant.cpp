@@ -15,6 +15,16 @@ namespace {
 // values ("90", not "9e+01") and "-0" as "0": the expression language's own formatter.
 std::string fmt(double v) { return format_number(v); }
 
+// A text quoted in a message: in full when short, else its start and its length (a hostile 60,000-character
+// expression must not make a 60,000-character message).
+std::string quoted(const std::string& text) {
+    constexpr std::size_t kShown = 60;
+    if (text.size() <= kShown) return "\"" + text + "\"";
+    std::size_t cut = kShown;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    return "\"" + text.substr(0, cut) + "…\" (" + std::to_string(text.size()) + " bytes)";
+}
+
 }  // namespace
 
 Result<double> eval_over(const std::string& text, const Params& values) {
@@ -96,7 +106,7 @@ std::string check_spec(const ParamSpec& s, const Params& earlier) {
         if (s.is_range || !s.choices.empty())
             return "parameter '" + s.name + "': a derived parameter (\"expr\") cannot also have a range or choices";
         auto n = eval_over(s.expr, earlier);
-        if (!n) return "parameter '" + s.name + "': cannot evaluate \"" + s.expr + "\": " + n.error();
+        if (!n) return "parameter '" + s.name + "': cannot evaluate " + quoted(s.expr) + ": " + n.error();
         return "";
     }
     if (s.is_range) {
@@ -120,8 +130,8 @@ Result<bool> eval_constraint(const std::string& text, const Params& params) {
         if (pos == std::string::npos) continue;
         std::string l = text.substr(0, pos), r = text.substr(pos + std::string(op).size());
         auto lv = eval_over(l, params), rv = eval_over(r, params);
-        if (!lv) return Result<bool>::fail("constraint \"" + text + "\": left side: " + lv.error());
-        if (!rv) return Result<bool>::fail("constraint \"" + text + "\": right side: " + rv.error());
+        if (!lv) return Result<bool>::fail("constraint " + quoted(text) + ": left side: " + lv.error());
+        if (!rv) return Result<bool>::fail("constraint " + quoted(text) + ": right side: " + rv.error());
         double a = *lv, b = *rv, eps = 1e-9 * (1 + std::fabs(a) + std::fabs(b));
         std::string o = op;
         if (o == "==") return std::fabs(a - b) <= eps;
@@ -131,7 +141,7 @@ Result<bool> eval_constraint(const std::string& text, const Params& params) {
         if (o == "<") return a < b - eps;
         return a > b + eps;
     }
-    return Result<bool>::fail("constraint \"" + text + "\" needs one of == != < <= > >=");
+    return Result<bool>::fail("constraint " + quoted(text) + " needs one of == != < <= > >=");
 }
 
 Result<Params> generate_params(const std::vector<ParamSpec>& specs, const std::vector<Constraint>& constraints,
@@ -219,7 +229,7 @@ Result<std::string> substitute_text(const std::string& text, const Params& param
         while (!inner.empty() && inner.back() == ' ') inner.pop_back();
         if (!inner.empty() && inner[0] == '=') {
             auto v = eval_over(inner.substr(1), params);
-            if (!v) return Result<std::string>::fail("{{" + inner + "}}: " + v.error());
+            if (!v) return Result<std::string>::fail("{{" + (inner.size() <= 60 ? inner : quoted(inner)) + "}}: " + v.error());
             out += fmt(*v);
         } else if (inner.rfind("matrix:", 0) == 0 || inner.rfind("expr:", 0) == 0) {
             // left for the worksheet layer: keep verbatim

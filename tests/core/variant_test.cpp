@@ -174,3 +174,36 @@ TEST(Variant, Splitmix64IsStable) {
     std::uint64_t s = 0;
     EXPECT_EQ(splitmix64(s), 0xE220A8397B1DCDAFull);  // the reference first output for state 0
 }
+
+// A 30,000-term chain in a derived parameter, a constraint or a prompt's {{=…}}: a clean error naming the
+// limit (never a crash), and the message quotes only the start of the text.
+TEST(Variant, HugeChainsAreRefusedWithShortMessages) {
+    std::string c = "tx";
+    for (int i = 1; i < 30000; ++i) c += "+tx";
+    Params p = {{"tx", 1}};
+    auto v = eval_over(c, p);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.code(), tl::Errc::Range);
+    EXPECT_NE(v.error().find("too long"), std::string::npos) << v.error();
+    ParamSpec d;
+    d.name = "big";
+    d.expr = c;
+    const std::string why = check_spec(d, p);
+    EXPECT_NE(why.find("too long"), std::string::npos) << why.substr(0, 300);
+    EXPECT_LT(why.size(), 400u) << why.substr(0, 300);
+    auto k = eval_constraint(c + " > 0", p);
+    ASSERT_FALSE(k.ok());
+    EXPECT_NE(k.error().find("left side"), std::string::npos);
+    EXPECT_NE(k.error().find("4096"), std::string::npos) << k.error().substr(0, 300);
+    EXPECT_LT(k.error().size(), 400u);
+    auto t = substitute_text("move by {{=" + c + "}}", p);
+    ASSERT_FALSE(t.ok());
+    EXPECT_NE(t.error().find("too long"), std::string::npos);
+    EXPECT_LT(t.error().size(), 400u);
+    // a chain under the length limit but over the depth limit
+    std::string d2 = "tx";
+    for (int i = 1; i < 300; ++i) d2 += "*tx";
+    auto deep = eval_over(d2, p);
+    ASSERT_FALSE(deep.ok());
+    EXPECT_NE(deep.error().find("more than 200 levels"), std::string::npos) << deep.error();
+}
