@@ -21,6 +21,10 @@
 //   classify(M)  decompose(M)  solve(pairs)                            M, first, then, pairs: JSON text
 //   normalizeTransform(text) -> canonical spelling ("" when it does not parse)
 //   formatNumber(x)          -> shortest round-tripping decimal (the machine spelling used in expressions)
+//   debugTrap()              TEST HOOK, not for the page: executes a wasm trap (__builtin_trap, the
+//                            "unreachable" instruction), so the browser tests can check that the page
+//                            recovers from a trap in the core (web/js/core-recovery.js) now that no known
+//                            input causes one. It reads and changes no state.
 #include <emscripten/bind.h>
 
 #include <string>
@@ -32,6 +36,7 @@ namespace {
 
 std::string normalizeTransform(const std::string& text) { return tl::normalize_transform(text); }
 std::string formatNumber(double v) { return tl::format_number(v); }
+[[noreturn]] void debugTrap() { __builtin_trap(); }
 
 }  // namespace
 
@@ -47,4 +52,5 @@ EMSCRIPTEN_BINDINGS(tl_core_2d) {
     emscripten::function("solveJson", &tl::api2d::solve);
     emscripten::function("normalizeTransform", &normalizeTransform);
     emscripten::function("formatNumber", &formatNumber);
+    emscripten::function("debugTrap", &debugTrap);  // test hook (see the API list above)
 }

@@ -83,6 +83,27 @@ TEST(TransformCli, EvalBadExpressionNamesColumn) {
     EXPECT_EQ(run_cli({"eval"}).code, 2);  // missing EXPR
 }
 
+// Hostile expressions: 30,000-term flat chains (they once crashed the tool with SIGSEGV), many parts, deep
+// chains: exit 2 and a message naming the limit and the column, never a crash.
+TEST(TransformCli, EvalHugeChainsAreRefusedCleanly) {
+    auto chain = [](int terms, const std::string& op) {
+        std::string s = "1";
+        for (int i = 1; i < terms; ++i) s += op + "1";
+        return s;
+    };
+    for (const std::string op : {"+", "*", "-"}) {
+        auto r = run_cli({"eval", "T(" + chain(30000, op) + ",0)"});
+        expect_bad(r, "column 4097: the expression is too long");
+        EXPECT_NE(r.err.find("more than the 4096 allowed"), std::string::npos) << r.err.substr(0, 300);
+        auto j = run_cli({"eval", "--json", "T(" + chain(30000, op) + ",0)"});
+        EXPECT_EQ(j.code, 2) << op;
+        EXPECT_NE(j.err.find("too long"), std::string::npos) << j.err.substr(0, 300);
+    }
+    expect_bad(run_cli({"eval", "T(" + chain(700, "+") + ",0)"}), "column 1002: the expression is too large: more than 1000 parts");
+    expect_bad(run_cli({"eval", "T(" + chain(300, "*") + ",0)"}), "nested or chained too deeply: more than 200 levels");
+    expect_bad(run_cli({"invert", "T(" + chain(30000, "-") + ",0)"}), "too long");
+}
+
 TEST(TransformCli, Invert) {
     json j = parse_ok(run_cli({"invert", "T(3,1) S(2,2)", "--json"}));
     expect_matrix(j["matrix"], {0.5, 0, -1.5, 0, 0.5, -0.5, 0, 0, 1});

@@ -91,3 +91,29 @@ TEST(ValidateCli, MissingPathAndIndexMismatch) {
     EXPECT_NE(m.err.find("index.json:1: does not list \"ifs.json\""), std::string::npos) << m.err;
     fs::remove_all(dir);
 }
+
+// A worksheet holding a 30,000-term chain (in an answer, a parameter's expression and a prompt's {{=…}}):
+// exit 2 with file:line and the limit's message, never a crash.
+TEST(ValidateCli, HugeExpressionChainsAreRefusedCleanly) {
+    std::string c = "1";
+    for (int i = 1; i < 30000; ++i) c += "+1";
+    fs::path dir = fs::temp_directory_path() / ("tl_validate_chain_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path answer = dir / "chain-answer.json", prompt = dir / "chain-prompt.json";
+    std::ofstream(answer) << "{\n  \"id\": \"chain-answer\",\n  \"title\": \"A long chain\",\n  \"section\": \"test\",\n"
+                             "  \"steps\": [\n    {\n      \"kind\": \"matrix\",\n      \"title\": \"Long\",\n"
+                             "      \"prompt\": \"Write it.\",\n      \"answer\": {\"expr\": \"T(" << c << ", 1)\"}\n    }\n  ]\n}\n";
+    std::ofstream(prompt) << "{\n  \"id\": \"chain-prompt\",\n  \"title\": \"A long chain\",\n  \"section\": \"test\",\n"
+                             "  \"steps\": [\n    {\n      \"kind\": \"matrix\",\n      \"title\": \"Long\",\n"
+                             "      \"prompt\": \"Translate by {{=" << c << "}}.\",\n      \"answer\": {\"expr\": \"T(1, 1)\"}\n    }\n  ]\n}\n";
+    for (const auto& f : {answer, prompt}) {
+        auto r = run_cli({"validate", f.string()});
+        EXPECT_EQ(r.code, 2) << f << "\n" << r.err.substr(0, 400);
+        EXPECT_NE(r.err.find(f.string() + ":"), std::string::npos) << r.err.substr(0, 400);
+        EXPECT_NE(r.err.find("too long"), std::string::npos) << r.err.substr(0, 400);
+        EXPECT_NE(r.err.find("4096"), std::string::npos) << r.err.substr(0, 400);
+    }
+    auto all = run_cli({"validate", "--json", dir.string()});
+    EXPECT_EQ(all.code, 2) << all.err.substr(0, 400);
+    fs::remove_all(dir);
+}

@@ -1,0 +1,135 @@
+// core-recovery.js — what the page does when a call into the wasm core traps.
+//
+// A trap (WebAssembly.RuntimeError: "unreachable", "memory access out of bounds", an emscripten abort)
+// or a RangeError thrown from inside the core (the engine's call stack ran out) can leave the module's
+// memory or its stack pointer broken, so every later call may fail. wasm.js therefore guards every call
+// into the module; on such an error it marks that instance dead and calls recoverFromTrap(), which
+//   1. notes the current view's state: location.hash and the values of the view's fields (inputs,
+//      text areas, selects, in document order, with their labels),
+//   2. has wasm.js discard the instance and load a fresh one,
+//   3. re-shows the current view (the router mounts it again for the same hash, with the fresh module),
+//   4. puts the noted field values back (an input event for each one that differs, so the view applies
+//      them as if typed), and
+//   5. tells the student in a status notice above the view (NOTICE).
+// Errors are told apart by type only (instanceof), never by their message text.
+// A second trap within REPEAT_MS of a recovery (an input that traps each time it is shown) loads a fresh
+// module again but re-shows the view without the noted fields, so the page cannot loop.
+// For the browser tests: window.transformlabCoreRestarts counts finished recoveries.
+
+export const NOTICE = 'The lab’s core stopped on an internal error and was restarted; your inputs are kept.';
+export const NOTICE_REPEAT = 'The lab’s core stopped again on an internal error and was restarted; this view was ' +
+  'shown afresh, without your last inputs.';
+const REPEAT_MS = 5000;
+
+// A call into a module instance that was discarded after a trap (its objects are gone with it).
+export class CoreStoppedError extends Error {
+  constructor() {
+    super('the lab’s core was restarted after an internal error; this object belonged to the old one');
+    this.name = 'CoreStoppedError';
+  }
+}
+
+// Whether an error thrown by a call into the core means the instance can no longer be trusted.
+export function isCoreTrap(err) {
+  return err instanceof WebAssembly.RuntimeError || err instanceof RangeError;
+}
+
+let running = null;     // the recovery in progress (one at a time)
+let pending = null;     // the restart of an instance that trapped while `running`: run right after it
+let lastDone = -Infinity;
+
+const delay = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// What a field is known by (to put a value back only into the same field): its kind and labels, not its
+// id (views number their ids afresh on each mount).
+function fieldKey(el) {
+  const label = el.labels && el.labels.length ? el.labels[0].textContent : '';
+  return `${el.tagName}|${el.type || ''}|${el.getAttribute('aria-label') || ''}|${el.name || ''}|${label}`;
+}
+
+function fields() {
+  const view = document.getElementById('view');
+  return view ? [...view.querySelectorAll('input, textarea, select')] : [];
+}
+
+function snapshot() {
+  return fields().filter((el) => el.type !== 'file')
+    .map((el) => ({ key: fieldKey(el), value: el.type === 'checkbox' || el.type === 'radio' ? el.checked : el.value }));
+}
+
+// Puts the noted values back, in document order, each as if the student had typed it.
+function restore(saved) {
+  const now = fields();
+  const used = new Set();
+  for (const { key, value } of saved) {
+    if (pending) return;   // putting a value back trapped the fresh instance: stop here
+    const i = now.findIndex((f, j) => !used.has(j) && fieldKey(f) === key);
+    if (i < 0) continue;
+    used.add(i);
+    const el = now[i];
+    const check = el.type === 'checkbox' || el.type === 'radio';
+    if ((check ? el.checked : el.value) === value) continue;
+    if (check) el.checked = value; else el.value = value;
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+  }
+}
+
+function showNotice(text) {
+  let el = document.getElementById('core-notice');
+  if (!el) {
+    el = document.createElement('div');
+    el.id = 'core-notice';
+    el.className = 'route-message core-notice';
+    el.setAttribute('role', 'status');
+    const p = document.createElement('p');
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = 'Dismiss';
+    b.addEventListener('click', () => { el.hidden = true; });
+    el.append(p, b);
+    const view = document.getElementById('view');
+    if (view && view.parentNode) view.parentNode.insertBefore(el, view); else document.body.prepend(el);
+  }
+  el.querySelector('p').textContent = text;
+  el.hidden = false;
+}
+
+// Resolves once the router has mounted a view for the current hash.
+async function routed(hash) {
+  for (let i = 0; i < 600; ++i) {   // at most ~30 s
+    if (window.transformlabReady === true && window.transformlabRoutedHash === hash) return true;
+    await delay(50);
+  }
+  return false;
+}
+
+// Called by wasm.js (once per dead instance) with the error and `restart`, which discards the instance
+// and resolves with a freshly loaded one.
+export function recoverFromTrap(err, restart) {
+  if (err) console.error('transformlab: the core trapped; restarting it', err);
+  if (running) { pending = restart; return running; }
+  const repeat = performance.now() - lastDone < REPEAT_MS;
+  const hash = location.hash;
+  const saved = repeat ? [] : snapshot();
+  running = (async () => {
+    try {
+      await restart();
+      await delay(0);   // let the handler that trapped finish unwinding before the view is mounted again
+      window.transformlabReady = false;
+      window.dispatchEvent(new HashChangeEvent('hashchange'));   // the router mounts the view again
+      if (await routed(hash)) restore(saved);
+      showNotice(repeat ? NOTICE_REPEAT : NOTICE);
+    } finally {
+      lastDone = performance.now();
+      running = null;
+      window.transformlabCoreRestarts = (window.transformlabCoreRestarts || 0) + 1;
+      if (pending) {   // the fresh instance trapped too (while its view was shown again): once more, plain
+        const again = pending;
+        pending = null;
+        recoverFromTrap(null, again);
+      }
+    }
+  })();
+  return running;
+}
