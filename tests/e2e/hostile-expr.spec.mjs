@@ -59,7 +59,7 @@ labTest('chains over the part and depth limits name them; the module keeps worki
   assert.match(await alert.innerText(), /nested or chained too deeply: more than 200 levels/);
   await input.fill(`T(${Array(199).fill('1').join('-')},0)`);   // the deepest allowed: 200 levels
   assert.equal(await input.getAttribute('aria-invalid'), null);
-  assert.deepEqual(numbers(await mathText(page, 'a')), [1, 0, 3 - 197, 0, 1, 1, 0, 0, 1]);
+  assert.deepEqual(numbers(await mathText(page, 'a')).slice(-9), [1, 0, 3 - 197, 0, 1, 1, 0, 0, 1]);   // after the label T₂·T₁
   await input.fill('R(90)');
   assert.deepEqual(numbers(await mathText(page, 'a')), T_R90);
   lab.expectNoErrors();
