@@ -269,8 +269,8 @@ public:
 
     // Counts one more tree node (at column `col`); past kMaxExprNodes the parse stops with the error, so
     // no tree larger than that is ever built.
-    bool node(int col) {
-        if (++nodes_ <= kMaxExprNodes) return true;
+    bool node(int col) { return ++nodes_ <= kMaxExprNodes || too_many(col); }
+    [[gnu::noinline]] bool too_many(int col) {   // out of line: node() is inlined at every node the parser makes
         if (error.empty()) error_code = Errc::Range;
         return fail(col, "the expression is too large: more than " + std::to_string(kMaxExprNodes) +
                              " parts (numbers, operators, functions, transforms); write it shorter");

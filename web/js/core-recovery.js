@@ -1,27 +1,13 @@
-// core-recovery.js — what the page does when a call into the wasm core traps.
-//
-// A trap (WebAssembly.RuntimeError: "unreachable", "memory access out of bounds", an emscripten abort)
-// or a RangeError thrown from inside the core (the engine's call stack ran out) can leave the module's
-// memory or its stack pointer broken, so every later call may fail. wasm.js therefore guards every call
-// into the module; on such an error it marks that instance dead and calls recoverFromTrap(), which
-//   1. notes the current view's state: location.hash and the values of the view's fields (inputs,
-//      text areas, selects, in document order, with their labels),
-//   2. has wasm.js discard the instance and load a fresh one,
-//   3. re-shows the current view (the router mounts it again for the same hash, with the fresh module),
-//   4. puts the noted field values back (an input event for each one that differs, so the view applies
-//      them as if typed), and
-//   5. tells the student in a status notice above the view (NOTICE).
-// Errors are told apart by type only (instanceof), never by their message text.
-// A second trap within REPEAT_MS of a recovery (an input that traps each time it is shown) loads a fresh
-// module again but re-shows the view without the noted fields, so the page cannot loop.
-// For the browser tests: window.transformlabCoreRestarts counts finished recoveries.
-
+// core-recovery.js — after a trap in the wasm core (see wasm.js, which calls recoverFromTrap once per
+// dead instance): note location.hash and the view's field values, load a fresh module, mount the view
+// again, put the values back (an input event each), show NOTICE. Errors are told apart by type only.
+// A second trap within REPEAT_MS re-shows the view plain (no loop). Tests read transformlabCoreRestarts.
 export const NOTICE = 'The lab’s core stopped on an internal error and was restarted; your inputs are kept.';
 export const NOTICE_REPEAT = 'The lab’s core stopped again on an internal error and was restarted; this view was ' +
   'shown afresh, without your last inputs.';
 const REPEAT_MS = 5000;
 
-// A call into a module instance that was discarded after a trap (its objects are gone with it).
+// A call into an instance discarded after a trap.
 export class CoreStoppedError extends Error {
   constructor() {
     super('the lab’s core was restarted after an internal error; this object belonged to the old one');
@@ -29,7 +15,7 @@ export class CoreStoppedError extends Error {
   }
 }
 
-// Whether an error thrown by a call into the core means the instance can no longer be trusted.
+// An error from a call into the core after which the instance cannot be trusted.
 export function isCoreTrap(err) {
   return err instanceof WebAssembly.RuntimeError || err instanceof RangeError;
 }
@@ -40,8 +26,7 @@ let lastDone = -Infinity;
 
 const delay = (ms) => new Promise((r) => setTimeout(r, ms));
 
-// What a field is known by (to put a value back only into the same field): its kind and labels, not its
-// id (views number their ids afresh on each mount).
+// A field's kind and labels (not its id: views number ids afresh on each mount).
 function fieldKey(el) {
   const label = el.labels && el.labels.length ? el.labels[0].textContent : '';
   return `${el.tagName}|${el.type || ''}|${el.getAttribute('aria-label') || ''}|${el.name || ''}|${label}`;
@@ -57,7 +42,7 @@ function snapshot() {
     .map((el) => ({ key: fieldKey(el), value: el.type === 'checkbox' || el.type === 'radio' ? el.checked : el.value }));
 }
 
-// Puts the noted values back, in document order, each as if the student had typed it.
+// The noted values back, in document order, as if typed.
 function restore(saved) {
   const now = fields();
   const used = new Set();
@@ -104,8 +89,7 @@ async function routed(hash) {
   return false;
 }
 
-// Called by wasm.js (once per dead instance) with the error and `restart`, which discards the instance
-// and resolves with a freshly loaded one.
+// `restart` discards the instance and resolves with a fresh one.
 export function recoverFromTrap(err, restart) {
   if (err) console.error('transformlab: the core trapped; restarting it', err);
   if (running) { pending = restart; return running; }

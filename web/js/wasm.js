@@ -1,13 +1,8 @@
 // wasm.js — loads the C++ core (transformlab.mjs + .wasm) once; every figure awaits the same module.
-//
-// The module handed out is the embind module behind a guard (a Proxy): every call of a module function
-// and every object made by one of its classes goes through it. When such a call throws a trap
-// (isCoreTrap in core-recovery.js: WebAssembly.RuntimeError, or a RangeError from inside the core), the
-// instance is marked dead and core-recovery.js discards it, loads a fresh one (loadCore() then resolves
-// with the new module) and re-shows the current view with its inputs. The error is still thrown to the
-// caller, which stops what it was doing. A later call into the dead instance throws CoreStoppedError,
-// except delete() and destroy() of its objects, which do nothing (their memory went with the instance),
-// so a view that is unmounted afterwards cleans up without errors.
+// The module is handed out behind a guard (Proxy) over its functions and the objects its classes make:
+// a call that throws a trap (isCoreTrap) marks the instance dead and core-recovery.js loads a fresh one
+// and re-shows the view; the error still reaches the caller. Later calls into the dead instance throw
+// CoreStoppedError, except delete()/destroy() of its objects, which do nothing (clean unmounting).
 import createTransformlab from '../transformlab.mjs';
 import { CoreStoppedError, isCoreTrap, recoverFromTrap } from './core-recovery.js';
 
@@ -15,7 +10,6 @@ let modulePromise = null;
 
 const CLEANUP = new Set(['delete', 'destroy']);
 
-// The guarded view of one instance `raw`.
 function guard(raw) {
   const state = { dead: false };
   const trapped = (err) => {
@@ -66,8 +60,7 @@ function guard(raw) {
   });
 }
 
-// The embind module: core bindings (transforms, expressions, IFS, worksheets) and the renderer.
-// The 2D core's numbers are read through core.js (JSON from the core).
+// The embind module (core bindings and the renderer); the 2D core's numbers are read through core.js.
 export function loadCore() {
   if (!modulePromise) {
     const p = createTransformlab().then(guard);
