@@ -1,11 +1,71 @@
 // wasm.js — loads the C++ core (transformlab.mjs + .wasm) once; every figure awaits the same module.
+// The module is handed out behind a guard (Proxy) over its functions and the objects its classes make:
+// a call that throws a trap (isCoreTrap) marks the instance dead and core-recovery.js loads a fresh one
+// and re-shows the view; the error still reaches the caller. Later calls into the dead instance throw
+// CoreStoppedError, except delete()/destroy() of its objects, which do nothing (clean unmounting).
 import createTransformlab from '../transformlab.mjs';
+import { CoreStoppedError, isCoreTrap, recoverFromTrap } from './core-recovery.js';
 
 let modulePromise = null;
 
-// The embind module: core bindings (transforms, expressions, IFS, worksheets) and the renderer.
-// The 2D core's numbers are read through core.js (JSON from the core).
+const CLEANUP = new Set(['delete', 'destroy']);
+
+function guard(raw) {
+  const state = { dead: false };
+  const trapped = (err) => {
+    if (!state.dead && isCoreTrap(err)) {
+      state.dead = true;
+      modulePromise = null;   // nobody gets this instance any more
+      recoverFromTrap(err, loadCore);
+    }
+    return err;
+  };
+  const call = (fn, self, args) => {
+    if (state.dead) throw new CoreStoppedError();
+    try {
+      return Reflect.apply(fn, self, args);
+    } catch (err) {
+      throw trapped(err);
+    }
+  };
+  const wrapObject = (obj) => new Proxy(obj, {
+    get(target, prop) {
+      const v = Reflect.get(target, prop);
+      if (typeof v !== 'function') return v;
+      if (CLEANUP.has(prop)) return (...args) => (state.dead ? undefined : call(v, target, args));
+      return (...args) => call(v, target, args);
+    },
+  });
+  const wrapped = new Map();
+  const wrapFunction = (fn) => new Proxy(fn, {
+    apply: (target, self, args) => call(target, raw, args),
+    construct(target, args) {
+      if (state.dead) throw new CoreStoppedError();
+      let obj;
+      try {
+        obj = Reflect.construct(target, args);
+      } catch (err) {
+        throw trapped(err);
+      }
+      return wrapObject(obj);
+    },
+  });
+  return new Proxy(raw, {
+    get(target, prop) {
+      const v = Reflect.get(target, prop);
+      if (typeof v !== 'function') return v;
+      if (!wrapped.has(prop)) wrapped.set(prop, wrapFunction(v));
+      return wrapped.get(prop);
+    },
+  });
+}
+
+// The embind module (core bindings and the renderer); the 2D core's numbers are read through core.js.
 export function loadCore() {
-  if (!modulePromise) modulePromise = createTransformlab();
+  if (!modulePromise) {
+    const p = createTransformlab().then(guard);
+    p.catch(() => { if (modulePromise === p) modulePromise = null; });   // a failed load is tried again next time
+    modulePromise = p;
+  }
   return modulePromise;
 }
