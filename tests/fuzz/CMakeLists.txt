@@ -7,6 +7,9 @@
 # native compiler is g++, and libFuzzer with ASan/UBSan needs clang's instrumentation in every object.
 # So each core source is compiled once here by /usr/bin/clang++ into an archive (only the members a
 # target needs are linked), with a depfile so a header change rebuilds what includes it.
+if(TL_SANITIZE)
+  return()   # the sanitizer build (tools/build.sh asan) runs the unit and CLI tests only
+endif()
 find_program(TL_CLANGXX NAMES clang++ clang++-14 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT TL_CLANGXX)
   message(WARNING "clang++ not found: fuzz targets are not built (install clang)")
@@ -53,7 +56,8 @@ foreach(src ${TL_FUZZERS})
   set(exe "${CMAKE_CURRENT_BINARY_DIR}/${name}.bin")
   add_custom_command(
     OUTPUT "${exe}"
-    COMMAND "${TL_CLANGXX}" ${TL_FUZZ_FLAGS} -fsanitize=fuzzer -MD -MF "${exe}.d" "${src}" "${core_archive}" -o "${exe}"
+    COMMAND "${TL_CLANGXX}" ${TL_FUZZ_FLAGS} -fsanitize=fuzzer "-DTL_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\""
+            -MD -MF "${exe}.d" "${src}" "${core_archive}" -o "${exe}"
     DEPENDS "${src}" "${core_archive}"
     DEPFILE "${exe}.d"
     COMMENT "Building fuzz target ${name} with clang++ (libFuzzer + ASan + UBSan)"
