@@ -12,6 +12,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# Sanitizer build (tools/build.sh asan, preset "asan"): AddressSanitizer + UndefinedBehaviorSanitizer in
+# every native object and link, an undefined-behaviour report stops the program. tests/run.sh runs the
+# unit and CLI tests on it; the fuzz targets (their own clang build) and browser tests are left out there.
+option(TL_SANITIZE "build with -fsanitize=address,undefined (native only)" OFF)
+if(TL_SANITIZE AND NOT EMSCRIPTEN)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Header-only libraries from Debian, reached through a folder of symlinks so that the wasm build
 # never sees /usr/include itself (host libc headers break em++).
 set(TL_SYSINC "${CMAKE_BINARY_DIR}/sysinc")
