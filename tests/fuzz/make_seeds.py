@@ -100,14 +100,15 @@ long_sheet["intro"] = "{{= " + "+".join(["1"] * 20000) + "}}"
 write(d, "long_chains", json.dumps(long_sheet))
 
 # check: 4 selector bytes (sheet, variant, step + 1, attempts) then the answer JSON; one seed per
-# distinct (sheet, step, label) of the golden verdicts
+# (sheet, step) of the golden verdicts and answer kind (the checker takes up to a second per answer
+# under ASan on a busy machine: few seeds keep the start-up of fuzz.check_fuzz short)
 d = folder("check")
 order = ["classes", "composition", "four-points", "homogeneous", "ifs", "inverses", "rotate-about-point",
          "what-is-a-transformation"]   # check_fuzz.cpp's kSheets
 seen = set()
 for line in open(os.path.join(root, "tests", "data", "golden", "verdicts.jsonl"), encoding="utf-8"):
     g = json.loads(line)
-    key = (g["sheet"], g["step"], g["label"].split(":")[0])
+    key = (g["sheet"], g["step"], tuple(sorted(g["answer"])))
     if key in seen or g["sheet"] not in order:
         continue
     seen.add(key)

@@ -1,8 +1,10 @@
 // worksheet_fuzz.cpp — libFuzzer target for the worksheet loader and its templating (worksheet/model.hpp,
 // render.hpp, api.hpp): any bytes as a worksheet file give either a loaded worksheet or problems with a
-// message, never a crash, hang or sanitizer report. A worksheet that loads goes on: variants 1..3 are
-// instantiated, every step's hints and worked solution are rendered, and validate_worksheet checks it
-// over 2 variants. The same bytes are also rendered as a text with {{…}} templates (render_text).
+// message, never a crash, hang or sanitizer report. A worksheet that loads goes on: variants 1 and 2 are
+// instantiated, every step's hints and worked solution are rendered. The same bytes are also rendered as
+// a text with {{…}} templates (render_text). validate_worksheet is left out: it runs the checker on
+// every answer and mistake (seconds per file under ASan, far too slow to fuzz; check_fuzz covers the
+// checker, the CLI tests validate every shipped and broken file).
 // What holds:
 //   - ws_load / ws_instantiate / ws_hints / ws_solution answer valid JSON with a boolean "ok" (dump
 //     replaces invalid UTF-8), an error or problem list when not ok;
@@ -22,7 +24,6 @@
 #include "worksheet/model.hpp"
 #include "worksheet/render.hpp"
 #include "worksheet/solution.hpp"
-#include "worksheet/validate.hpp"
 
 namespace {
 
@@ -66,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     check_finite(loaded);
 
     const tl::ws::Worksheet& ws = l.ws;
-    for (std::uint32_t variant = 1; variant <= 3; ++variant) {
+    for (std::uint32_t variant = 1; variant <= 2; ++variant) {
         json inst = tl::ws::instantiate(ws, variant);
         check_finite(inst);
         check(tl::ws::instantiate(ws, variant) == inst);
@@ -79,6 +80,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // out-of-range steps and variant 0 are answered, not crashed on
     answer_of(tl::ws::ws_hints(text, 1, static_cast<int>(ws.steps.size())));
     answer_of(tl::ws::ws_solution(text, 0, -1));
-    for (const auto& p : tl::ws::validate_worksheet(ws, text, 2)) check(!p.message.empty());
     return 0;
 }
