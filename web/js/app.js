@@ -5,6 +5,7 @@
 // When the view is mounted, window.transformlabReady becomes true and window.transformlabRoutedHash
 // names the hash it was mounted for (the browser tests wait for both after a hash-only navigation).
 import { loadCore } from './wasm.js';
+import { decodeHash, FIGURE_PARAMS } from './hash-params.js';
 
 const FIGURES = {
   compose: './compose.js',
@@ -29,6 +30,9 @@ export function parseHash(hash = location.hash) {
   return new URLSearchParams(hash.replace(/^#/, ''));
 }
 
+// Every figure of FIGURES has its parameters listed in hash-params.js (checked once at start).
+for (const f of Object.keys(FIGURES)) if (!FIGURE_PARAMS[f]) console.error(`hash-params.js does not list the parameters of “${f}”`);
+
 function showMessage(text) {
   message.textContent = text;
   message.hidden = !text;
@@ -37,18 +41,15 @@ function showMessage(text) {
 async function route() {
   window.transformlabReady = false;
   const routedHash = location.hash;  // views may rewrite the hash (replaceState) once mounted
-  const params = parseHash(routedHash);
+  // hash-params.js decodes the link: bad values are left out (the view uses its default) and each
+  // problem is said here, naming the parameter and what is used instead
+  const decoded = decodeHash(routedHash);
+  const { view: kind, name } = decoded.value;
+  const params = new URLSearchParams(decoded.value.params);
   let modulePath = HOME;
-  showMessage('');
-  if (params.has('fig')) {
-    const name = params.get('fig');
-    if (Object.prototype.hasOwnProperty.call(FIGURES, name)) modulePath = FIGURES[name];
-    else showMessage(`There is no figure called “${name}”. Known figures: ${Object.keys(FIGURES).join(', ')}. Showing the home page.`);
-  } else if (params.has('ws')) {
-    modulePath = WORKSHEETS;
-  } else if ([...params.keys()].length > 0) {
-    showMessage(`The link “${location.hash}” names nothing known: use #fig=<figure> or #ws=<worksheet>. Showing the home page.`);
-  }
+  if (kind === 'figure' && Object.prototype.hasOwnProperty.call(FIGURES, name)) modulePath = FIGURES[name];
+  else if (kind === 'worksheet') modulePath = WORKSHEETS;
+  showMessage(decoded.problems.map((p) => p.message).join(' '));
   try {
     const [core, mod] = await Promise.all([loadCore(), import(modulePath)]);
     if (current && current.unmount) current.unmount();

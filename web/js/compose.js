@@ -4,12 +4,14 @@
 //
 // Deep link / mount params (URLSearchParams):
 //   #fig=compose&first=S(2,2)&then=T(3,1)     expressions for the two editors (defaults: the lecture's S and T)
-//   point=x,y                                  the marked point (default 1,1: the square's corner)
+//   point=x,y                                  the marked point (default 1,1: the square's corner; each
+//                                              coordinate within ±HASH_LIMITS.POINT_MAX_ABS, hash-params.js)
 // mount(container, { core, params }) -> { unmount(), editors: { first, then }, swap() }
 import { createMatrixEditor } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
 import { evalTransform, compose } from './core.js';
+import { decodePoint, COMPOSE_DEFAULT_POINT } from './hash-params.js';
 
 const DEFAULT_FIRST = 'S(2,2)';
 const DEFAULT_THEN = 'T(3,1)';
@@ -19,13 +21,6 @@ const HUE = { a: '#2457c5', b: '#d0612a' };
 function letterOf(expression, fallback) {
   const m = /^\s*(Hx|Hy|Rx|Ry|Rl|[TRSHMI])\s*\([^()]*\)\s*$/.exec(expression || '');
   return m ? m[1][0] : fallback;
-}
-
-function parsePoint(text) {
-  const m = /^\s*(-?[0-9.]+)\s*,\s*(-?[0-9.]+)\s*$/.exec(text || '');
-  if (!m) return null;
-  const p = [Number(m[1]), Number(m[2])];
-  return p.every(Number.isFinite) ? p : null;
 }
 
 // The markup of one result panel ('a' or 'b'); update() fills it in.
@@ -43,7 +38,9 @@ function panelHtml(k) {
 }
 
 export function mount(container, { core, params = new URLSearchParams() } = {}) {
-  const point = parsePoint(params.get('point')) || [1, 1];
+  // a bad point= is said by the router (hash-params.js decodes the link) and left out: the default is used
+  const decoded = params.has('point') ? decodePoint(params.get('point')) : null;
+  const point = decoded && decoded.ok ? decoded.value : [...COMPOSE_DEFAULT_POINT];
   const root = document.createElement('section');
   root.className = 'figure figure-compose';
   root.setAttribute('aria-labelledby', 'compose-title');

@@ -67,7 +67,8 @@ export async function mountList(root, core, embed) {
 }
 
 // ---- 3. Import control ---------------------------------------------------------------------------------------
-// onDone(ids, statusText) after a good import.
+// onDone(ids, statusText, { saved, failed }) after a file that passed the checks (ids: every worksheet in it;
+// failed ones are kept in memory until the page is closed, and the status says so).
 export function importControl(onDone) {
   const input = h('input', { type: 'file', accept: '.json,application/json', class: 'visually-hidden', tabindex: '-1', 'aria-hidden': 'true' });
   const status = h('p', { class: 'ws-tool-status', role: 'status' });
@@ -76,13 +77,22 @@ export function importControl(onDone) {
     const file = input.files && input.files[0];
     input.value = '';
     if (!file) return;
-    const text = await file.text();
+    let text;
+    try { text = await file.text(); } catch (e) {
+      status.textContent = `The file could not be read (${e && e.name ? e.name : 'error'}). Your progress was not changed.`;
+      status.classList.add('ws-bad');
+      return;
+    }
     const parsed = progress.parseImport(text);
     if (!parsed.ok) { status.textContent = `${parsed.message} Your progress was not changed.`; status.classList.add('ws-bad'); return; }
-    const ids = progress.applyImport(parsed.worksheets);
-    status.classList.remove('ws-bad');
-    status.textContent = `Imported the progress of ${ids.length} worksheet${ids.length === 1 ? '' : 's'}: ${ids.join(', ')}.`;
-    onDone(ids, status.textContent);
+    const { saved, failed } = progress.applyImport(parsed.worksheets);
+    const parts = [];
+    if (saved.length) parts.push(`Imported the progress of ${saved.length} worksheet${saved.length === 1 ? '' : 's'}: ${saved.join(', ')}.`);
+    for (const f of failed) parts.push(f.message);
+    parts.push(...parsed.warnings);
+    status.classList.toggle('ws-bad', failed.length > 0);
+    status.textContent = parts.join(' ');
+    onDone([...saved, ...failed.map((f) => f.id)], status.textContent, { saved, failed });
   });
   return { button, input, status };
 }

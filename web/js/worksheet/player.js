@@ -23,6 +23,7 @@
 //   5. Print (figures captured as pictures; the paper layout is print.js)
 import { h, vh, isInt, parseJson, coreError, renderSegments, fetchText } from './dom.js';
 import * as progress from './progress.js';
+import { fitToWorksheet } from './progress-decode.js';
 import { notifyResize, embedSnippet } from './embed.js';
 import { buildPrintView, capturePrintFigures, fillPrintFigure } from './print.js';
 import { STEP_FIGURES } from './figures.js';
@@ -91,7 +92,14 @@ class Player {
     }
     this.count = loaded.steps;
     const notes = [];
-    this.rec = progress.loadProgress(this.id, (m) => notes.push(m)) || progress.emptyProgress(this.id, 1);
+    this.unreadable = false;
+    this.rec = progress.loadProgress(this.id, (m, { unreadable } = {}) => {
+      notes.push(m);
+      if (unreadable) this.unreadable = true;
+    }) || progress.emptyProgress(this.id, 1);
+    const fitted = fitToWorksheet(this.rec, this.count);
+    this.rec = fitted.value;
+    notes.push(...fitted.notes);
     const problem = progress.storageProblem();
     if (problem) notes.push(problem);
 
@@ -119,6 +127,7 @@ class Player {
     }
     this.buildLayout();
     this.setNotice(notes.join(' '), true);
+    if (this.unreadable) this.offerUnreadable();
     this.go(step, { focus: false, replace: true });
     const before = () => this.preparePrintSync();
     window.addEventListener('beforeprint', before);
@@ -217,12 +226,22 @@ class Player {
     // tools
     const imp = importControl((ids, msg) => {
       if (!ids.includes(this.id)) { this.setNotice(msg); return; }
-      const rec = progress.loadProgress(this.id);
-      if (rec) this.rec = rec;
+      // the imported answer wins over the one on screen: drop the pending save and the step view
+      // before anything collects what is typed (go() flushes the view it replaces)
+      clearTimeout(this.saveTimer);
+      this.saveTimer = null;
+      if (this.view) { this.view.destroy(); this.view = null; }
+      const notes = [];
+      const rec = progress.loadProgress(this.id, (m) => notes.push(m));
+      if (rec) {
+        const fitted = fitToWorksheet(rec, this.count);
+        this.rec = fitted.value;
+        notes.push(...fitted.notes);
+      }
       this.instantiate(this.rec.seed) || (this.rec.seed = 1, this.instantiate(1));
       this.buildLayout();
       this.go(Math.min(this.rec.step || 0, this.count - 1), { focus: false });
-      this.setNotice(msg);
+      this.setNotice([msg, ...notes].join(' '), notes.length > 0);
     });
     this.importStatus = imp.status;
     const embedBox = h('div', { class: 'ws-embed-box', hidden: true });
@@ -254,6 +273,25 @@ class Player {
     this.updateVariantBar();
     this.renderStepList();
     buildPrintView(this.printView, this.ws, { renderSegments, images: this.printImages });
+  }
+
+  // Stored progress that could not be read is kept until the student chooses: download it or discard it.
+  offerUnreadable() {
+    const box = h('div', { class: 'ws-unreadable-box ws-noprint', role: 'group', 'aria-label': 'Unreadable saved progress' });
+    box.append(
+      h('button', { type: 'button', text: 'Download the unreadable data', onclick: () => {
+        const t = progress.unreadableData(this.id);
+        if (t === null) { this.setNotice('The unreadable data is no longer there.', true); box.remove(); return; }
+        progress.downloadText(t, `transformlab-unreadable-${this.id}.json`);
+        this.setNotice(`The unreadable data was saved as transformlab-unreadable-${this.id}.json; it stays here until you discard it.`);
+      } }),
+      h('button', { type: 'button', class: 'ws-danger', text: 'Discard it', onclick: () => {
+        progress.discardUnreadable(this.id);
+        box.remove();
+        this.save();
+        this.setNotice('The unreadable saved progress was discarded; your progress is saved again from now on.');
+      } }));
+    this.notice.after(box);
   }
 
   updateVariantBar() {

@@ -11,15 +11,21 @@
 //   completed  the step was solved at least once (in any variant): the ✓ in the step list
 //   hints      how many hints are revealed; solution: the worked solution was revealed
 // Export/import: a JSON file { "format": "transformlab-progress", "schema": 1, "exported": ISO,
-//   "worksheets": { "<id>": <record above> } }. Import validates everything before writing anything.
+//   "worksheets": { "<id>": <record above> } }. Import validates everything before writing anything
+//   (progress-decode.js: types, sizes and known keys, with its LIMITS); every save is checked.
 //
 // Storage may be unavailable (private mode, quota, sandboxed iframe): every call then falls back to
 // an in-memory copy and `storageProblem()` says why, so the page can tell the student.
 
-export const SCHEMA = 1;
-export const FORMAT = 'transformlab-progress';
+import { SCHEMA, FORMAT, decodeStoredText, decodeImport, ERR } from './progress-decode.js';
+
+export { SCHEMA, FORMAT };
 const PREFIX = 'transformlab.progress.';
+// Stored progress that could not be read is moved here (same id) and kept until the student downloads
+// or discards it (never under PREFIX, so storedIds() and export do not see it).
+const UNREADABLE_PREFIX = 'transformlab.unreadable.';
 const memory = new Map();  // fallback when localStorage throws
+const held = new Set();    // ids whose unreadable data could not be copied: saves go to memory only
 let problem = '';
 
 function storage() {
@@ -30,57 +36,77 @@ function storage() {
     s.removeItem(probe);
     return s;
   } catch (e) {
-    problem = `Progress cannot be saved in this browser (${e && e.name ? e.name : e}); it lasts until the page is closed.`;
+    problem = isQuota(e)
+      ? 'This browser\'s storage for the lab is full: progress lasts until the page is closed (export it to keep it).'
+      : `Progress cannot be saved in this browser (${e && e.name ? e.name : 'no storage'}); it lasts until the page is closed.`;
     return null;
   }
 }
 
+// A storage quota error, by name or legacy code (never by its message).
+export function isQuota(e) {
+  return !!e && (e.name === 'QuotaExceededError' || e.name === 'NS_ERROR_DOM_QUOTA_REACHED' || e.code === 22 || e.code === 1014);
+}
+
 // Why progress is not persistent ('' when it is).
-export function storageProblem() { storage(); return problem; }
+export function storageProblem() { problem = ''; storage(); return problem; }
 
 // A fresh record for worksheet `id` on variant `seed`.
 export function emptyProgress(id, seed = 1) {
   return { schema: SCHEMA, worksheet: id, seed, step: 0, updated: new Date().toISOString(), steps: {} };
 }
 
-const isInt = (v) => Number.isInteger(v);
-const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
-
-// Check a record read from storage or a file. Returns '' when valid, else a message naming the field.
-export function validateRecord(rec, id) {
-  if (!isObj(rec)) return 'is not an object';
-  if (rec.schema !== SCHEMA) return `has schema ${JSON.stringify(rec.schema)}, this lab reads schema ${SCHEMA}`;
-  if (typeof rec.worksheet !== 'string' || !/^[a-z0-9-]+$/.test(rec.worksheet)) return '"worksheet" must be a worksheet id such as "composition"';
-  if (id !== undefined && rec.worksheet !== id) return `is for worksheet "${rec.worksheet}", not "${id}"`;
-  if (!isInt(rec.seed) || rec.seed < 1) return '"seed" must be a whole number ≥ 1';
-  if (!isInt(rec.step) || rec.step < 0) return '"step" must be a whole number ≥ 0';
-  if (!isObj(rec.steps)) return '"steps" must be an object';
-  for (const [k, s] of Object.entries(rec.steps)) {
-    if (!/^\d+$/.test(k)) return `steps key "${k}" is not a step index`;
-    if (!isObj(s)) return `steps["${k}"] is not an object`;
-    if (s.attempts !== undefined && (!isInt(s.attempts) || s.attempts < 0)) return `steps["${k}"].attempts must be a whole number ≥ 0`;
-    if (s.hints !== undefined && (!isInt(s.hints) || s.hints < 0)) return `steps["${k}"].hints must be a whole number ≥ 0`;
-    for (const b of ['correct', 'completed', 'solution']) {
-      if (s[b] !== undefined && typeof s[b] !== 'boolean') return `steps["${k}"].${b} must be true or false`;
-    }
-    if (s.seed !== undefined && (!isInt(s.seed) || s.seed < 1)) return `steps["${k}"].seed must be a whole number ≥ 1`;
-  }
-  return '';
+// Keep `text` (stored progress that cannot be read) under the unreadable key. Returns true when it is
+// safe (copied, or a copy is there already).
+function keepUnreadable(s, id, text) {
+  try {
+    if (s.getItem(UNREADABLE_PREFIX + id) === null) s.setItem(UNREADABLE_PREFIX + id, text);
+    return true;
+  } catch (e) { return false; }
 }
 
-// The stored record of worksheet `id`, or null when there is none. A damaged record is reported
-// through `onProblem(message)` and ignored (never thrown).
+// The stored record of worksheet `id`, or null when there is none or it cannot be read. Problems are
+// reported through `onProblem(message, { unreadable })` (never thrown): a record that cannot be read is
+// kept (see unreadableData) and `unreadable` is true; a saved answer that cannot be shown is left out
+// of the returned record with a message naming the step.
 export function loadProgress(id, onProblem = () => {}) {
   const s = storage();
-  let text = null;
-  if (s) { try { text = s.getItem(PREFIX + id); } catch (e) { text = null; } }
-  else text = memory.get(id) || null;
+  // what could not be saved (memory) is newer than what is stored
+  let text = memory.has(id) ? memory.get(id) : null;
+  if (text === null && s) { try { text = s.getItem(PREFIX + id); } catch (e) { text = null; } }
   if (text === null) return null;
-  let rec;
-  try { rec = JSON.parse(text); } catch (e) { onProblem(`The saved progress of “${id}” is damaged (not JSON) and was ignored.`); return null; }
-  const why = validateRecord(rec, id);
-  if (why) { onProblem(`The saved progress of “${id}” ${why}; it was ignored.`); return null; }
-  return rec;
+  const res = decodeStoredText(text, id);
+  if (!res.ok) {
+    let kept = false;
+    if (s) {
+      kept = keepUnreadable(s, id, text);
+      if (!kept) held.add(id);
+    }
+    const why = res.error.code === ERR.NOT_JSON ? 'is damaged (not JSON)' : res.error.message;
+    onProblem(`The saved progress of “${id}” ${why}, so it is not used. It is kept until you download or discard it${kept ? '' : ' (the browser\'s storage is full: nothing new is saved for this worksheet until then)'}.`,
+      { unreadable: true });
+    return null;
+  }
+  for (const w of res.warnings) onProblem(w.message, { unreadable: false });
+  return res.value;
+}
+
+// The kept text of worksheet `id`'s unreadable progress, or null.
+export function unreadableData(id) {
+  const s = storage();
+  if (!s) return null;
+  try {
+    const t = s.getItem(UNREADABLE_PREFIX + id);
+    if (t !== null) return t;
+    return held.has(id) ? s.getItem(PREFIX + id) : null;
+  } catch (e) { return null; }
+}
+
+// Forget the unreadable progress of `id` (the student chose to discard it).
+export function discardUnreadable(id) {
+  const s = storage();
+  held.delete(id);
+  if (s) { try { s.removeItem(UNREADABLE_PREFIX + id); } catch (e) { /* nothing kept */ } }
 }
 
 // Save the record (stamps `updated`). Returns '' or a message when it could not be saved.
@@ -89,15 +115,23 @@ export function saveProgress(rec) {
   const text = JSON.stringify(rec);
   const s = storage();
   if (!s) { memory.set(rec.worksheet, text); return problem; }
-  try { s.setItem(PREFIX + rec.worksheet, text); return ''; }
-  catch (e) { memory.set(rec.worksheet, text); return `Progress could not be saved (${e.name || e}).`; }
+  if (held.has(rec.worksheet)) {
+    memory.set(rec.worksheet, text);
+    return `Progress on “${rec.worksheet}” is not saved: the unreadable saved data is kept until you download or discard it.`;
+  }
+  try { s.setItem(PREFIX + rec.worksheet, text); memory.delete(rec.worksheet); return ''; } catch (e) {
+    memory.set(rec.worksheet, text);
+    return isQuota(e)
+      ? `Progress on “${rec.worksheet}” could not be saved: this browser's storage for the lab is full. It lasts until the page is closed; export it to keep it.`
+      : `Progress on “${rec.worksheet}” could not be saved (${e && e.name ? e.name : 'storage error'}); it lasts until the page is closed.`;
+  }
 }
 
 // Forget the progress of worksheet `id`.
 export function clearProgress(id) {
   memory.delete(id);
   const s = storage();
-  if (s) { try { s.removeItem(PREFIX + id); } catch (e) { /* nothing stored */ } }
+  if (s && !held.has(id)) { try { s.removeItem(PREFIX + id); } catch (e) { /* nothing stored */ } }
 }
 
 // Ids of every worksheet with stored progress.
@@ -123,43 +157,32 @@ export function exportDocument(ids = storedIds()) {
   return { format: FORMAT, schema: SCHEMA, exported: new Date().toISOString(), worksheets };
 }
 
-// Parse and validate an export file's text. Returns { ok: true, worksheets: {id: rec} } or
-// { ok: false, message } naming the problem; nothing is written either way.
+// Parse and validate an export file's text (progress-decode.js). Returns { ok: true, worksheets: {id: rec},
+// warnings: [message] } or { ok: false, message, code, field }; nothing is written either way.
 export function parseImport(text) {
-  let doc;
-  try { doc = JSON.parse(text); } catch (e) {
-    return { ok: false, message: `This file is not a progress file: it is not valid JSON (${e.message}).` };
-  }
-  if (!isObj(doc) || doc.format !== FORMAT) {
-    return { ok: false, message: `This file is not a transformlab progress file: "format" must be "${FORMAT}".` };
-  }
-  if (doc.schema !== SCHEMA) {
-    return { ok: false, message: `This progress file has schema ${JSON.stringify(doc.schema)}; this lab reads schema ${SCHEMA}.` };
-  }
-  if (!isObj(doc.worksheets) || Object.keys(doc.worksheets).length === 0) {
-    return { ok: false, message: 'This progress file holds no worksheets ("worksheets" is empty or missing).' };
-  }
-  for (const [id, rec] of Object.entries(doc.worksheets)) {
-    const why = validateRecord(rec, id);
-    if (why) return { ok: false, message: `This progress file is damaged: the entry for “${id}” ${why}.` };
-  }
-  return { ok: true, worksheets: doc.worksheets };
+  const res = decodeImport(text);
+  if (!res.ok) return { ok: false, message: res.error.message, code: res.error.code, field: res.error.field };
+  return { ok: true, worksheets: res.value.worksheets, warnings: res.warnings.map((w) => w.message) };
 }
 
-// Write validated imported records (from parseImport). Returns the ids written.
+// Write validated imported records (from parseImport). Returns { saved: [ids], failed: [{ id, message }] }.
 export function applyImport(worksheets) {
-  const ids = [];
+  const saved = [];
+  const failed = [];
   for (const [id, rec] of Object.entries(worksheets)) {
     const copy = JSON.parse(JSON.stringify(rec));
-    saveProgress(copy);
-    ids.push(id);
+    const msg = saveProgress(copy);
+    if (msg) failed.push({ id, message: msg }); else saved.push(id);
   }
-  return ids;
+  return { saved, failed };
 }
 
 // Offer `doc` as a downloaded JSON file (an <a download> with a blob: URL; allowed by the CSP).
-export function downloadJson(doc, filename) {
-  const blob = new Blob([JSON.stringify(doc, null, 2) + '\n'], { type: 'application/json' });
+export function downloadJson(doc, filename) { downloadText(JSON.stringify(doc, null, 2) + '\n', filename); }
+
+// Offer `text` as a downloaded file (as it is: the unreadable data is given back unchanged).
+export function downloadText(text, filename) {
+  const blob = new Blob([text], { type: 'application/json' });
   const url = URL.createObjectURL(blob);
   const a = document.createElement('a');
   a.href = url;

@@ -193,6 +193,8 @@ export class StepView {
     const res = parseJson(p.core.wsCheck(p.text, p.rec.seed, i, JSON.stringify(payload), wrongBefore));
     if (!res.ok) { this.say([`This answer could not be checked: ${coreError(res)}`], 'bad'); return; }
     const v = readVerdict(res);
+    // a saved `correct` (from storage or an imported file) is only trusted when the core agrees again
+    if (replay && s.correct && !v.solved) { s.correct = false; p.save(); }
     if (!replay && addsAttempt(v)) {
       s.attempts += 1;
       s.answer = answer;
