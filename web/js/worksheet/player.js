@@ -102,6 +102,10 @@ class Player {
     notes.push(...fitted.notes);
     const problem = progress.storageProblem();
     if (problem) notes.push(problem);
+    if (!this.unreadable && progress.unreadableData(this.id) !== null) {
+      this.unreadable = true;
+      notes.push(`Earlier saved progress of “${this.id}” could not be read; it is kept until you download or discard it.`);
+    }
 
     // seed from the link (wins over stored progress: an instructor's link names the variant)
     if (this.params.has('seed')) {

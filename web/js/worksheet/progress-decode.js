@@ -236,6 +236,10 @@ export function decodeImport(t) {
         if (e instanceof Bad) e.error.message = `This progress file is damaged: the entry for “${id}”: ${e.error.message}.`;
         throw e;
       }
+      const size = JSON.stringify(worksheets[id]).length;
+      if (size > LIMITS.MAX_RECORD_CHARS) {
+        fail(ERR.TOO_LARGE, `worksheets.${id}`, `This progress file is damaged: the entry for “${id}” is ${size} characters long; this lab keeps at most ${LIMITS.MAX_RECORD_CHARS} per worksheet.`);
+      }
       for (const x of w) warnings.push(Object.assign(x, { worksheet: id, message: `${id}: ${x.message}` }));
     }
     return { ok: true, value: { worksheets }, warnings };

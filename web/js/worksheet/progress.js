@@ -36,6 +36,8 @@ function storage() {
     s.removeItem(probe);
     return s;
   } catch (e) {
+    // full: still readable, and every save says when it fails
+    if (isQuota(e)) { try { return window.localStorage; } catch (e2) { /* fall through */ } }
     problem = isQuota(e)
       ? 'This browser\'s storage for the lab is full: progress lasts until the page is closed (export it to keep it).'
       : `Progress cannot be saved in this browser (${e && e.name ? e.name : 'no storage'}); it lasts until the page is closed.`;
