@@ -41,6 +41,35 @@ bool fit_drawing_buffer(const GlContext& ctx, int& width, int& height) {
     return true;
 }
 
+void ContextWatch::start(const std::string& selector, std::function<void()> on_restored) {
+    stop();
+    selector_ = selector;
+    on_restored_ = std::move(on_restored);
+    emscripten_set_webglcontextlost_callback(selector_.c_str(), this, EM_FALSE, &ContextWatch::lost_cb);
+    emscripten_set_webglcontextrestored_callback(selector_.c_str(), this, EM_FALSE, &ContextWatch::restored_cb);
+    active_ = true;
+}
+
+void ContextWatch::stop() {
+    if (!active_) return;
+    emscripten_set_webglcontextlost_callback(selector_.c_str(), nullptr, EM_FALSE, nullptr);
+    emscripten_set_webglcontextrestored_callback(selector_.c_str(), nullptr, EM_FALSE, nullptr);
+    active_ = false;
+}
+
+EM_BOOL ContextWatch::lost_cb(int, const void*, void* self) {
+    static_cast<ContextWatch*>(self)->lost_ = true;
+    return EM_TRUE;   // preventDefault: ask for the context back
+}
+
+EM_BOOL ContextWatch::restored_cb(int, const void*, void* self) {
+    auto* w = static_cast<ContextWatch*>(self);
+    w->lost_ = false;
+    ++w->restores_;
+    if (w->on_restored_) w->on_restored_();
+    return EM_TRUE;
+}
+
 static GLuint compile(GLenum type, const char* src, std::string& error) {
     GLuint s = glCreateShader(type);
     glShaderSource(s, 1, &src, nullptr);

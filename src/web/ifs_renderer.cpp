@@ -1,6 +1,8 @@
 // ifs_renderer.cpp — see ifs_renderer.hpp.
 #include "ifs_renderer.hpp"
 
+#include <algorithm>
+
 #include "shaders.hpp"
 
 namespace tl::web {
@@ -9,6 +11,18 @@ namespace tl::web {
 IfsImageRenderer::IfsImageRenderer(const std::string& selector) {
     ctx_ = create_context(selector, false);
     if (!ctx_.ok()) { error_ = "WebGL2 is not available on " + selector; return; }
+    init_gl();
+    watch_.start(selector, [this] {   // context restored: new objects, the last image again, redraw
+        program_ = texture_ = vao_ = 0;
+        tex_w_ = tex_h_ = 0;
+        error_.clear();
+        init_gl();
+        if (!pixels_.empty()) upload_gl(pixels_.data(), pixels_w_, pixels_h_);
+        draw();
+    });
+}
+
+void IfsImageRenderer::init_gl() {
     ctx_.make_current();
     program_ = make_program(shaders::ifs_quad_vs, shaders::ifs_quad_fs, error_);
     if (!program_) return;
@@ -24,6 +38,7 @@ IfsImageRenderer::IfsImageRenderer(const std::string& selector) {
 }
 
 IfsImageRenderer::~IfsImageRenderer() {
+    watch_.stop();
     if (!ctx_.ok()) return;
     ctx_.make_current();
     if (texture_) glDeleteTextures(1, &texture_);
@@ -41,6 +56,14 @@ void IfsImageRenderer::fit(int& width, int& height) {
 
 void IfsImageRenderer::upload(const std::uint8_t* rgba, int width, int height) {
     if (!ok() || width <= 0 || height <= 0 || !rgba) return;
+    pixels_.assign(rgba, rgba + static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+    pixels_w_ = width;
+    pixels_h_ = height;
+    upload_gl(rgba, width, height);
+}
+
+void IfsImageRenderer::upload_gl(const std::uint8_t* rgba, int width, int height) {
+    if (!ok()) return;
     ctx_.make_current();
     glBindTexture(GL_TEXTURE_2D, texture_);
     if (width != tex_w_ || height != tex_h_) {
@@ -74,6 +97,22 @@ void IfsImageRenderer::draw() {
 Ifs3dRenderer::Ifs3dRenderer(const std::string& selector) {
     ctx_ = create_context(selector, true);
     if (!ctx_.ok()) { error_ = "WebGL2 is not available on " + selector; return; }
+    init_gl();
+    watch_.start(selector, [this] {   // context restored: new objects, the kept data again, redraw
+        points_program_ = cubes_program_ = points_vao_ = points_vbo_ = 0;
+        for (MeshSlot& m : mesh_) m = MeshSlot{};
+        error_.clear();
+        init_gl();
+        upload_points();
+        const bool had_ranges = ranges_set_;
+        upload_mesh(0);
+        upload_mesh(1);
+        ranges_set_ = had_ranges;
+        if (drawn_) draw(last_view_, last_proj_);
+    });
+}
+
+void Ifs3dRenderer::init_gl() {
     ctx_.make_current();
     points_program_ = make_program(shaders::ifs_points3d_vs, shaders::ifs_points3d_fs, error_);
     cubes_program_ = make_program(shaders::ifs_cubes_vs, shaders::ifs_cubes_fs, error_);
@@ -109,6 +148,7 @@ Ifs3dRenderer::Ifs3dRenderer(const std::string& selector) {
 }
 
 Ifs3dRenderer::~Ifs3dRenderer() {
+    watch_.stop();
     if (!ctx_.ok()) return;
     ctx_.make_current();
     GLuint buffers[5] = {points_vbo_, mesh_[0].vbo, mesh_[0].ebo, mesh_[1].vbo, mesh_[1].ebo};
@@ -129,31 +169,50 @@ void Ifs3dRenderer::fit(int& width, int& height) {
 
 void Ifs3dRenderer::set_points(const std::vector<float>& xyzm, int map_count) {
     if (!ok()) return;
+    points_ = xyzm;
+    map_count_ = map_count > 0 ? map_count : 1;
+    upload_points();
+}
+
+void Ifs3dRenderer::upload_points() {
+    point_count_ = static_cast<int>(points_.size() / 4);
+    if (!ok()) return;
     ctx_.make_current();
     glBindBuffer(GL_ARRAY_BUFFER, points_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, xyzm.size() * sizeof(float), xyzm.data(), GL_STATIC_DRAW);
-    point_count_ = static_cast<int>(xyzm.size() / 4);
-    map_count_ = map_count > 0 ? map_count : 1;
+    glBufferData(GL_ARRAY_BUFFER, points_.size() * sizeof(float), points_.data(), GL_STATIC_DRAW);
 }
 
 void Ifs3dRenderer::set_mesh(int slot, const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices,
                              int map_count) {
     if (!ok()) return;
+    const int k = slot == 1 ? 1 : 0;
+    mesh_vertices_[k] = vertices;
+    mesh_indices_[k] = indices;
+    map_count_ = map_count > 0 ? map_count : 1;
+    upload_mesh(k);
+}
+
+void Ifs3dRenderer::upload_mesh(int k) {
+    MeshSlot& m = mesh_[k];
+    const std::vector<float>& vertices = mesh_vertices_[k];
+    const std::vector<std::uint32_t>& indices = mesh_indices_[k];
+    m.index_count = static_cast<int>(indices.size());
+    ranges_set_ = false;
+    if (!ok()) return;
     ctx_.make_current();
-    MeshSlot& m = mesh_[slot == 1 ? 1 : 0];
     glBindVertexArray(m.vao);   // the element buffer binding belongs to the VAO
     glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
     glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
-    m.index_count = static_cast<int>(indices.size());
-    ranges_set_ = false;
-    map_count_ = map_count > 0 ? map_count : 1;
 }
 
 void Ifs3dRenderer::draw(const float* view, const float* proj) {
     if (!ok()) return;
+    if (view != last_view_) std::copy(view, view + 16, last_view_);
+    if (proj != last_proj_) std::copy(proj, proj + 16, last_proj_);
+    drawn_ = true;
     ctx_.make_current();
     glViewport(0, 0, fb_w_, fb_h_);
     glClearColor(0.98f, 0.98f, 0.97f, 1.0f);

@@ -36,12 +36,17 @@ public:
     void fit(int& width, int& height);
     void upload(const std::uint8_t* rgba, int width, int height);  // replaces the texture
     void draw();                                                    // one quad
+    bool context_lost() const { return watch_.lost(); }
 
 private:
+    void init_gl();                                                 // again after a context loss
+    void upload_gl(const std::uint8_t* rgba, int width, int height);
     GlContext ctx_;
+    ContextWatch watch_;
+    std::vector<std::uint8_t> pixels_;   // the last image, to upload again after a context loss
     GLuint program_ = 0, texture_ = 0, vao_ = 0;
     GLint u_image_ = -1;
-    int tex_w_ = 0, tex_h_ = 0, fb_w_ = 1, fb_h_ = 1;
+    int tex_w_ = 0, tex_h_ = 0, fb_w_ = 1, fb_h_ = 1, pixels_w_ = 0, pixels_h_ = 0;
     std::string error_;
 };
 
@@ -70,9 +75,20 @@ public:
     // Draw with column-major float matrices (GLM layout).
     void draw(const float* view, const float* proj);
     int point_count() const { return point_count_; }
+    bool context_lost() const { return watch_.lost(); }
 
 private:
+    void init_gl();                      // programs, VAOs, buffers (again after a context loss)
+    void upload_points();
+    void upload_mesh(int slot);
     GlContext ctx_;
+    ContextWatch watch_;
+    // what was uploaded last, kept to upload again after a context loss, and the last camera
+    std::vector<float> points_;
+    std::vector<float> mesh_vertices_[2];
+    std::vector<std::uint32_t> mesh_indices_[2];
+    float last_view_[16] = {}, last_proj_[16] = {};
+    bool drawn_ = false;
     GLuint points_program_ = 0, cubes_program_ = 0;
     GLuint points_vao_ = 0, points_vbo_ = 0;
     struct MeshSlot {

@@ -82,6 +82,18 @@ static std::array<float, 4> color_or(const std::string& s, std::array<float, 4> 
 Plot2D::Plot2D(std::string selector) {
     ctx_ = create_context(selector, true);
     if (!ctx_.ok()) { error_ = "WebGL2 is not available on " + selector; return; }
+    init_gl();
+    // after a context loss the GL objects are made again and the scene (items_, kept here) redrawn
+    watch_.start(selector, [this] {
+        if (!ctx_.ok()) return;
+        program_ = vao_ = vbo_ = 0;   // the old names died with the old context
+        error_.clear();
+        init_gl();
+        render();
+    });
+}
+
+void Plot2D::init_gl() {
     ctx_.make_current();
     program_ = make_program(shaders::plot_vs, shaders::plot_fs, error_);
     if (!program_) return;
@@ -106,6 +118,7 @@ Plot2D::Plot2D(std::string selector) {
 Plot2D::~Plot2D() { destroy(); }
 
 void Plot2D::destroy() {
+    watch_.stop();
     if (!ctx_.ok()) return;
     ctx_.make_current();
     if (vbo_) glDeleteBuffers(1, &vbo_);
@@ -477,6 +490,7 @@ EMSCRIPTEN_BINDINGS(tl_plot2d) {
     emscripten::class_<Plot2D>("Plot2D")
         .constructor<std::string>()
         .function("ok", &Plot2D::ok)
+        .function("contextLost", &Plot2D::contextLost)
         .function("error", &Plot2D::error)
         .function("destroy", &Plot2D::destroy)
         .function("setView", &Plot2D::setView)

@@ -47,6 +47,7 @@ public:
     Plot2D& operator=(const Plot2D&) = delete;
 
     bool ok() const { return ctx_.ok() && program_ != 0; }
+    bool contextLost() const { return watch_.lost(); }
     std::string error() const { return error_; }
     void destroy();
 
@@ -81,6 +82,7 @@ private:
     };
     struct H { double x, y, w; };   // homogeneous point in drawing-buffer pixel space
 
+    void init_gl();        // program, VAO, VBO in the current context (again after a context loss)
     void fit_view();
     H to_pixel_h(const Mat3& m, Vec2 p) const;              // world point mapped by m -> pixel homogeneous
     void segment_h(H a, H b, double half, const Rgba& c, bool dashed, bool joints);
@@ -96,6 +98,7 @@ private:
     GLuint program_ = 0, vao_ = 0, vbo_ = 0;
     GLint u_size_ = -1, u_dash_ = -1;
     std::string error_;
+    ContextWatch watch_;
     std::vector<Item> items_;
     std::vector<float> verts_;
     Rgba background_{1, 1, 1, 1};

@@ -69,5 +69,29 @@ async function route() {
   window.transformlabReady = true;
 }
 
+// WebGL context loss (GPU reset, or WEBGL_lose_context): the C++ renderers (gl_util.hpp ContextWatch)
+// prevent the default, make their GL objects again on `webglcontextrestored` and redraw from the state
+// they keep; the page says so on the figure meanwhile. The events do not bubble: listen in the capture
+// phase, which reaches every canvas of every view.
+export const CONTEXT_LOST_TEXT = 'The graphics of this figure were lost (the browser reset the graphics card). '
+  + 'It is drawn again as soon as the browser gives them back; your inputs are kept.';
+document.addEventListener('webglcontextlost', (e) => {
+  const canvas = e.target;
+  if (!(canvas instanceof HTMLCanvasElement)) return;
+  e.preventDefault();
+  if (canvas.nextElementSibling && canvas.nextElementSibling.classList.contains('gl-lost-notice')) return;
+  const note = document.createElement('p');
+  note.className = 'gl-lost-notice';
+  note.setAttribute('role', 'status');
+  note.textContent = CONTEXT_LOST_TEXT;
+  canvas.after(note);
+}, true);
+document.addEventListener('webglcontextrestored', (e) => {
+  const canvas = e.target;
+  if (!(canvas instanceof HTMLCanvasElement)) return;
+  const note = canvas.nextElementSibling;
+  if (note && note.classList.contains('gl-lost-notice')) note.remove();
+}, true);
+
 window.addEventListener('hashchange', route);
 route();
