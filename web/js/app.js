@@ -5,6 +5,7 @@
 // When the view is mounted, window.transformlabReady becomes true and window.transformlabRoutedHash
 // names the hash it was mounted for (the browser tests wait for both after a hash-only navigation).
 import { loadCore } from './wasm.js';
+import { decodeHash, FIGURE_PARAMS } from './hash-params.js';
 
 const FIGURES = {
   compose: './compose.js',
@@ -29,6 +30,9 @@ export function parseHash(hash = location.hash) {
   return new URLSearchParams(hash.replace(/^#/, ''));
 }
 
+// Every figure of FIGURES has its parameters listed in hash-params.js (checked once at start).
+for (const f of Object.keys(FIGURES)) if (!FIGURE_PARAMS[f]) console.error(`hash-params.js does not list the parameters of “${f}”`);
+
 function showMessage(text) {
   message.textContent = text;
   message.hidden = !text;
@@ -37,18 +41,15 @@ function showMessage(text) {
 async function route() {
   window.transformlabReady = false;
   const routedHash = location.hash;  // views may rewrite the hash (replaceState) once mounted
-  const params = parseHash(routedHash);
+  // hash-params.js decodes the link: bad values are left out (the view uses its default) and each
+  // problem is said here, naming the parameter and what is used instead
+  const decoded = decodeHash(routedHash);
+  const { view: kind, name } = decoded.value;
+  const params = new URLSearchParams(decoded.value.params);
   let modulePath = HOME;
-  showMessage('');
-  if (params.has('fig')) {
-    const name = params.get('fig');
-    if (Object.prototype.hasOwnProperty.call(FIGURES, name)) modulePath = FIGURES[name];
-    else showMessage(`There is no figure called “${name}”. Known figures: ${Object.keys(FIGURES).join(', ')}. Showing the home page.`);
-  } else if (params.has('ws')) {
-    modulePath = WORKSHEETS;
-  } else if ([...params.keys()].length > 0) {
-    showMessage(`The link “${location.hash}” names nothing known: use #fig=<figure> or #ws=<worksheet>. Showing the home page.`);
-  }
+  if (kind === 'figure' && Object.prototype.hasOwnProperty.call(FIGURES, name)) modulePath = FIGURES[name];
+  else if (kind === 'worksheet') modulePath = WORKSHEETS;
+  showMessage(decoded.problems.map((p) => p.message).join(' '));
   try {
     const [core, mod] = await Promise.all([loadCore(), import(modulePath)]);
     if (current && current.unmount) current.unmount();
@@ -67,6 +68,30 @@ async function route() {
   window.transformlabRoutedHash = routedHash;  // which hash the mounted view was mounted for
   window.transformlabReady = true;
 }
+
+// WebGL context loss (GPU reset, or WEBGL_lose_context): the C++ renderers (gl_util.hpp ContextWatch)
+// prevent the default, make their GL objects again on `webglcontextrestored` and redraw from the state
+// they keep; the page says so on the figure meanwhile. The events do not bubble: listen in the capture
+// phase, which reaches every canvas of every view.
+export const CONTEXT_LOST_TEXT = 'The graphics of this figure were lost (the browser reset the graphics card). '
+  + 'It is drawn again as soon as the browser gives them back; your inputs are kept.';
+document.addEventListener('webglcontextlost', (e) => {
+  const canvas = e.target;
+  if (!(canvas instanceof HTMLCanvasElement)) return;
+  e.preventDefault();
+  if (canvas.nextElementSibling && canvas.nextElementSibling.classList.contains('gl-lost-notice')) return;
+  const note = document.createElement('p');
+  note.className = 'gl-lost-notice';
+  note.setAttribute('role', 'status');
+  note.textContent = CONTEXT_LOST_TEXT;
+  canvas.after(note);
+}, true);
+document.addEventListener('webglcontextrestored', (e) => {
+  const canvas = e.target;
+  if (!(canvas instanceof HTMLCanvasElement)) return;
+  const note = canvas.nextElementSibling;
+  if (note && note.classList.contains('gl-lost-notice')) note.remove();
+}, true);
 
 window.addEventListener('hashchange', route);
 route();
