@@ -66,6 +66,9 @@ constexpr size_t kMaxAdaptivePieces = 3000000;  // adaptive deterministic pieces
 constexpr int kMaxPlanes = 12;               // per-map colour planes (more maps fold into the last one)
 constexpr int kMaxImageSide = 8192;          // PNG export
 constexpr uint64_t kAdaptiveBoundsPoints = 100000;  // chaos-game points of the adaptive start box estimate
+// The largest .ifs text the page hands to the reader (file picker, paste, drop; 2D and 3D): the page
+// refuses a bigger one before reading it, naming both sizes. Read by the page through ifsLimits().
+constexpr double kMaxImportBytes = 4.0 * 1024 * 1024;
 
 // ---- 1. Marshalling helpers ------------------------------------------------------------------------
 using tl::json_text;
@@ -128,6 +131,41 @@ std::string ifs_bench_one_walker(const val& rows, int dim, double n, double xmin
 // frameView(xmin, xmax, ymin, ymax, w, h, margin) -> the core's frame_view as bounds_json
 std::string ifs_frame_view(double xmin, double xmax, double ymin, double ymax, int w, int h, double margin) {
     return json_text(tl::bounds_json(tl::frame_view(tl::Bounds2{xmin, xmax, ymin, ymax}, std::max(1, w), std::max(1, h), margin)));
+}
+
+// ifsLimits() -> the caps the page checks before calling the core, so the page never repeats a number:
+// { max_import_bytes, max_cubes, coarse_above, max_2d_pieces }
+std::string ifs_limits() {
+    return json_text(json{{"max_import_bytes", kMaxImportBytes}, {"max_cubes", kMaxCubes},
+                          {"coarse_above", kCoarseAbove}, {"max_2d_pieces", kMax2dPieces}});
+}
+
+// The 2D lab's framing of an IFS: the attractor's bounds (chaos game), grown to include the unit square
+// and every map's image of it (the handles), framed to w×h. Shared by IfsLab2D::frame and the worker
+// (ifsFrame), so a slow estimate can run off the page thread.
+tl::Bounds2 frame_2d(const tl::Ifs& ifs, int w, int h, bool include_handles) {
+    auto b = tl::attractor_bounds(ifs, 60000, 3);
+    tl::Bounds2 box = b.ok() ? b.value() : tl::Bounds2{0, 1, 0, 1};
+    if (include_handles) {
+        auto grow = [&](tl::Vec2 q) {
+            if (!std::isfinite(q.x) || !std::isfinite(q.y)) return;
+            box.xmin = std::min(box.xmin, q.x); box.xmax = std::max(box.xmax, q.x);
+            box.ymin = std::min(box.ymin, q.y); box.ymax = std::max(box.ymax, q.y);
+        };
+        for (const auto& c : tl::unit_square()) {
+            grow(c);
+            for (const auto& m : ifs.maps) grow(m.apply(c));
+        }
+    }
+    if (!(box.width() > 1e-9)) { box.xmin -= 0.5; box.xmax += 0.5; }
+    if (!(box.height() > 1e-9)) { box.ymin -= 0.5; box.ymax += 0.5; }
+    return tl::frame_view(box, w, h, 0.06);
+}
+// ifsFrame(rows, mode, w, h) -> bounds_json of frame_2d (with the handles), or a failure
+std::string ifs_frame(const val& rows, const std::string& mode, int w, int h) {
+    auto r = ifs_from_rows(rows, 2, mode);
+    if (!r.ok()) return failure(r.err());
+    return json_text(tl::bounds_json(frame_2d(r.value(), std::clamp(w, 1, 4096), std::clamp(h, 1, 4096), true)));
 }
 
 // Lab map colours (the palette of colour-by-map) as a JSON array of CSS strings, so the SVG overlay matches.
@@ -220,22 +258,7 @@ public:
     std::string frame(bool include_handles) {
         if (!has_ifs_) return failure("no IFS");
         fit();
-        auto b = tl::attractor_bounds(ifs_, 60000, 3);
-        tl::Bounds2 box = b.ok() ? b.value() : tl::Bounds2{0, 1, 0, 1};
-        if (include_handles) {
-            auto grow = [&](tl::Vec2 q) {
-                if (!std::isfinite(q.x) || !std::isfinite(q.y)) return;
-                box.xmin = std::min(box.xmin, q.x); box.xmax = std::max(box.xmax, q.x);
-                box.ymin = std::min(box.ymin, q.y); box.ymax = std::max(box.ymax, q.y);
-            };
-            for (const auto& c : tl::unit_square()) {
-                grow(c);
-                for (const auto& m : ifs_.maps) grow(m.apply(c));
-            }
-        }
-        if (!(box.width() > 1e-9)) { box.xmin -= 0.5; box.xmax += 0.5; }
-        if (!(box.height() > 1e-9)) { box.ymin -= 0.5; box.ymax += 0.5; }
-        view_ = tl::frame_view(box, width_, height_, 0.06);
+        view_ = frame_2d(ifs_, width_, height_, include_handles);
         reset_histogram();
         return json_text(tl::bounds_json(view_));
     }
@@ -412,6 +435,96 @@ private:
     uint64_t seed_ = 1;
 };
 
+// ---- 4b. The 3D cube meshes (shared by IfsLab3D and the worker's IfsMeshJob) ---------------------------
+// The camera box of a 3D IFS (chaos-game estimate, a flat attractor still gets a visible box).
+tl::Result<tl::Bounds3> box_3d(const tl::Ifs& ifs) {
+    auto box = tl::attractor_bounds3(ifs, 100000, 5);
+    if (!box.ok()) return box;
+    tl::Bounds3 b = box.value();
+    for (int k = 0; k < 3; ++k)
+        if (b.hi[k] - b.lo[k] < 1e-6) { b.lo[k] -= 0.005; b.hi[k] += 0.005; }
+    return b;
+}
+// Level k as meshes[0]; above kCoarseAbove pieces also level k-1 as meshes[1] (coarse_level, else -1).
+tl::Result<int> build_meshes(const tl::Ifs& ifs, const tl::Bounds3& box, int level, tl::CubeMesh (&meshes)[2]) {
+    auto pieces = tl::level_pieces(ifs, level, kMaxCubes);
+    if (!pieces.ok()) return pieces.err();
+    // started from the exact invariant box where it confirms the estimate, so that neighbouring
+    // pieces share whole faces (Menger); otherwise from the estimated box (3D fern)
+    const tl::Bounds3 start = tl::cube_start_box(ifs, box);
+    meshes[0] = tl::build_cube_mesh(pieces.value(), start);
+    meshes[1] = tl::CubeMesh{};
+    if (pieces.value().size() > kCoarseAbove && level > 0) {
+        auto coarser = tl::level_pieces(ifs, level - 1, kMaxCubes);
+        if (coarser.ok()) { meshes[1] = tl::build_cube_mesh(coarser.value(), start); return level - 1; }
+    }
+    return -1;
+}
+// A mesh crosses between threads as four typed arrays: vertices (float), indices (uint32), a header
+// (double: pieces, faces_total, faces_hidden, faces_visible, quads, then per group axis, side,
+// first_quad, quads, planes count) and the groups' planes (double, concatenated).
+std::vector<double> mesh_header(const tl::CubeMesh& m) {
+    std::vector<double> h{double(m.pieces), double(m.faces_total), double(m.faces_hidden), double(m.faces_visible), double(m.quads)};
+    for (const auto& g : m.groups)
+        h.insert(h.end(), {double(g.axis), double(g.side), double(g.first_quad), double(g.quads), double(g.planes.size())});
+    return h;
+}
+std::vector<double> mesh_planes(const tl::CubeMesh& m) {
+    std::vector<double> p;
+    for (const auto& g : m.groups) p.insert(p.end(), g.planes.begin(), g.planes.end());
+    return p;
+}
+tl::CubeMesh mesh_from(const val& vertices, const val& indices, const val& header, const val& planes) {
+    tl::CubeMesh m;
+    m.vertices = emscripten::convertJSArrayToNumberVector<float>(vertices);
+    m.indices = emscripten::convertJSArrayToNumberVector<uint32_t>(indices);
+    const auto h = emscripten::convertJSArrayToNumberVector<double>(header);
+    const auto p = emscripten::convertJSArrayToNumberVector<double>(planes);
+    if (h.size() < 5) return m;
+    m.pieces = size_t(h[0]); m.faces_total = size_t(h[1]); m.faces_hidden = size_t(h[2]);
+    m.faces_visible = size_t(h[3]); m.quads = size_t(h[4]);
+    size_t at = 0;
+    for (size_t i = 5; i + 5 <= h.size(); i += 5) {
+        tl::CubeMeshGroup g;
+        g.axis = int(h[i]); g.side = int(h[i + 1]); g.first_quad = size_t(h[i + 2]); g.quads = size_t(h[i + 3]);
+        const size_t n = std::min(size_t(h[i + 4]), p.size() - std::min(at, p.size()));
+        g.planes.assign(p.begin() + long(at), p.begin() + long(at + n));
+        at += n;
+        m.groups.push_back(std::move(g));
+    }
+    return m;
+}
+
+// IfsMeshJob (no GL): what the worker runs for a big cube level. build(rows, mode, level) ->
+// cube_mesh_json (or the cap's failure); part(slot, k) -> a view of mesh `slot`'s k-th array
+// (0 vertices, 1 indices, 2 header, 3 planes) to copy out and transfer.
+class IfsMeshJob {
+public:
+    std::string build(const val& rows, const std::string& mode, int level) {
+        const double t0 = emscripten_get_now();
+        auto r = ifs_from_rows(rows, 3, mode);
+        if (!r.ok()) return failure(r.err());
+        auto box = box_3d(r.value());
+        if (!box.ok()) return failure(box.err());
+        auto coarse = build_meshes(r.value(), box.value(), level, meshes_);
+        if (!coarse.ok()) return failure(coarse.err());
+        header_[0] = mesh_header(meshes_[0]); header_[1] = mesh_header(meshes_[1]);
+        planes_[0] = mesh_planes(meshes_[0]); planes_[1] = mesh_planes(meshes_[1]);
+        return json_text(tl::cube_mesh_json(meshes_[0], coarse.value(), meshes_[1], emscripten_get_now() - t0));
+    }
+    val part(int slot, int k) {
+        const int s = slot == 1 ? 1 : 0;
+        if (k == 0) return val(emscripten::typed_memory_view(meshes_[s].vertices.size(), meshes_[s].vertices.data()));
+        if (k == 1) return val(emscripten::typed_memory_view(meshes_[s].indices.size(), meshes_[s].indices.data()));
+        if (k == 2) return val(emscripten::typed_memory_view(header_[s].size(), header_[s].data()));
+        return val(emscripten::typed_memory_view(planes_[s].size(), planes_[s].data()));
+    }
+
+private:
+    tl::CubeMesh meshes_[2];
+    std::vector<double> header_[2], planes_[2];
+};
+
 // ---- 5. IfsLab3D ------------------------------------------------------------------------------------------
 class IfsLab3D {
 public:
@@ -425,12 +538,10 @@ public:
         if (!r.ok()) return failure(r.err());
         std::string info = json_text(tl::ifs_info_json(r.value()));
         if (!tl::validate(r.value()).ok()) return info;
-        auto box = tl::attractor_bounds3(r.value(), 100000, 5);
+        auto box = box_3d(r.value());
         if (!box.ok()) return failure(box.err());
         ifs_ = r.value();
         box_ = box.value();
-        for (int k = 0; k < 3; ++k)            // a flat attractor still gets a visible box
-            if (box_.hi[k] - box_.lo[k] < 1e-6) { box_.lo[k] -= 0.005; box_.hi[k] += 0.005; }
         has_ifs_ = true;
         const glm::dvec3 c = (box_.lo + box_.hi) * 0.5;
         const double radius = glm::length(box_.hi - box_.lo) * 0.5;
@@ -466,26 +577,21 @@ public:
     std::string setCubes(int level) {
         if (!has_ifs_) return failure("no IFS");
         const double t0 = emscripten_get_now();
-        auto pieces = tl::level_pieces(ifs_, level, kMaxCubes);
-        if (!pieces.ok()) return failure(pieces.err());
-        // started from the exact invariant box where it confirms the estimate, so that neighbouring
-        // pieces share whole faces (Menger); otherwise from the estimated box (3D fern)
-        const tl::Bounds3 start = tl::cube_start_box(ifs_, box_);
-        mesh_[0] = tl::build_cube_mesh(pieces.value(), start);
-        renderer_.set_mesh(0, mesh_[0].vertices, mesh_[0].indices, int(ifs_.maps.size()));
-        coarse_level_ = -1;
-        mesh_[1] = tl::CubeMesh{};
-        if (pieces.value().size() > kCoarseAbove && level > 0) {
-            auto coarser = tl::level_pieces(ifs_, level - 1, kMaxCubes);
-            if (coarser.ok()) {
-                mesh_[1] = tl::build_cube_mesh(coarser.value(), start);
-                renderer_.set_mesh(1, mesh_[1].vertices, mesh_[1].indices, int(ifs_.maps.size()));
-                coarse_level_ = level - 1;
-            }
-        }
-        renderer_.use_mesh(0);
-        renderer_.show_points(false);
-        return json_text(tl::cube_mesh_json(mesh_[0], coarse_level_, mesh_[1], emscripten_get_now() - t0));
+        tl::CubeMesh meshes[2];
+        auto coarse = build_meshes(ifs_, box_, level, meshes);
+        if (!coarse.ok()) return failure(coarse.err());
+        mesh_[0] = std::move(meshes[0]);
+        mesh_[1] = std::move(meshes[1]);
+        return use_meshes(coarse.value(), emscripten_get_now() - t0);
+    }
+    // The meshes a worker built (IfsMeshJob.part arrays) for the current IFS: setMesh(0, …), then
+    // setMesh(1, …) (empty arrays: none), then useMeshes(coarse_level, build_ms) -> cube_mesh_json.
+    void setMesh(int slot, const val& vertices, const val& indices, const val& header, const val& planes) {
+        mesh_[slot == 1 ? 1 : 0] = mesh_from(vertices, indices, header, planes);
+    }
+    std::string useMeshes(int coarse_level, double build_ms) {
+        if (!has_ifs_) return failure("no IFS");
+        return use_meshes(mesh_[1].quads > 0 ? coarse_level : -1, build_ms);
     }
     // Draw the coarser level (while the camera moves) or the chosen one; false when there is none.
     bool setCoarse(bool coarse) {
@@ -520,6 +626,15 @@ public:
     }
 
 private:
+    std::string use_meshes(int coarse_level, double build_ms) {
+        renderer_.set_mesh(0, mesh_[0].vertices, mesh_[0].indices, int(ifs_.maps.size()));
+        coarse_level_ = coarse_level;
+        if (coarse_level_ >= 0) renderer_.set_mesh(1, mesh_[1].vertices, mesh_[1].indices, int(ifs_.maps.size()));
+        renderer_.use_mesh(0);
+        renderer_.show_points(false);
+        return json_text(tl::cube_mesh_json(mesh_[0], coarse_level_, mesh_[1], build_ms));
+    }
+
     tl::web::Ifs3dRenderer renderer_;
     tl::Ifs ifs_;
     tl::Bounds3 box_;
@@ -543,6 +658,13 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
     function("ifsBenchOneWalker", &ifs_bench_one_walker);
     function("ifsMapColours", &ifs_map_colours);
     function("ifsFrameView", &ifs_frame_view);
+    function("ifsFrame", &ifs_frame);
+    function("ifsLimits", &ifs_limits);
+
+    class_<IfsMeshJob>("IfsMeshJob")
+        .constructor<>()
+        .function("build", &IfsMeshJob::build)
+        .function("part", &IfsMeshJob::part);
 
     class_<IfsChaosJob>("IfsChaosJob")
         .constructor<>()
@@ -594,6 +716,8 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("setIfs", &IfsLab3D::setIfs)
         .function("setPoints", &IfsLab3D::setPoints)
         .function("setCubes", &IfsLab3D::setCubes)
+        .function("setMesh", &IfsLab3D::setMesh)
+        .function("useMeshes", &IfsLab3D::useMeshes)
         .function("setCoarse", &IfsLab3D::setCoarse)
         .function("sentTriangles", &IfsLab3D::sentTriangles)
         .function("showPoints", &IfsLab3D::showPoints)

@@ -5,7 +5,15 @@
 //   addImported(entries, source)          imported entries (replacing same-named earlier imports)
 //   allEntries(dim)                       library + imported entries of that dimension
 //   findEntry(name, dim)                  by name: case-insensitive, ignoring spaces/_/-, or an alias
+//   ifsLimits(core)                       the caps the core states (ifsLimits in bindings_ifs.cpp), read once
+//   importSizeError(core, bytes, source)  null, or the message refusing an .ifs text of that many bytes
+//   textBytes(text)                       the UTF-8 size of a string (what the core would be handed)
+//   parseImport(core, task, text)         the core's reading of an .ifs text, off the page thread when a
+//                                         worker is there (IfsTask): { ok, entries, … } or { cancelled }
+// Every way text gets in (file picker, paste, drop; 2D and 3D) checks importSizeError before the text
+// reaches the core: one limit, max_import_bytes, stated by the core.
 import { fromCore } from './core-json.js';
+import { fmtBytes } from './ifs/format.js';
 
 export const LIBRARY_FILES = ['worksheets/ifs/classic.ifs', 'worksheets/ifs/classic3d.ifs'];
 
@@ -68,4 +76,36 @@ export function findEntry(name, dim, { prefix = true } = {}) {
 export function displayName(name) {
   const s = String(name).replace(/[_-]+/g, ' ').trim();
   return s.charAt(0).toUpperCase() + s.slice(1);
+}
+
+let limits = null;
+export function ifsLimits(core) {
+  if (!limits) limits = fromCore(core.ifsLimits());
+  return limits;
+}
+
+// UTF-8 bytes of a string without building the bytes (a surrogate pair is 4, other units 1..3).
+export function textBytes(text) {
+  let n = 0;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c < 0x80) n += 1;
+    else if (c < 0x800) n += 2;
+    else if (c >= 0xd800 && c < 0xdc00 && i + 1 < text.length) { n += 4; i += 1; } else n += 3;
+  }
+  return n;
+}
+
+export function importSizeError(core, bytes, source) {
+  const max = ifsLimits(core).max_import_bytes;
+  if (bytes <= max) return null;
+  return `“${source}” is ${fmtBytes(bytes)}: more than the ${fmtBytes(max)} an .ifs import may be, so it was not read. The previous IFS is kept.`;
+}
+
+export async function parseImport(core, task, text) {
+  if (task && task.available) {
+    const r = await task.run({ type: 'parse', text });
+    if (!r.unavailable) return r.type === 'error' ? { ok: false, error: r.error } : r;
+  }
+  return fromCore(core.ifsParse(text));
 }

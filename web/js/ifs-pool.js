@@ -6,6 +6,7 @@
 //   const pool = new ChaosPool();            // navigator.hardwareConcurrency workers (1..4)
 //   pool.start({ rows, dim, mode, view, width, height, planes, seed, points }, onDelta, onDone)
 //   pool.stop()                              // drop the current generation
+//   IfsTask (below): one worker for one-off heavy jobs (parse, frame, 3D mesh), cancellable
 export class ChaosPool {
   constructor(size = Math.max(1, Math.min(4, navigator.hardwareConcurrency || 2))) {
     this.gen = 0;
@@ -75,6 +76,65 @@ export class ChaosPool {
     } else if (m.type === 'error') {
       this.inflight -= 1;
       this.failed = true;
+    }
+  }
+}
+
+// One Web Worker (ifs-worker.js) for one-off heavy jobs of the IFS labs — read a large .ifs import,
+// frame a 2D IFS (its attractor's bounds), build a 3D cube mesh — so the page thread never waits on
+// them. One job at a time: a new job or cancel() stops the running one at once (the worker is
+// terminated and a fresh one started), and its promise resolves with { cancelled: true }.
+//
+//   const task = new IfsTask();
+//   const reply = await task.run({ type: 'parse', text })     // the worker's reply, or { cancelled }
+//   task.cancel(); task.available (false: no workers here, run the job on the page instead)
+export class IfsTask {
+  constructor() { this.seq = 0; this.current = null; this.failed = false; this.worker = null; this._spawn(); }
+
+  get available() { return !!this.worker && !this.failed; }
+  get busy() { return this.current !== null; }
+
+  run(msg, transfer = []) {
+    if (this.current) this._abort();
+    if (!this.available) return Promise.resolve({ ok: false, unavailable: true });
+    const id = ++this.seq;
+    return new Promise((resolve) => {
+      this.current = { id, resolve };
+      this.worker.postMessage({ ...msg, gen: id }, transfer);
+    });
+  }
+
+  cancel() { if (this.current) this._abort(); }
+
+  terminate() { this.cancel(); if (this.worker) this.worker.terminate(); this.worker = null; }
+
+  _abort() {
+    const c = this.current;
+    this.current = null;
+    this.worker.terminate();
+    this._spawn();
+    c.resolve({ ok: false, cancelled: true });
+  }
+
+  _spawn() {
+    try {
+      const w = new Worker(new URL('./ifs-worker.js', import.meta.url), { type: 'module' });
+      w.onmessage = (ev) => {
+        const c = this.current;
+        if (!c || ev.data.gen !== c.id) return;            // a job that was cancelled
+        this.current = null;
+        c.resolve(ev.data);
+      };
+      w.onerror = () => {
+        this.failed = true;
+        const c = this.current;
+        this.current = null;
+        if (c) c.resolve({ ok: false, unavailable: true });
+      };
+      this.worker = w;
+    } catch (e) {
+      this.failed = true;
+      this.worker = null;
     }
   }
 }

@@ -12,6 +12,10 @@
 //   ← { type: 'delta', gen, points (done), plotted, outside, runaway, ms, counts: Uint32Array, mapCounts: Uint32Array }
 //                                        the histogram of THIS run only (cleared before the run)
 //   ← { type: 'error', gen, error }      on any failure
+// One-off jobs (IfsTask in ifs-pool.js; the page terminates the worker to cancel one):
+//   → { type: 'parse', gen, text }        ← { type: 'parsed', gen, ok, …ifsParse's JSON }, the rows as Float64Array
+//   → { type: 'frame', gen, rows, mode, width, height }   ← { type: 'framed', gen, ok, view } (ifsFrame)
+//   → { type: 'mesh', gen, rows, mode, level }  ← { type: 'mesh', gen, ok, info (cube_mesh_json), parts: [[v, i, h, p], [v, i, h, p]] }
 import createTransformlab from '../transformlab.mjs';
 import { fromCore } from './core-json.js';
 
@@ -29,6 +33,27 @@ async function handle(m) {
     gen = m.gen;
     if (!r.ok) { job.delete(); job = null; }
     self.postMessage({ type: 'ready', gen, ok: r.ok, error: r.ok ? '' : r.error });
+  } else if (m.type === 'parse') {
+    const r = fromCore(core.ifsParse(m.text));
+    const transfer = [];
+    if (r.ok) for (const e of r.entries) { e.rows = Float64Array.from(e.rows); transfer.push(e.rows.buffer); }
+    self.postMessage({ ...r, type: 'parsed', gen: m.gen }, transfer);
+  } else if (m.type === 'frame') {
+    const v = fromCore(core.ifsFrame(m.rows, m.mode, m.width, m.height));
+    self.postMessage({ type: 'framed', gen: m.gen, ok: v.ok !== false, error: v.error, view: v });
+  } else if (m.type === 'mesh') {
+    const mj = new core.IfsMeshJob();
+    const info = fromCore(mj.build(m.rows, m.mode, m.level));
+    const parts = [], transfer = [];
+    if (info.ok) {
+      for (const slot of [0, 1]) {
+        const arr = [0, 1, 2, 3].map((k) => mj.part(slot, k).slice());   // copies out of wasm memory
+        arr.forEach((a) => transfer.push(a.buffer));
+        parts.push(arr);
+      }
+    }
+    mj.delete();
+    self.postMessage({ type: 'mesh', gen: m.gen, ok: info.ok, error: info.error, info, parts }, transfer);
   } else if (m.type === 'run') {
     if (m.gen !== gen || !job) return;                     // superseded: the page has moved on
     job.clear();

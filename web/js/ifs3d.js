@@ -3,12 +3,17 @@
 // (one mesh of their visible faces, built by the core's cube_mesh, simple lighting), seen through an orbit camera whose look-at and perspective
 // matrices come from the core (camera3d.hpp, via IfsLab3D in bindings_ifs.cpp).
 // Camera: drag to rotate, wheel or pinch to zoom; with the view focused, arrows rotate and + / − zoom.
-import { loadLibrary, addImported, allEntries, findEntry, displayName } from './ifs-library.js';
+// Heavy work runs off the page thread (IfsTask): reading an import, and building a cube level of more
+// than coarse_above cubes (Menger level 4: ~0.7 s) — with the busy bar and Cancel over the picture; the
+// previous picture, level and status stay until the new mesh is there (Cancel: they stay for good).
+import { loadLibrary, addImported, allEntries, findEntry, displayName, ifsLimits, importSizeError, parseImport } from './ifs-library.js';
 import { fromCore } from './core-json.js';
+import { IfsTask } from './ifs-pool.js';
+import { createBusy } from './ifs/busy.js';
+import { fmtBytes } from './ifs/format.js';
 
 const POINT_CHOICES = [10000, 50000, 200000, 500000, 1000000, 2000000];
-const MAX_CUBES = 400000;
-const INTERACTIVE_CUBES = 20000;   // an entry opens at the deepest level with at most this many (kCoarseAbove in the binding)
+const PROBE_BUDGET_MS = 8000;      // an imported entry's box estimate on the worker is stopped after this
 const fmtInt = (n) => Math.round(n).toLocaleString('en-US');
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 
@@ -72,6 +77,13 @@ export async function mount(container, { core, params }) {
 
   const lab = new core.IfsLab3D('#ifs3d-canvas');
   if (!lab.ok()) { showMessage(`WebGL2 is needed for the 3D view: ${lab.glError()}`); return { unmount() { lab.delete(); } }; }
+  // the core's caps: at most max_cubes cubes; an entry opens at the deepest level with at most
+  // coarse_above cubes (above it the level below is kept for camera moves, and the mesh is built on the worker)
+  const { max_cubes: MAX_CUBES, coarse_above: INTERACTIVE_CUBES } = ifsLimits(core);
+  const task = new IfsTask();
+  const busy = createBusy(container.querySelector('.ifs3d-stage'), { prefix: 'ifs3d' });
+  let shownLevel = null;                   // the level the cubes on screen are (null: none yet)
+  let meshSeq = 0;
 
   let entry = null;
   let show = 'points';
@@ -102,7 +114,7 @@ export async function mount(container, { core, params }) {
   function updateStatus() {
     const cam = fromCore(lab.camera());
     const what = show === 'points' ? `${fmtInt(count)} points (chaos game)`
-      : `level ${ui.level.value}: ${fmtInt(count)} ${count === 1 ? 'cube' : 'cubes'} as one mesh of ${fmtInt(triangles)} visible triangles${coarse ? ` (level ${Number(ui.level.value) - 1} while the camera moves)` : ''}`;
+      : `level ${shownLevel ?? ui.level.value}: ${fmtInt(count)} ${count === 1 ? 'cube' : 'cubes'} as one mesh of ${fmtInt(triangles)} visible triangles${coarse ? ` (level ${Number(shownLevel ?? ui.level.value) - 1} while the camera moves)` : ''}`;
     ui.status.textContent = `${entry ? displayName(entry.name) : ''}: ${what}. Camera yaw ${(cam.yaw * 180 / Math.PI).toFixed(0)}°, pitch ${(cam.pitch * 180 / Math.PI).toFixed(0)}°, distance ${cam.distance.toFixed(2)}.`;
     ui.status.dataset.count = String(count);
     ui.status.dataset.show = show;
@@ -138,22 +150,60 @@ export async function mount(container, { core, params }) {
   function rebuild() {
     coarse = false;
     if (!entry) return;
+    meshSeq += 1;
+    if (busy.active) { task.cancel(); busy.hide(); }
     if (show === 'points') {
       const r = fromCore(lab.setPoints(Number(ui.points.value)));
       if (!r.ok) { showMessage(r.error); return; }
       count = r.count;
     } else {
-      const r = fromCore(lab.setCubes(Number(ui.level.value)));
+      const level = Number(ui.level.value);
+      const m = entry.rows.length / 13;
+      if (m ** level > INTERACTIVE_CUBES && task.available) { buildOnWorker(level); return; }
+      const r = fromCore(lab.setCubes(level));
       if (!r.ok) { showMessage(`${r.error}. Still showing the previous picture.`); return; }
-      count = r.count;
-      triangles = r.triangles;
+      showCubes(r, level);
     }
+    requestDraw();
+  }
+  function showCubes(r, level) {
+    count = r.count;
+    triangles = r.triangles;
+    shownLevel = level;
+    lab.showPoints(false);
+  }
+  // A big level on the worker: the previous picture stays, the busy bar says what is built; Cancel puts
+  // the level slider back to the level on screen.
+  async function buildOnWorker(level) {
+    const seq = meshSeq;
+    const m = entry.rows.length / 13;
+    busy.show(`Building level ${level}: ${fmtInt(m ** level)} cubes as one mesh…`, () => {
+      task.cancel();
+    });
+    const r = await task.run({ type: 'mesh', rows: Array.from(entry.rows), mode: 'given', level });
+    if (seq !== meshSeq) return;                          // superseded by a newer choice
+    busy.hide();
+    if (r.cancelled) {
+      const back = shownLevel;
+      if (back !== null && show === 'cubes') { ui.level.value = String(back); updateLevelOut(); }
+      showMessage(`Building level ${level} was cancelled. Still showing ${back === null || show !== 'cubes' ? 'the previous picture' : `level ${back} (${fmtInt(count)} ${count === 1 ? 'cube' : 'cubes'})`}.`, 'warning');
+      updateStatus();
+      return;
+    }
+    if (!r.ok) { showMessage(`${r.error}. Still showing the previous picture.`); return; }
+    for (const slot of [0, 1]) lab.setMesh(slot, ...r.parts[slot]);
+    const info = fromCore(lab.useMeshes(r.info.coarse_level, r.info.build_ms));
+    showCubes(info, level);
     requestDraw();
   }
 
   function loadEntry(e) {
     const info = fromCore(lab.setIfs(e.rows, 'given'));
-    if (!info.ok) { showMessage(`“${e.name}” cannot be drawn: ${(info.errors || [info.error]).join('; ')}. The previous IFS is kept.`); return false; }
+    if (!info.ok || (info.errors && info.errors.length)) {
+      syncEntrySelect();
+      const err = info.errors && info.errors.length ? info.errors.join('; ') : info.error;
+      return { ok: false, error: err };
+    }
     entry = e;
     ui.entry.value = e.source + '|' + e.name;
     const dim = info.fractal_dimension;
@@ -162,7 +212,8 @@ export async function mount(container, { core, params }) {
       : `Similarity dimension s ≈ ${dim.toFixed(4)} (Σ rᵢˢ = 1).`);
     const warn = (info.warnings || []).filter(Boolean);
     showMessage(warn.length ? warn.join('; ') : '', 'warning');
-    ui.level.max = String(levelMax());
+    shownLevel = null;
+    ui.level.max = String(Math.max(0, levelMax()));
     // each entry opens at its deepest level that stays interactive at full detail (Menger 3,
     // tetrahedron and 3D fern 7); the slider goes further
     ui.level.value = String(e.rows.length / 13 <= 1 ? 3 : deepestLevel(INTERACTIVE_CUBES));
@@ -170,21 +221,43 @@ export async function mount(container, { core, params }) {
     rebuild();
     const h = new URLSearchParams(location.hash.replace(/^#/, ''));
     if (h.get('fig') === 'ifs3d' && e.source === 'library') { h.set('entry', e.name); history.replaceState(null, '', '#' + h.toString()); }
-    return true;
+    return { ok: true, warnings: warn };
   }
+  // An imported entry is first tried on the worker (its box and level 0, what setIfs computes on the page):
+  // an IFS whose points all run away can make that estimate endless, and then it is stopped there, after
+  // PROBE_BUDGET_MS or by Cancel, instead of freezing the page. -> null (go ahead) or { ok: false, error }
+  async function probe(e) {
+    if (e.source === 'library' || !task.available) return null;
+    meshSeq += 1;
+    busy.show(`Trying “${e.name}”: estimating its attractor's box…`, () => task.cancel());
+    const watchdog = setTimeout(() => task.cancel(), PROBE_BUDGET_MS);
+    const r = await task.run({ type: 'mesh', rows: Array.from(e.rows), mode: 'given', level: 0 });
+    clearTimeout(watchdog);
+    busy.hide();
+    if (r.cancelled) return { ok: false, error: `estimating its box was cancelled (or took longer than ${PROBE_BUDGET_MS / 1000} s)` };
+    return r.ok ? null : { ok: false, error: r.error };
+  }
+  const pickEntry = async (e) => {
+    const res = (await probe(e)) || loadEntry(e);
+    if (!res.ok) syncEntrySelect();
+    if (!res.ok) showMessage(`“${e.name}” cannot be drawn: ${res.error}. Still showing ${entry ? `“${entry.name}”` : 'nothing'}: the picture was not replaced.`);
+  };
+  // the selector shows the entry that is drawn
+  function syncEntrySelect() { if (entry) ui.entry.value = entry.source + '|' + entry.name; }
 
   function fillEntrySelect() {
     const groups = {};
     for (const e of allEntries(3)) (groups[e.source] ||= []).push(e);
     ui.entry.innerHTML = Object.entries(groups).map(([src, es]) => `<optgroup label="${src === 'library' ? 'Library' : 'Imported: ' + esc(src)}">${
       es.map((e) => `<option value="${esc(src + '|' + e.name)}">${esc(displayName(e.name))}</option>`).join('')}</optgroup>`).join('');
+    syncEntrySelect();
   }
 
   // ---- events -----------------------------------------------------------------------------------------
   ui.entry.addEventListener('change', () => {
     const [src, name] = ui.entry.value.split('|');
     const e = allEntries(3).find((x) => x.source === src && x.name === name);
-    if (e) loadEntry(e);
+    if (e) pickEntry(e);
   });
   container.querySelectorAll('input[name="ifs3d-show"]').forEach((r) => r.addEventListener('change', () => {
     show = container.querySelector('input[name="ifs3d-show"]:checked').value;
@@ -193,17 +266,34 @@ export async function mount(container, { core, params }) {
   ui.points.addEventListener('change', () => { if (show === 'points') rebuild(); });
   ui.psize.addEventListener('input', () => { lab.setPointSize(Number(ui.psize.value)); requestDraw(); });
   ui.level.addEventListener('input', () => { updateLevelOut(); if (show === 'cubes') rebuild(); });
+  // Import: the size is checked before the file is read; the core reads it on the worker (Cancel).
+  let importSeq = 0;
   ui.file.addEventListener('change', async () => {
     const f = ui.file.files && ui.file.files[0];
     if (!f) return;
-    const r = fromCore(core.ifsParse(await f.text()));
     ui.file.value = '';
+    const tooBig = importSizeError(core, f.size, f.name);
+    if (tooBig) { showMessage(tooBig); return; }
+    const seq = ++importSeq;
+    meshSeq += 1;                                          // a mesh being built is for the old entry
+    busy.show(`Reading “${f.name}” (${fmtBytes(f.size)})…`, () => task.cancel());
+    const r = await parseImport(core, task, await f.text());
+    if (seq !== importSeq) return;
+    busy.hide();
+    const kept = `Still showing ${entry ? `“${entry.name}”` : 'nothing'}`;
+    if (r.cancelled) { showMessage(`Reading “${f.name}” was cancelled: nothing was imported. ${kept}.`, 'warning'); syncEntrySelect(); return; }
     if (!r.ok) { showMessage(`Could not import “${f.name}”: ${r.error}. The previous IFS is kept.`); return; }
     addImported(r.entries, f.name);
     fillEntrySelect();
     const three = r.entries.filter((e) => e.dim === 3);
-    if (!three.length) { showMessage(`“${f.name}” has no 3D entries (open 2D entries in IFS 2D). The previous IFS is kept.`, 'warning'); if (entry) ui.entry.value = entry.source + '|' + entry.name; return; }
-    loadEntry(allEntries(3).find((e) => e.source === f.name && e.name === three[0].name));
+    if (!three.length) { showMessage(`“${f.name}” has no 3D entries (open 2D entries in IFS 2D). The previous IFS is kept.`, 'warning'); return; }
+    const head = `Imported ${r.entries.length} ${r.entries.length === 1 ? 'entry' : 'entries'} from “${f.name}”`;
+    const e3 = allEntries(3).find((e) => e.source === f.name && e.name === three[0].name);
+    const res = (await probe(e3)) || loadEntry(e3);
+    if (!res.ok) syncEntrySelect();
+    if (!res.ok) { showMessage(`${head}; but “${three[0].name}” cannot be drawn: ${res.error}. ${kept}: the picture was not replaced.`); return; }
+    const warn = [...r.warnings, ...res.warnings];
+    showMessage(warn.length ? `${head}. Drawing “${three[0].name}”, with warnings: ${warn.join('; ')}.` : `${head}. Drawing “${three[0].name}”.`, warn.length ? 'warning' : 'ok');
   });
 
   const ROT = 0.08;
@@ -279,6 +369,6 @@ export async function mount(container, { core, params }) {
   ro.observe(ui.canvas);
 
   return {
-    unmount() { clearTimeout(settleTimer); ro.disconnect(); lab.delete(); },
+    unmount() { clearTimeout(settleTimer); ro.disconnect(); meshSeq += 1; importSeq += 1; task.terminate(); busy.dispose(); lab.delete(); },
   };
 }

@@ -9,6 +9,7 @@
 //   c.dispose()                     remove the page-wide keyboard listener
 import { POINT_STEPS, MAX_POINTS, MAX_LEVEL_PIECES } from './constants.js';
 import { fmtInt } from './format.js';
+import { FRAME_BUDGET_MS } from './io.js';
 
 export function createControls(ctx) {
   const { container, lab, ui, model, state } = ctx;
@@ -57,7 +58,25 @@ export function createControls(ctx) {
     ctx.endEdit();
     ctx.afterModelChange({ rebuildEditor: true });
   });
-  ui.frame.addEventListener('click', () => { lab.frame(true); restart(); });
+  // Re-frame: the attractor's bounds estimated on the worker (with Cancel; an IFS whose points run away
+  // can make the estimate endless), then drawn in the new view.
+  ui.frame.addEventListener('click', async () => {
+    const good = model.good();
+    if (!good) return;
+    if (!ctx.task.available) { lab.frame(true); restart(); return; }
+    ctx.busy.show('Re-framing the view: estimating the attractor\'s bounds…', () => ctx.task.cancel());
+    const watchdog = setTimeout(() => ctx.task.cancel(), FRAME_BUDGET_MS);
+    const r = await ctx.task.run({ type: 'frame', rows: model.rows(good.maps), mode: good.mode, width: lab.width(), height: lab.height() });
+    clearTimeout(watchdog);
+    if (state.dead || r.stale) return;
+    ctx.busy.hide();
+    if (r.cancelled || !r.ok) {
+      ctx.showMessage(`Re-framing ${r.cancelled ? `was cancelled (or took longer than ${FRAME_BUDGET_MS / 1000} s)` : `failed: ${r.error}`}. The view and the picture are unchanged.`, 'warning');
+      return;
+    }
+    lab.setView(r.view.xmin, r.view.xmax, r.view.ymin, r.view.ymax);
+    restart();
+  });
   ui.handles.addEventListener('change', () => ctx.render.updateOverlay());
   container.querySelectorAll('input[name="ifs-algo"]').forEach((r) => r.addEventListener('change', () => {
     state.algo = container.querySelector('input[name="ifs-algo"]:checked').value;

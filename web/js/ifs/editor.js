@@ -57,10 +57,11 @@ export function createEditor(ctx) {
     if (!info) return;
     ui.editor.querySelectorAll('tbody tr').forEach((tr, i) => {
       const p = info.probabilities[i], r = info.contraction[i];
-      tr.querySelector('.ifs-used-p').textContent = p === undefined ? '–' : p.toFixed(3);
+      // the core sends null for a number that is not finite (a factor that overflows)
+      tr.querySelector('.ifs-used-p').textContent = p === undefined || p === null ? '–' : p.toFixed(3);
       const c = tr.querySelector('.ifs-contraction');
-      c.textContent = r === undefined ? '–' : r.toFixed(3);
-      c.classList.toggle('ifs-bad', r !== undefined && r >= 1);
+      c.textContent = r === undefined ? '–' : r === null ? '∞' : r.toFixed(3);
+      c.classList.toggle('ifs-bad', r === null || (r !== undefined && r >= 1));
     });
   }
 

@@ -12,9 +12,11 @@
 //   io.js         library entries, .ifs import, .ifs and PNG export
 //   controls.js   algorithm, points, level, tone, undo/redo buttons and keys
 //   overlay.js    the SVG parallelograms and their handles (drag geometry)
+//   busy.js       the busy bar with Cancel over the picture while heavy work runs on the worker (ctx.task)
 //   format.js     the lab's number formatting (one place); constants.js its fixed numbers
 // Here: the messages, handing the model to the core (applyModel), start-up and unmount.
-import { ChaosPool } from '../ifs-pool.js';
+import { ChaosPool, IfsTask } from '../ifs-pool.js';
+import { createBusy } from './busy.js';
 import { loadLibrary, allEntries, findEntry } from '../ifs-library.js';
 import { fromCore } from '../core-json.js';
 import { DEFAULT_POINTS, POINT_STEPS } from './constants.js';
@@ -51,6 +53,8 @@ export async function mount(container, { core, params }) {
   const ctx = {
     core, lab, ui, container,
     pool: new ChaosPool(),
+    task: new IfsTask(),                  // one-off heavy jobs off the page thread (read an import, frame a view)
+    busy: createBusy(ui.stage, { prefix: 'ifs' }),
     model: new IfsModel(),
     // algo: 'chaos' | 'det' | 'adaptive'; lastInfo: the core's info on the drawn IFS; dead: unmounted
     state: { algo: 'chaos', targetPoints: DEFAULT_POINTS, dragging: false, dead: false, lastInfo: null },
@@ -97,6 +101,7 @@ export async function mount(container, { core, params }) {
     ctx.controls.updateLevelRange();
     updateUndoButtons();
     if (ok && reframe) lab.frame(true);
+    ctx.io.syncEntrySelect();
     ctx.render.restart();
   }
 
@@ -126,7 +131,10 @@ export async function mount(container, { core, params }) {
   let first = wanted ? findEntry(wanted, 2) : null;
   const twoD = allEntries(2);
   if (!first) first = findEntry('sierpinski', 2) || twoD[0];
-  if (first) ctx.io.loadEntry(first, { undoable: false });
+  if (first) {
+    const res = await ctx.io.loadEntry(first, { undoable: false });
+    if (!res.ok && !res.stale) showMessage(`“${first.name}” cannot be drawn: ${res.error || 'framing was cancelled'}.`);
+  }
   if (wanted && !findEntry(wanted, 2)) {
     const in3d = findEntry(wanted, 3);
     const known = twoD.map((e) => e.name).join(', ');
@@ -145,6 +153,8 @@ export async function mount(container, { core, params }) {
       ctx.io.dispose();
       ctx.controls.dispose();
       ctx.pool.terminate();
+      ctx.task.terminate();
+      ctx.busy.dispose();
       lab.delete();
     },
   };

@@ -4,13 +4,19 @@
 //
 //   const io = createIo(ctx)    ctx: { core, lab, ui, model, state, render, showMessage, afterModelChange }
 //   io.fillEntrySelect()        the entry <select>: library and imported entries, the edited one
-//   io.loadEntry(entry, { undoable })   make an entry the model (undoable unless at start-up); deep link
-//   io.importText(text, source)         parse .ifs text with the core; load its first 2D entry
+//   io.loadEntry(entry, { undoable })   make an entry the model when the core draws it (async: framed
+//                                       on the worker); deep link. Refused or cancelled: nothing changes
+//   io.syncEntrySelect()                the selector shows the drawn entry ("(edited)" once edited)
+//   io.importText(text, source)         size cap, the core's reading (on the worker), its first 2D entry
 //   io.dispose()                        remove the page-wide paste listener
 //   download(blob, filename)            offer a blob as a downloaded file
 import { fromCore } from '../core-json.js';
-import { addImported, allEntries, displayName } from '../ifs-library.js';
-import { esc } from './format.js';
+import { addImported, allEntries, displayName, importSizeError, parseImport, textBytes } from '../ifs-library.js';
+import { esc, fmtBytes } from './format.js';
+
+// Framing an entry (the chaos-game estimate of its bounds, on the worker) that takes longer than this is
+// stopped: an IFS whose points run away can make the estimate endless. The previous IFS stays.
+export const FRAME_BUDGET_MS = 8000;
 
 export function download(blob, filename) {
   const url = URL.createObjectURL(blob);
@@ -27,6 +33,7 @@ const fileStem = (name) => name.replace(/[^A-Za-z0-9_-]+/g, '_') || 'ifs';
 
 export function createIo(ctx) {
   const { core, lab, ui, model, state } = ctx;
+  let loadSeq = 0, importSeq = 0;
 
   function fillEntrySelect() {
     const list = allEntries(2);
@@ -34,24 +41,90 @@ export function createIo(ctx) {
     for (const e of list) (groups[e.source] ||= []).push(e);
     ui.entry.innerHTML = Object.entries(groups).map(([src, es]) => `<optgroup label="${src === 'library' ? 'Library' : 'Imported: ' + esc(src)}">${
       es.map((e) => `<option value="${esc(src + '|' + e.name)}">${esc(displayName(e.name))}</option>`).join('')}</optgroup>`).join('')
-      + (model.name && !list.some((e) => e.name === model.name) ? `<option value="" disabled>${esc(displayName(model.name))} (edited)</option>` : '');
+      + '<option value="" disabled hidden class="ifs-edited-option"></option>';
+    syncEntrySelect();
   }
 
-  function loadEntry(entry, { undoable = true } = {}) {
+  // The selector shows the entry that is drawn (the model the core accepted); once its maps were edited,
+  // "<name> (edited)".
+  function syncEntrySelect() {
+    const good = model.good();
+    if (!good) return;
+    const e = allEntries(2).find((x) => x.source === good.source && x.name === good.name);
+    const rows = model.rows(good.maps);
+    const same = e && e.rows.length === rows.length && rows.every((v, i) => v === e.rows[i]);
+    const edited = ui.entry.querySelector('.ifs-edited-option');
+    if (same) { ui.entry.value = e.source + '|' + e.name; if (edited) edited.hidden = true; return; }
+    if (edited) { edited.textContent = `${displayName(good.name)} (edited)`; edited.hidden = false; ui.entry.value = ''; }
+  }
+
+  const shownName = () => { const g = model.good(); return g ? `“${g.name}”` : 'nothing'; };
+  const problems = (info) => (info.errors && info.errors.length ? info.errors.join('; ') : info.error);
+
+  // Make an entry the model — only when the core accepts it and its view is framed (off the page thread
+  // when a worker is there, with Cancel). On refusal or cancel the model, the picture, the maps table and
+  // the selector stay as they were. -> { ok, warnings } | { ok: false, error } | { cancelled } | { stale }
+  async function loadEntry(entry, { undoable = true } = {}) {
+    const seq = ++loadSeq;
+    const before = model.good();
+    const restoreLab = () => { if (before) lab.setIfs(model.rows(before.maps), before.mode); };
+    const info = fromCore(lab.setIfs(entry.rows, model.mode));
+    if (!info.ok || (info.errors && info.errors.length)) {
+      restoreLab();
+      syncEntrySelect();
+      return { ok: false, error: problems(info) };
+    }
+    let view = null;
+    if (!before) lab.clear();               // start-up: fit the canvas first, so the view is framed to it
+    // library entries are known to frame quickly (on the page); an imported one is framed on the worker
+    if (ctx.task.available && entry.source !== 'library') {
+      ctx.busy.show(`Framing “${entry.name}”: estimating its attractor's bounds…`, () => ctx.task.cancel());
+      const watchdog = setTimeout(() => ctx.task.cancel(), FRAME_BUDGET_MS);
+      const r = await ctx.task.run({ type: 'frame', rows: Array.from(entry.rows), mode: model.mode, width: lab.width(), height: lab.height() });
+      clearTimeout(watchdog);
+      if (seq !== loadSeq || state.dead) return { stale: true };
+      ctx.busy.hide();
+      if (r.cancelled) { restoreLab(); syncEntrySelect(); return { cancelled: true }; }
+      if (r.ok && r.view) view = r.view;
+    }
     if (undoable) model.beginEdit();
-    model.load(entry.name, entry.rows);
+    model.load(entry.name, Array.from(entry.rows), entry.source);
     if (undoable) ctx.endEdit();
-    ui.entry.value = entry.source + '|' + entry.name;
-    ctx.afterModelChange({ rebuildEditor: true, reframe: true });
+    lab.setIfs(entry.rows, model.mode);
+    if (view) lab.setView(view.xmin, view.xmax, view.ymin, view.ymax);
+    ctx.afterModelChange({ rebuildEditor: true, reframe: !view });
     const h = new URLSearchParams(location.hash.replace(/^#/, ''));
     if (h.get('fig') === 'ifs' && entry.source === 'library') {
       h.set('entry', entry.name);
       history.replaceState(null, '', '#' + h.toString());
     }
+    return { ok: true, warnings: (fromCore(core.ifsInfo(entry.rows, 2, model.mode)).warnings || []).filter(Boolean) };
   }
 
-  function importText(text, source) {
-    const r = fromCore(core.ifsParse(text));
+  // Why loading the entry failed, for a message that ends by saying what is still drawn.
+  const notDrawn = (res, name) => (res.cancelled
+    ? `framing “${name}” was cancelled (or took longer than ${FRAME_BUDGET_MS / 1000} s)`
+    : `“${name}” cannot be drawn: ${res.error}`);
+
+  async function pickEntry(entry) {
+    const res = await loadEntry(entry);
+    if (res.stale || res.ok) return;
+    ctx.showMessage(`${notDrawn(res, entry.name)}. Still showing ${shownName()}: the picture was not replaced.`);
+  }
+
+  const list = (names) => (names.length > 8 ? `${names.slice(0, 8).join(', ')} and ${names.length - 8} more` : names.join(', '));
+
+  // .ifs text (already read) from `source`: checked against the size cap before the core sees it, read
+  // off the page thread, and its first 2D entry drawn — the message says which of these happened.
+  async function importText(text, source, bytes = textBytes(text)) {
+    const tooBig = importSizeError(core, bytes, source);
+    if (tooBig) { ctx.showMessage(tooBig); return false; }
+    const seq = ++importSeq;
+    ctx.busy.show(`Reading “${source}” (${fmtBytes(bytes)})…`, () => ctx.task.cancel());
+    const r = await parseImport(core, ctx.task, text);
+    if (seq !== importSeq || state.dead) return false;
+    ctx.busy.hide();
+    if (r.cancelled) { ctx.showMessage(`Reading “${source}” was cancelled: nothing was imported. Still showing ${shownName()}.`, 'warning'); return false; }
     if (!r.ok) {
       ctx.showMessage(`Could not import “${source}”: ${r.error}. The previous IFS is kept.`);
       ui.message.dataset.line = String(r.line);
@@ -61,37 +134,58 @@ export function createIo(ctx) {
     if (!r.entries.length) { ctx.showMessage(`“${source}” holds no IFS entries. The previous IFS is kept.`); return false; }
     addImported(r.entries, source);
     fillEntrySelect();
+    const names = r.entries.map((e) => e.name);
     const two = r.entries.filter((e) => e.dim === 2);
     if (!two.length) {
-      ctx.showMessage(`“${source}” holds only 3D entries (${r.entries.map((e) => e.name).join(', ')}): open them in IFS 3D. The previous IFS is kept.`, 'warning');
+      ctx.showMessage(`“${source}” holds only 3D entries (${list(names)}): open them in IFS 3D. The previous IFS is kept.`, 'warning');
       return false;
     }
-    loadEntry(allEntries(2).find((e) => e.source === source && e.name === two[0].name));
-    const warn = r.warnings.length ? ` Warnings: ${r.warnings.join('; ')}.` : '';
-    ctx.showMessage(`Imported ${r.entries.length} ${r.entries.length === 1 ? 'entry' : 'entries'} from “${source}”: ${r.entries.map((e) => e.name).join(', ')}.${warn}`, 'ok');
+    const head = `Imported ${r.entries.length} ${r.entries.length === 1 ? 'entry' : 'entries'} from “${source}”: ${list(names)}`;
+    const res = await loadEntry(allEntries(2).find((e) => e.source === source && e.name === two[0].name));
+    if (res.stale) return false;
+    if (!res.ok) {
+      ctx.showMessage(`${head}; but ${notDrawn(res, two[0].name)}. Still showing ${shownName()}: the picture was not replaced.`);
+      return false;
+    }
+    const warn = [...r.warnings, ...res.warnings];
+    if (warn.length) ctx.showMessage(`${head}. Drawing “${two[0].name}”, with warnings: ${warn.join('; ')}.`, 'warning');
+    else ctx.showMessage(`${head}. Drawing “${two[0].name}”.`, 'ok');
     return true;
+  }
+
+  // A file: its size is checked before it is read at all.
+  async function importFile(f) {
+    const tooBig = importSizeError(core, f.size, f.name);
+    if (tooBig) { ctx.showMessage(tooBig); return false; }
+    return importText(await f.text(), f.name, f.size);
   }
 
   ui.entry.addEventListener('change', () => {
     const [src, name] = ui.entry.value.split('|');
     const e = allEntries(2).find((x) => x.source === src && x.name === name);
-    if (e) loadEntry(e);
+    if (e) pickEntry(e);
   });
   ui.file.addEventListener('change', async () => {
     const f = ui.file.files && ui.file.files[0];
     if (!f) return;
-    if (f.size > 4 * 1024 * 1024) { ctx.showMessage(`“${f.name}” is larger than 4 MB: not an .ifs file? The previous IFS is kept.`); return; }
-    importText(await f.text(), f.name);
     ui.file.value = '';
+    await importFile(f);
   });
   ui.pasteLoad.addEventListener('click', () => importText(ui.paste.value, 'pasted text'));
+  // a paste into the box that is over the cap never lands there (a 13 MB text would stall the box)
+  ui.paste.addEventListener('paste', (ev) => {
+    const text = ev.clipboardData && ev.clipboardData.getData('text/plain');
+    if (!text) return;
+    const tooBig = importSizeError(core, textBytes(text), 'pasted text');
+    if (tooBig) { ev.preventDefault(); ctx.showMessage(tooBig); }
+  });
   ui.stage.addEventListener('dragover', (ev) => { ev.preventDefault(); ui.dropHint.hidden = false; });
   ui.stage.addEventListener('dragleave', () => { ui.dropHint.hidden = true; });
   ui.stage.addEventListener('drop', async (ev) => {
     ev.preventDefault();
     ui.dropHint.hidden = true;
     const f = ev.dataTransfer.files && ev.dataTransfer.files[0];
-    if (f) importText(await f.text(), f.name);
+    if (f) importFile(f);
     else if (ev.dataTransfer.getData('text/plain')) importText(ev.dataTransfer.getData('text/plain'), 'dropped text');
   });
   const onPaste = (ev) => {
@@ -124,5 +218,5 @@ export function createIo(ctx) {
     cv.toBlob((blob) => download(blob, `${fileStem(model.name)}-${r.width}x${r.height}.png`), 'image/png');
   });
 
-  return { fillEntrySelect, loadEntry, importText, dispose() { document.removeEventListener('paste', onPaste); } };
+  return { fillEntrySelect, syncEntrySelect, loadEntry, importText, dispose() { document.removeEventListener('paste', onPaste); } };
 }

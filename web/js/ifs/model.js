@@ -3,9 +3,10 @@
 // as flat Fractint rows.
 //
 //   const m = new IfsModel();
-//   m.name, m.mode ('given' | 'equal' | 'det'), m.maps     the model being edited (mutable)
+//   m.name, m.source, m.mode ('given' | 'equal' | 'det'), m.maps   the model being edited (mutable);
+//                                  source: 'library' or the file it was imported from
 //   m.rows(maps?)                  flat rows, 7 numbers per map (a b c d e f p)
-//   m.load(name, rows)             replace the maps from flat rows
+//   m.load(name, rows, source)     replace the maps from flat rows
 //   m.accept() / m.good()          remember the model the core accepted / that model ({name, mode, maps}) or null
 //   m.hasGood                      whether the core has accepted a model yet (something is drawn)
 //   m.beginEdit() … m.endEdit()    one undoable step (a drag, a typed value, a button); nothing when unchanged
@@ -17,6 +18,7 @@ const MAX_UNDO = 200;
 export class IfsModel {
   constructor() {
     this.name = 'untitled';
+    this.source = '';
     this.mode = 'given';
     this.maps = [];
     this._good = null;                 // snapshot of the last model the core accepted (what is drawn)
@@ -25,12 +27,13 @@ export class IfsModel {
     this._pending = null;              // snapshot before an edit in progress
   }
 
-  snapshot() { return JSON.stringify({ name: this.name, mode: this.mode, maps: this.maps }); }
-  restore(s) { const o = JSON.parse(s); this.name = o.name; this.mode = o.mode; this.maps = o.maps; }
+  snapshot() { return JSON.stringify({ name: this.name, source: this.source, mode: this.mode, maps: this.maps }); }
+  restore(s) { const o = JSON.parse(s); this.name = o.name; this.source = o.source || ''; this.mode = o.mode; this.maps = o.maps; }
   rows(maps = this.maps) { return maps.flatMap((m) => COEFFS.map((k) => m[k])); }
 
-  load(name, rows) {
+  load(name, rows, source = '') {
     this.name = name;
+    this.source = source;
     this.maps = [];
     for (let i = 0; i < rows.length; i += COEFFS.length) {
       const m = {};
