@@ -268,12 +268,17 @@ export async function mount(container, { core, params }) {
   ui.level.addEventListener('input', () => { updateLevelOut(); if (show === 'cubes') rebuild(); });
   // Import: the size is checked before the file is read; the core reads it on the worker (Cancel).
   let importSeq = 0;
+  const say = (text, kind) => {                           // on a phone the picker is far below the message
+    showMessage(text, kind);
+    const r = ui.message.getBoundingClientRect();
+    if (r.bottom < 0 || r.top > innerHeight) ui.message.scrollIntoView({ block: 'nearest' });
+  };
   ui.file.addEventListener('change', async () => {
     const f = ui.file.files && ui.file.files[0];
     if (!f) return;
     ui.file.value = '';
     const tooBig = importSizeError(core, f.size, f.name);
-    if (tooBig) { showMessage(tooBig); return; }
+    if (tooBig) { say(tooBig); return; }
     const seq = ++importSeq;
     meshSeq += 1;                                          // a mesh being built is for the old entry
     busy.show(`Reading “${f.name}” (${fmtBytes(f.size)})…`, () => task.cancel());
@@ -281,19 +286,19 @@ export async function mount(container, { core, params }) {
     if (seq !== importSeq) return;
     busy.hide();
     const kept = `Still showing ${entry ? `“${entry.name}”` : 'nothing'}`;
-    if (r.cancelled) { showMessage(`Reading “${f.name}” was cancelled: nothing was imported. ${kept}.`, 'warning'); syncEntrySelect(); return; }
-    if (!r.ok) { showMessage(`Could not import “${f.name}”: ${r.error}. The previous IFS is kept.`); return; }
+    if (r.cancelled) { say(`Reading “${f.name}” was cancelled: nothing was imported. ${kept}.`, 'warning'); syncEntrySelect(); return; }
+    if (!r.ok) { say(`Could not import “${f.name}”: ${r.error}. The previous IFS is kept.`); return; }
     addImported(r.entries, f.name);
     fillEntrySelect();
     const three = r.entries.filter((e) => e.dim === 3);
-    if (!three.length) { showMessage(`“${f.name}” has no 3D entries (open 2D entries in IFS 2D). The previous IFS is kept.`, 'warning'); return; }
+    if (!three.length) { say(`“${f.name}” has no 3D entries (open 2D entries in IFS 2D). The previous IFS is kept.`, 'warning'); return; }
     const head = `Imported ${r.entries.length} ${r.entries.length === 1 ? 'entry' : 'entries'} from “${f.name}”`;
     const e3 = allEntries(3).find((e) => e.source === f.name && e.name === three[0].name);
     const res = (await probe(e3)) || loadEntry(e3);
     if (!res.ok) syncEntrySelect();
-    if (!res.ok) { showMessage(`${head}; but “${three[0].name}” cannot be drawn: ${res.error}. ${kept}: the picture was not replaced.`); return; }
+    if (!res.ok) { say(`${head}; but “${three[0].name}” cannot be drawn: ${res.error}. ${kept}: the picture was not replaced.`); return; }
     const warn = [...r.warnings, ...res.warnings];
-    showMessage(warn.length ? `${head}. Drawing “${three[0].name}”, with warnings: ${warn.join('; ')}.` : `${head}. Drawing “${three[0].name}”.`, warn.length ? 'warning' : 'ok');
+    say(warn.length ? `${head}. Drawing “${three[0].name}”, with warnings: ${warn.join('; ')}.` : `${head}. Drawing “${three[0].name}”.`, warn.length ? 'warning' : 'ok');
   });
 
   const ROT = 0.08;

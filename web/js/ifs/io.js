@@ -34,6 +34,12 @@ const fileStem = (name) => name.replace(/[^A-Za-z0-9_-]+/g, '_') || 'ifs';
 export function createIo(ctx) {
   const { core, lab, ui, model, state } = ctx;
   let loadSeq = 0, importSeq = 0;
+  // An import's message, shown where it can be seen: on a phone the file picker is far below it.
+  const say = (text, kind) => {
+    ctx.showMessage(text, kind);
+    const r = ui.message.getBoundingClientRect();
+    if (r.bottom < 0 || r.top > innerHeight) ui.message.scrollIntoView({ block: 'nearest' });
+  };
 
   function fillEntrySelect() {
     const list = allEntries(2);
@@ -109,7 +115,7 @@ export function createIo(ctx) {
   async function pickEntry(entry) {
     const res = await loadEntry(entry);
     if (res.stale || res.ok) return;
-    ctx.showMessage(`${notDrawn(res, entry.name)}. Still showing ${shownName()}: the picture was not replaced.`);
+    say(`${notDrawn(res, entry.name)}. Still showing ${shownName()}: the picture was not replaced.`);
   }
 
   const list = (names) => (names.length > 8 ? `${names.slice(0, 8).join(', ')} and ${names.length - 8} more` : names.join(', '));
@@ -118,45 +124,45 @@ export function createIo(ctx) {
   // off the page thread, and its first 2D entry drawn — the message says which of these happened.
   async function importText(text, source, bytes = textBytes(text)) {
     const tooBig = importSizeError(core, bytes, source);
-    if (tooBig) { ctx.showMessage(tooBig); return false; }
+    if (tooBig) { say(tooBig); return false; }
     const seq = ++importSeq;
     ctx.busy.show(`Reading “${source}” (${fmtBytes(bytes)})…`, () => ctx.task.cancel());
     const r = await parseImport(core, ctx.task, text);
     if (seq !== importSeq || state.dead) return false;
     ctx.busy.hide();
-    if (r.cancelled) { ctx.showMessage(`Reading “${source}” was cancelled: nothing was imported. Still showing ${shownName()}.`, 'warning'); return false; }
+    if (r.cancelled) { say(`Reading “${source}” was cancelled: nothing was imported. Still showing ${shownName()}.`, 'warning'); return false; }
     if (!r.ok) {
-      ctx.showMessage(`Could not import “${source}”: ${r.error}. The previous IFS is kept.`);
+      say(`Could not import “${source}”: ${r.error}. The previous IFS is kept.`);
       ui.message.dataset.line = String(r.line);
       ui.message.dataset.column = String(r.column);
       return false;
     }
-    if (!r.entries.length) { ctx.showMessage(`“${source}” holds no IFS entries. The previous IFS is kept.`); return false; }
+    if (!r.entries.length) { say(`“${source}” holds no IFS entries. The previous IFS is kept.`); return false; }
     addImported(r.entries, source);
     fillEntrySelect();
     const names = r.entries.map((e) => e.name);
     const two = r.entries.filter((e) => e.dim === 2);
     if (!two.length) {
-      ctx.showMessage(`“${source}” holds only 3D entries (${list(names)}): open them in IFS 3D. The previous IFS is kept.`, 'warning');
+      say(`“${source}” holds only 3D entries (${list(names)}): open them in IFS 3D. The previous IFS is kept.`, 'warning');
       return false;
     }
     const head = `Imported ${r.entries.length} ${r.entries.length === 1 ? 'entry' : 'entries'} from “${source}”: ${list(names)}`;
     const res = await loadEntry(allEntries(2).find((e) => e.source === source && e.name === two[0].name));
     if (res.stale) return false;
     if (!res.ok) {
-      ctx.showMessage(`${head}; but ${notDrawn(res, two[0].name)}. Still showing ${shownName()}: the picture was not replaced.`);
+      say(`${head}; but ${notDrawn(res, two[0].name)}. Still showing ${shownName()}: the picture was not replaced.`);
       return false;
     }
     const warn = [...r.warnings, ...res.warnings];
-    if (warn.length) ctx.showMessage(`${head}. Drawing “${two[0].name}”, with warnings: ${warn.join('; ')}.`, 'warning');
-    else ctx.showMessage(`${head}. Drawing “${two[0].name}”.`, 'ok');
+    if (warn.length) say(`${head}. Drawing “${two[0].name}”, with warnings: ${warn.join('; ')}.`, 'warning');
+    else say(`${head}. Drawing “${two[0].name}”.`, 'ok');
     return true;
   }
 
   // A file: its size is checked before it is read at all.
   async function importFile(f) {
     const tooBig = importSizeError(core, f.size, f.name);
-    if (tooBig) { ctx.showMessage(tooBig); return false; }
+    if (tooBig) { say(tooBig); return false; }
     return importText(await f.text(), f.name, f.size);
   }
 
@@ -177,7 +183,7 @@ export function createIo(ctx) {
     const text = ev.clipboardData && ev.clipboardData.getData('text/plain');
     if (!text) return;
     const tooBig = importSizeError(core, textBytes(text), 'pasted text');
-    if (tooBig) { ev.preventDefault(); ctx.showMessage(tooBig); }
+    if (tooBig) { ev.preventDefault(); say(tooBig); }
   });
   ui.stage.addEventListener('dragover', (ev) => { ev.preventDefault(); ui.dropHint.hidden = false; });
   ui.stage.addEventListener('dragleave', () => { ui.dropHint.hidden = true; });
