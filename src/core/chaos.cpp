@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -139,26 +140,29 @@ Result<bool> merge(Histogram& dst, const Histogram& src) {
 namespace {
 
 // A point on the attractor to start from: the fixed point of the most probable contractive map
-// (solves (I - A) x = t); the origin when no map contracts.
-glm::dvec3 start_point(const Ifs& ifs, const std::vector<double>& probs) {
+// (solves (I - A) x = t); the origin when no map contracts. `which` receives that map (0 when none).
+glm::dvec3 start_point(const Ifs& ifs, const std::vector<double>& probs, int* which = nullptr) {
     int best = -1;
     for (size_t i = 0; i < ifs.maps.size(); ++i)
         if (contraction_factor(ifs.maps[i], ifs.dim) < 1.0 && (best < 0 || probs[i] > probs[size_t(best)])) best = int(i);
+    if (which) *which = std::max(best, 0);
     if (best < 0) return glm::dvec3(0.0);
     const IfsMap& m = ifs.maps[size_t(best)];
+    // the engine computes in float: a fixed point beyond ±1e30 (a factor within 1e-16 of 1) is no start
+    auto usable = [](const glm::dvec3& p) {
+        return std::fabs(p.x) <= 1e30 && std::fabs(p.y) <= 1e30 && std::fabs(p.z) <= 1e30 ? p : glm::dvec3(0.0);
+    };
     if (ifs.dim == 2) {
         const double a = 1 - m.m[0], b = -m.m[1], c = -m.m[3], d = 1 - m.m[4];
         const double det = a * d - b * c;
         if (std::fabs(det) < 1e-300) return glm::dvec3(0.0);
-        return glm::dvec3((d * m.t[0] - b * m.t[1]) / det, (-c * m.t[0] + a * m.t[1]) / det, 0.0);
+        return usable(glm::dvec3((d * m.t[0] - b * m.t[1]) / det, (-c * m.t[0] + a * m.t[1]) / det, 0.0));
     }
     glm::dmat3 a(1.0);
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) a[j][i] = (i == j ? 1.0 : 0.0) - m.m[i * 3 + j];
     if (std::fabs(glm::determinant(a)) < 1e-300) return glm::dvec3(0.0);
-    glm::dvec3 p = glm::inverse(a) * glm::dvec3(m.t[0], m.t[1], m.t[2]);
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return glm::dvec3(0.0);
-    return p;
+    return usable(glm::inverse(a) * glm::dvec3(m.t[0], m.t[1], m.t[2]));
 }
 
 double auto_escape(const Ifs& ifs) {
@@ -176,12 +180,17 @@ inline size_t pick_cumulative(const std::vector<double>& cum, double u) {
     return i;
 }
 
-std::string validation_error(const Ifs& ifs) {
+// validate()'s errors as one Error (its first code), or nothing when the IFS is renderable.
+std::optional<Error> validation_error(const Ifs& ifs) {
     Validation v = validate(ifs);
-    if (v.ok()) return "";
-    std::string s;
-    for (const auto& e : v.errors) s += (s.empty() ? "" : "; ") + e;
-    return s;
+    if (v.ok()) return std::nullopt;
+    return v.error();
+}
+
+// The burn-in steps one call may spend on restarting runaway walkers (ifs_limits.hpp).
+uint64_t restart_budget(uint64_t n) {
+    const uint64_t per = kRestartWorkPerPoint;
+    return (n > (UINT64_MAX - kRestartWorkFloor) / per ? UINT64_MAX : n * per + kRestartWorkFloor);
 }
 
 }  // namespace
@@ -189,11 +198,12 @@ std::string validation_error(const Ifs& ifs) {
 // ---- 4. ChaosEngine ------------------------------------------------------------------------------------
 Result<ChaosEngine> ChaosEngine::create(const Ifs& ifs, const ChaosOptions& options) {
     using R = Result<ChaosEngine>;
-    const std::string err = validation_error(ifs);
-    if (!err.empty()) return R::fail(err);
+    if (auto err = validation_error(ifs)) return *err;
     auto probs = tl::probabilities(ifs);
     if (!probs) return R::fail(probs.error());
-    if (ifs.maps.size() > 255) return R::fail("too many maps (" + std::to_string(ifs.maps.size()) + "): at most 255");
+    static_assert(kMaxIfsMaps <= 255, "the engine records each point's map in one byte");
+    if (ifs.maps.size() > kMaxIfsMaps)   // validate() refuses them already
+        return R::fail(Errc::Budget, "too many maps (" + std::to_string(ifs.maps.size()) + "): at most " + std::to_string(kMaxIfsMaps));
     ChaosEngine e;
     e.dim_ = ifs.dim;
     e.opt_ = options;
@@ -219,8 +229,10 @@ Result<ChaosEngine> ChaosEngine::create(const Ifs& ifs, const ChaosOptions& opti
     const double esc = options.escape_radius > 0 && std::isfinite(options.escape_radius) ? options.escape_radius
                                                                                          : auto_escape(ifs);
     e.escape_ = float(std::min(esc, 1e30));
-    const glm::dvec3 s = start_point(ifs, e.probs_);
+    int start_map = 0;
+    const glm::dvec3 s = start_point(ifs, e.probs_, &start_map);
     e.start_[0] = float(s.x); e.start_[1] = float(s.y); e.start_[2] = float(s.z);
+    e.start_map_ = uint8_t(start_map);
     e.set_projection(options.projection);
     e.reseed(options.seed);
     return e;
@@ -236,6 +248,7 @@ void ChaosEngine::set_projection(const glm::dmat4& p) {
 
 void ChaosEngine::reseed(uint64_t seed) {
     opt_.seed = seed;
+    budget_ = UINT64_MAX;                                  // the first burn-in of every walker
     rng_.clear();
     pos_.assign(size_t(opt_.walkers) * 3, 0.0f);
     xs_.assign(size_t(opt_.walkers) * 4, 0u);
@@ -252,6 +265,7 @@ void ChaosEngine::reseed(uint64_t seed) {
     }
     iterations_ = 0;
     rr_ = 0;
+    runaways_ = fallbacks_ = retry_steps_ = burn_steps_ = 0;
 }
 
 namespace {
@@ -289,6 +303,13 @@ uint32_t ChaosEngine::pick(uint32_t r) const {
 void ChaosEngine::restart(int k) {
     float* p = &pos_[size_t(k) * 3];
     p[0] = start_[0]; p[1] = start_[1]; p[2] = start_[2];
+    ++runaways_;
+    // within the call's budget, burn in again; beyond it the start point itself (it lies on the
+    // attractor) is where the walker goes on, so a runaway-heavy IFS costs one step per point, not 1 + burn-in
+    const uint64_t burn = uint64_t(opt_.burn_in);
+    if (budget_ < burn) return;
+    budget_ -= burn;
+    burn_steps_ += burn;
     Pcg32& g = rng_[size_t(k)];
     for (int i = 0; i < opt_.burn_in; ++i) {
         const bool small = maps_.size() <= 8 * 12;
@@ -530,6 +551,7 @@ void ChaosEngine::run_impl(Histogram& h, uint64_t n) {
 
 void ChaosEngine::run(Histogram& h, uint64_t n) {
     if (h.width <= 0 || h.height <= 0 || !h.view.valid() || n == 0) return;
+    budget_ = restart_budget(n);
     const bool per_map = h.planes > 0, small = maps_.size() <= 8 * 12;
     if (dim_ == 2) {
         if (small) per_map ? run_impl<2, true, true>(h, n) : run_impl<2, false, true>(h, n);
@@ -542,21 +564,29 @@ void ChaosEngine::run(Histogram& h, uint64_t n) {
 
 void ChaosEngine::points(float* out, size_t n, uint8_t* map_out) {
     const int W = opt_.walkers;
+    budget_ = restart_budget(n);
     for (size_t i = 0; i < n; ++i) {
         const int k = int(rr_);
         rr_ = (rr_ + 1) % size_t(W);
         Pcg32& g = rng_[size_t(k)];
         float* p = &pos_[size_t(k) * 3];
         uint32_t mk = 0;
-        while (true) {
+        for (int tries = 0;; ++tries) {
             const bool small = maps_.size() <= 8 * 12;
             if (dim_ == 2) mk = small ? step<2, true>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2])
                                       : step<2, false>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2]);
             else mk = small ? step<3, true>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2])
                             : step<3, false>(maps_.data(), alias_, cum_, g.state, g.inc, p[0], p[1], p[2]);
             const float mag = std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2]);
-            if (mag <= escape_) break;
-            restart(k);  // escaped: drop the point, restart, try again
+            if (mag <= escape_) break;   // (NaN fails the test: escaped)
+            restart(k);                  // escaped: drop the point, restart, try again
+            if (tries + 1 >= kMaxTriesPerPoint) {   // every try ran away: the start point (on the attractor)
+                p[0] = start_[0]; p[1] = start_[1]; p[2] = start_[2];
+                mk = start_map_;
+                ++fallbacks_;
+                break;
+            }
+            ++retry_steps_;
         }
         for (int d = 0; d < dim_; ++d) out[i * size_t(dim_) + size_t(d)] = p[d];
         if (map_out) map_out[i] = uint8_t(mk);
@@ -592,8 +622,7 @@ Walk prepare_walk(const Ifs& ifs) {
 
 Result<uint64_t> run_one_walker(const Ifs& ifs, Histogram& h, uint64_t n, uint64_t seed, int burn_in) {
     using R = Result<uint64_t>;
-    const std::string err = validation_error(ifs);
-    if (!err.empty()) return R::fail(err);
+    if (auto err = validation_error(ifs)) return *err;
     if (h.width <= 0 || h.height <= 0 || !h.view.valid()) return R::fail("the histogram has no pixels or no valid view");
     const Walk w = prepare_walk(ifs);
     const auto& cum = w.cum;
@@ -622,6 +651,7 @@ Result<uint64_t> run_one_walker(const Ifs& ifs, Histogram& h, uint64_t n, uint64
     for (int i = 0; i < burn_in; ++i) apply(pick_cumulative(cum, rng.next_double()));
     const double sx = h.width / h.view.width(), sy = h.height / h.view.height();
     uint64_t plotted = 0, outside = 0, runaway = 0;
+    uint64_t budget = restart_budget(n);                  // burn-in steps of restarts (then none)
     for (uint64_t i = 0; i < n; ++i) {
         apply(pick_cumulative(cum, rng.next_double()));
         const double fx = (x - h.view.xmin) * sx, fy = (h.view.ymax - y) * sy;
@@ -631,7 +661,10 @@ Result<uint64_t> run_one_walker(const Ifs& ifs, Histogram& h, uint64_t n, uint64
         } else if (!(std::fabs(x) + std::fabs(y) + std::fabs(z) <= esc)) {
             ++runaway;
             x = s0.x; y = s0.y; z = s0.z;
-            for (int b = 0; b < burn_in; ++b) apply(pick_cumulative(cum, rng.next_double()));
+            if (budget >= uint64_t(std::max(burn_in, 0))) {
+                budget -= uint64_t(std::max(burn_in, 0));
+                for (int b = 0; b < burn_in; ++b) apply(pick_cumulative(cum, rng.next_double()));
+            }
         } else {
             ++outside;
         }
@@ -644,8 +677,7 @@ Result<uint64_t> run_one_walker(const Ifs& ifs, Histogram& h, uint64_t n, uint64
 
 Result<std::vector<double>> chaos_points(const Ifs& ifs, uint64_t seed, size_t n, int burn_in) {
     using R = Result<std::vector<double>>;
-    const std::string err = validation_error(ifs);
-    if (!err.empty()) return R::fail(err);
+    if (auto err = validation_error(ifs)) return *err;
     const Walk w = prepare_walk(ifs);
     const auto& cum = w.cum;
     const glm::dvec3 s0 = w.start;
@@ -657,9 +689,19 @@ Result<std::vector<double>> chaos_points(const Ifs& ifs, uint64_t seed, size_t n
     for (int i = 0; i < burn_in; ++i) stepd();
     std::vector<double> out;
     out.reserve(n * size_t(ifs.dim));
+    // every restart costs its burn-in and the step that ran away: within the budget, or an error
+    const uint64_t budget = restart_budget(uint64_t(n));
+    uint64_t spent = 0, restarts = 0;
     for (size_t i = 0; i < n; ++i) {
         stepd();
         if (!(std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z) <= esc)) {  // runaway: restart, not output
+            ++restarts;
+            spent += uint64_t(burn_in) + 1;
+            if (spent > budget)
+                return R::fail(Errc::Budget, "the chaos game's points keep running away: " + std::to_string(restarts) +
+                                                 " restarts after " + std::to_string(out.size() / size_t(ifs.dim)) +
+                                                 " of " + std::to_string(n) +
+                                                 " points, more work than the lab allows; make the maps contract");
             p = s0;
             for (int b = 0; b < burn_in; ++b) stepd();
             --i;
@@ -692,6 +734,13 @@ std::string points_fingerprint(const std::vector<float>& pts) { return fingerpri
 
 // ---- 6. Auto-framing -----------------------------------------------------------------------------------
 namespace {
+// More than a quarter of the sample fell back to the start point: the points keep running away.
+std::optional<Error> runaway_error(const ChaosEngine& e, uint64_t points) {
+    if (e.fallbacks() * 4 <= points) return std::nullopt;
+    return Error{Errc::Degenerate, "the chaos game's points keep running away (" + std::to_string(e.fallbacks()) +
+                                       " of " + std::to_string(points) +
+                                       " sample points never stayed): the picture cannot be framed; make the maps contract"};
+}
 bool any_non_contractive(const Ifs& ifs) {
     for (const auto& m : ifs.maps)
         if (!(contraction_factor(m, ifs.dim) < 1.0)) return true;
@@ -718,9 +767,10 @@ Result<Bounds2> attractor_bounds(const Ifs& ifs, uint64_t points, uint64_t seed,
     o.seed = seed;
     o.projection = projection;
     auto e = ChaosEngine::create(ifs, o);
-    if (!e) return R::fail(e.error());
+    if (!e) return e.err();
     points = std::clamp<uint64_t>(points, 1000, 50000000);
     std::vector<float> pts = e.value().sample(size_t(points));
+    if (auto err = runaway_error(e.value(), points)) return *err;
     const int d = ifs.dim;
     std::vector<double> xs, ys;
     xs.reserve(size_t(points)); ys.reserve(size_t(points));
@@ -737,7 +787,7 @@ Result<Bounds2> attractor_bounds(const Ifs& ifs, uint64_t points, uint64_t seed,
     auto [y0, y1] = range_of(ys, robust);
     Bounds2 b{x0, x1, y0, y1};
     if (!std::isfinite(x0) || !std::isfinite(x1) || !std::isfinite(y0) || !std::isfinite(y1))
-        return R::fail("the attractor's bounds are not finite");
+        return R::fail(Errc::Degenerate, "the attractor's bounds are not finite");
     return b;
 }
 
@@ -746,9 +796,10 @@ Result<Bounds3> attractor_bounds3(const Ifs& ifs, uint64_t points, uint64_t seed
     ChaosOptions o;
     o.seed = seed;
     auto e = ChaosEngine::create(ifs, o);
-    if (!e) return R::fail(e.error());
+    if (!e) return e.err();
     points = std::clamp<uint64_t>(points, 1000, 50000000);
     std::vector<float> pts = e.value().sample(size_t(points));
+    if (auto err = runaway_error(e.value(), points)) return *err;
     const int d = ifs.dim;
     std::vector<double> c[3];
     for (size_t i = 0; i < size_t(points); ++i)
@@ -759,7 +810,7 @@ Result<Bounds3> attractor_bounds3(const Ifs& ifs, uint64_t points, uint64_t seed
         auto [lo, hi] = range_of(c[k], robust);
         b.lo[k] = lo; b.hi[k] = hi;
     }
-    if (!b.valid()) return R::fail("the attractor's bounds are not finite");
+    if (!b.valid()) return R::fail(Errc::Degenerate, "the attractor's bounds are not finite");
     return b;
 }
 
@@ -808,7 +859,7 @@ Result<Mask> coverage_mask(const Ifs& ifs, int width, int height, const Bounds2&
     o.seed = seed;
     o.projection = projection;
     auto e = ChaosEngine::create(ifs, o);
-    if (!e) return R::fail(e.error());
+    if (!e) return e.err();
     if (points == 0) points = std::max<uint64_t>(200000, uint64_t(width) * uint64_t(height) * 40);
     Histogram h = Histogram::make(width, height, view);
     e.value().run(h, points);

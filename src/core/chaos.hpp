@@ -96,9 +96,15 @@ public:
     static Result<ChaosEngine> create(const Ifs& ifs, const ChaosOptions& options = {});
     // Plots n more points (over all walkers) into h; continues the walkers where they stopped, so
     // repeated calls = progressive rendering. Per-map planes are filled when h.planes > 0.
+    // A walker that runs away (or becomes NaN) is restarted with burn-in while the call's restart budget
+    // lasts (kRestartWorkPerPoint·n + kRestartWorkFloor burn-in steps, ifs_limits.hpp), then at the start
+    // point without burn-in: the work of one call is at most n steps + that budget, whatever the IFS.
     void run(Histogram& h, uint64_t n);
     // The next n points (continuing the walkers, round-robin), xy (dim 2) or xyz (dim 3), floats;
-    // map_out (optional, n entries) receives the map that produced each point.
+    // map_out (optional, n entries) receives the map that produced each point. A point that runs away is
+    // tried again after a restart, at most kMaxTriesPerPoint times; then the start point (a fixed point on
+    // the attractor) is returned instead and counted in fallbacks(). Never a hang: at most
+    // n·kMaxTriesPerPoint steps + the restart budget.
     void points(float* out, size_t n, uint8_t* map_out = nullptr);
     std::vector<float> sample(size_t n);                     // points() as a vector (dim·n floats)
     void set_projection(const glm::dmat4& p);                // 3D: change the view without rebuilding
@@ -106,6 +112,11 @@ public:
     int dim() const { return dim_; }
     int map_count() const { return int(maps_.size() / 12); }
     uint64_t iterations() const { return iterations_; }      // points produced so far (all walkers)
+    uint64_t runaways() const { return runaways_; }          // walker restarts since the last reseed
+    uint64_t fallbacks() const { return fallbacks_; }        // points() that returned the start point instead
+    // Work since the last reseed, in map applications: one per point, the retries of points() and the
+    // burn-in steps of restarts (the first burn-in of each walker not included).
+    uint64_t work() const { return iterations_ + retry_steps_ + burn_steps_; }
     const std::vector<double>& probabilities() const { return probs_; }
     const ChaosOptions& options() const { return opt_; }
 
@@ -133,16 +144,24 @@ private:
     float escape_ = 1e6f;
     float proj_[8] = {1, 0, 0, 0, 0, 1, 0, 0};               // 2 rows of P (x, y) as 4 floats
     uint64_t iterations_ = 0;
+    uint64_t runaways_ = 0, fallbacks_ = 0, retry_steps_ = 0, burn_steps_ = 0;
+    uint64_t budget_ = 0;                                    // burn-in steps left for restarts in this call
     float start_[3] = {0, 0, 0};                             // start point (a fixed point on the attractor)
+    uint8_t start_map_ = 0;                                  // the map whose fixed point it is
     size_t rr_ = 0;                                          // next walker for points()
 };
 
 // ---- 5. Reference loops ------------------------------------------------------------------------------
 // The benchmark baseline: one walker, double math, linear search in the cumulative probability
 // table, PCG32(seed, 0), same histogram. Returns the number of points plotted inside the view.
+// Restarts of a runaway walker burn in again within the same budget as the engine's, then restart at
+// the start point without burn-in.
 Result<uint64_t> run_one_walker(const Ifs& ifs, Histogram& h, uint64_t n, uint64_t seed = 1, int burn_in = 20);
 // Parity reference: the first n points (after burn_in unplotted iterations) of a one-walker game in
 // double precision with PCG32(seed, 0) and the cumulative table; dim·n doubles. Identical natively and in wasm.
+// A runaway point is dropped and the walker restarted (with burn-in); when the restarts' steps pass
+// kRestartWorkPerPoint·n + kRestartWorkFloor the result is an error (Errc::Budget) rather than a hang.
+// Errors: validate()'s (with its code: an IFS whose maps stretch on average is Errc::Degenerate).
 Result<std::vector<double>> chaos_points(const Ifs& ifs, uint64_t seed, size_t n, int burn_in = 20);
 // FNV-1a 64 over the bit patterns (a short fingerprint to compare natively vs wasm), as 16 hex digits.
 std::string points_fingerprint(const std::vector<double>& pts);
@@ -151,7 +170,9 @@ std::string counts_fingerprint(const std::vector<uint32_t>& counts);   // the sa
 
 // ---- 6. Auto-framing ------------------------------------------------------------------------------------
 // Attractor bounds from `points` chaos-game points (2D; 3D through `projection`). Min/max when every
-// map contracts; with a non-contractive map the 0.5%..99.5% quantiles (runaways ignored).
+// map contracts; with a non-contractive map the 0.5%..99.5% quantiles (runaways ignored). Errors:
+// validate()'s (with its code), and Errc::Degenerate when more than a quarter of the points had to fall
+// back to the start point (they keep running away) or the bounds are not finite.
 Result<Bounds2> attractor_bounds(const Ifs& ifs, uint64_t points = 200000, uint64_t seed = 1,
                                  const glm::dmat4& projection = glm::dmat4(1.0));
 Result<Bounds3> attractor_bounds3(const Ifs& ifs, uint64_t points = 200000, uint64_t seed = 1);  // 3D box

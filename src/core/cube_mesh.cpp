@@ -224,9 +224,11 @@ CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& b
             o[r] = M[size_t(3 * r)] * box.lo.x + M[size_t(3 * r + 1)] * box.lo.y + M[size_t(3 * r + 2)] * box.lo.z +
                    pc.map.t[size_t(r)];
         }
-        for (int d = 0; d < 3; ++d)
-            if (!std::isfinite(o[d]) || !std::isfinite(e[0][d]) || !std::isfinite(e[1][d]) || !std::isfinite(e[2][d]))
-                return false;
+        // vertices are floats: a piece beyond kMaxMeshCoordinate (or not finite) is dropped, never inf
+        for (int d = 0; d < 3; ++d) {
+            const double reach = std::fabs(o[d]) + std::fabs(e[0][d]) + std::fabs(e[1][d]) + std::fabs(e[2][d]);
+            if (!(reach <= kMaxMeshCoordinate)) return false;
+        }
         piece_faces(o, e, float(std::max(0, pc.first)), k, min_area, out);
         return true;
     };

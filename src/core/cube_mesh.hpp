@@ -55,7 +55,8 @@ struct CubeMeshOptions {
 };
 // The pieces' images of `box` (each piece maps x ↦ m x + t; box corner lo, edge lengths hi - lo),
 // as a mesh. A degenerate piece (a flat or zero-volume image, e.g. the fern's stem map) keeps its
-// faces of non-zero area. Never fails: an empty piece list gives an empty mesh.
+// faces of non-zero area; a piece reaching beyond ±kMaxMeshCoordinate (ifs_limits.hpp: the vertices are
+// floats) or with numbers that are not finite is left out. Never fails: an empty piece list gives an empty mesh.
 CubeMesh build_cube_mesh(const std::vector<LevelPiece>& pieces, const Bounds3& box,
                          const CubeMeshOptions& options = {});
 

@@ -338,7 +338,7 @@ Result<Mask> deterministic_mask(const Ifs& ifs, const Polygon& start, int level,
         return R::fail("mask size " + std::to_string(width) + "x" + std::to_string(height) + " must be 1..16384");
     if (!view.valid()) return R::fail("the view window must have finite xmin < xmax and ymin < ymax");
     auto l = hutchinson_level(ifs, start, level, cap);
-    if (!l) return R::fail(l.error());
+    if (!l) return l.err();
     Histogram h = Histogram::make(width, height, view);
     rasterize_level(l.value(), h);
     return mask_from_histogram(h);

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace tl {
@@ -117,8 +119,8 @@ std::vector<double> raw_weights(const Ifs& ifs) {
             case ProbMode::Given: w.push_back(m.p > 0 ? m.p : 0.0); break;
             case ProbMode::Equal: w.push_back(1.0); break;
             case ProbMode::Det: {
-                const double d = std::fabs(linear_det(m, ifs.dim));
-                w.push_back(std::isfinite(d) ? std::max(d, kDetFloor) : kDetFloor);
+                const double d = std::fabs(linear_det(m, ifs.dim));   // overflowed (inf): the largest weight
+                w.push_back(std::isnan(d) ? kDetFloor : std::min(std::max(d, kDetFloor), std::numeric_limits<double>::max()));
                 break;
             }
         }
@@ -130,13 +132,17 @@ Result<std::vector<double>> probabilities(const Ifs& ifs) {
     using R = Result<std::vector<double>>;
     if (ifs.maps.empty()) return R::fail("the IFS has no maps: add at least one map");
     std::vector<double> w = raw_weights(ifs);
-    double sum = 0;
+    double top = 0;
     for (size_t i = 0; i < w.size(); ++i) {
         if (!std::isfinite(w[i]) || (ifs.mode == ProbMode::Given && !std::isfinite(ifs.maps[i].p)))
             return R::fail("map " + std::to_string(i + 1) + ": probability is not a finite number");
-        sum += w[i];
+        top = std::max(top, w[i]);
     }
-    if (!(sum > 0) || !std::isfinite(sum)) return R::fail("probabilities sum to 0: give at least one map p > 0");
+    if (!(top > 0)) return R::fail("probabilities sum to 0: give at least one map p > 0");
+    // scaled by the largest weight first, so that weights near the top of the double range (1e308) cannot
+    // overflow the sum
+    double sum = 0;
+    for (double& v : w) sum += (v /= top);
     for (double& v : w) v /= sum;
     return w;
 }
@@ -183,6 +189,18 @@ std::array<double, 9> gram(const IfsMap& map, int dim) {
     return g;
 }
 
+// The largest |entry| of the linear part (NaN when one is NaN).
+double largest_entry(const IfsMap& map, int dim) {
+    double big = 0;
+    for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j) {
+            const double v = std::fabs(map.m[size_t(i * 3 + j)]);
+            if (std::isnan(v)) return v;
+            big = std::max(big, v);
+        }
+    return big;
+}
+
 const char* coeff_letter(int dim, int k) {
     static const char* l2[] = {"a", "b", "c", "d", "e", "f", "p"};
     static const char* l3[] = {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k", "l", "p"};
@@ -191,6 +209,14 @@ const char* coeff_letter(int dim, int k) {
 }  // namespace
 
 double contraction_factor(const IfsMap& map, int dim) {
+    // Squares of entries beyond 1e150 overflow (and below 1e-150 underflow): such a linear part is
+    // scaled to a largest entry of 1 first and the factor scaled back (1e300 -> 1e300, not inf).
+    const double big = largest_entry(map, dim);
+    if (std::isfinite(big) && big > 0 && (big > 1e150 || big < 1e-150)) {
+        IfsMap scaled = map;
+        for (double& v : scaled.m) v /= big;
+        return big * contraction_factor(scaled, dim);
+    }
     if (dim == 2) {
         const double a = map.m[0], b = map.m[1], c = map.m[3], d = map.m[4];
         const double s = a * a + b * b + c * c + d * d;
@@ -215,14 +241,117 @@ std::string Validation::message() const {
     return s;
 }
 
+Error Validation::error() const {
+    std::string s;
+    for (const auto& e : errors) s += (s.empty() ? "" : "; ") + e;
+    return Error{errors.empty() ? Errc::Invalid : code, s, -1};
+}
+
+namespace {
+// splitmix64: the growth estimate's map choices (the same numbers in every build).
+struct SplitMix {
+    uint64_t s = 0x2545F4914F6CDD1DULL;
+    uint64_t next() {
+        uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+        return z ^ (z >> 31);
+    }
+    double unit() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1), 53 bits
+};
+
+// "1e300", or words when the factor is not a finite number.
+std::string factor_text(double f) { return std::isfinite(f) ? display_short(f) : "more than 1e308"; }
+// "×0.9" for e^rate, words beyond the double range.
+std::string per_step_text(double rate) {
+    if (!(rate < 709)) return "more than ×1e308";
+    if (!(rate > -745)) return "×0";
+    return "×" + display_short(std::exp(rate));
+}
+}  // namespace
+
+Result<Growth> growth(const Ifs& ifs) {
+    using R = Result<Growth>;
+    if (ifs.maps.empty()) return R::fail("the IFS has no maps: add at least one map");
+    for (size_t i = 0; i < ifs.maps.size(); ++i) {
+        for (double v : ifs.maps[i].m)
+            if (!std::isfinite(v)) return R::fail("map " + std::to_string(i + 1) + " has a coefficient that is not finite");
+    }
+    auto pr = probabilities(ifs);
+    if (!pr) return pr.err();
+    const std::vector<double>& p = pr.value();
+    const int dim = ifs.dim == 3 ? 3 : 2;
+    Growth g;
+    bool similar = true;
+    for (size_t i = 0; i < ifs.maps.size(); ++i) {
+        if (!(p[i] > 0)) continue;
+        const double r = contraction_factor(ifs.maps[i], dim);
+        g.bound += p[i] * std::log(r);                   // r = 0 (a map onto one point): -inf, contracts
+        if (g.worst < 0 || r > g.worst_factor) { g.worst = int(i); g.worst_factor = r; g.worst_p = p[i]; }
+        similar = similar && similarity_ratio(ifs.maps[i], dim).has_value();
+    }
+    if (std::isnan(g.bound)) g.bound = std::numeric_limits<double>::infinity();   // inf (stretch) + -inf (collapse)
+    g.rate = g.bound;
+    if (g.bound < 0 || similar) return g;
+    // The estimate: a unit vector carried by the linear parts of randomly chosen maps, renormalized each
+    // step; the mean log of the stretches converges to λ (Furstenberg–Kesten).
+    std::vector<double> cum(p.size());
+    double acc = 0;
+    for (size_t i = 0; i < p.size(); ++i) cum[i] = (acc += p[i]);
+    SplitMix rng;
+    double v[3] = {0.8017837257372732, 0.5345224838248488, 0.2672612419124244};   // (3, 2, 1)/√14: no axis
+    if (dim == 2) { v[0] = 0.8320502943378437; v[1] = 0.5547001962252291; v[2] = 0; }   // (3, 2)/√13
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    double rate = 0;
+    for (; n < kGrowthSteps; ++n) {
+        const double u = rng.unit();
+        size_t k = size_t(std::upper_bound(cum.begin(), cum.end(), u) - cum.begin());
+        if (k >= p.size()) k = p.size() - 1;
+        while (!(p[k] > 0) && k > 0) --k;                // rounding at the top of cum: a used map
+        const auto& m = ifs.maps[k].m;
+        double w[3] = {0, 0, 0}, top = 0;
+        for (int i = 0; i < dim; ++i) {
+            for (int j = 0; j < dim; ++j) w[i] += m[size_t(i * 3 + j)] * v[j];
+            top = std::max(top, std::fabs(w[i]));
+        }
+        double len2 = 0;                                 // |w| without squaring 1e300
+        for (int i = 0; i < dim; ++i) len2 += top > 0 ? (w[i] / top) * (w[i] / top) : 0;
+        const double len = top * std::sqrt(len2);
+        if (!(len > 0)) { rate = -std::numeric_limits<double>::infinity(); ++n; break; }   // collapsed
+        if (!std::isfinite(len)) { rate = std::numeric_limits<double>::infinity(); ++n; break; }
+        const double l = std::log(len);
+        sum += l;
+        sum2 += l * l;
+        for (int i = 0; i < dim; ++i) v[i] = w[i] / len;
+    }
+    g.steps = n;
+    if (n == kGrowthSteps) {
+        rate = sum / n;
+        const double var = std::max(0.0, sum2 / n - rate * rate);
+        g.spread = 3 * std::sqrt(var / n);
+    }
+    g.rate = std::min(g.bound, rate);
+    return g;
+}
+
 Validation validate(const Ifs& ifs) {
     Validation v;
+    auto error = [&](Errc code, std::string message) {
+        if (v.errors.empty()) v.code = code;
+        v.errors.push_back(std::move(message));
+    };
     if (ifs.dim != 2 && ifs.dim != 3) {
-        v.errors.push_back("dimension must be 2 or 3, not " + std::to_string(ifs.dim));
+        error(Errc::Invalid, "dimension must be 2 or 3, not " + std::to_string(ifs.dim));
         return v;
     }
     if (ifs.maps.empty()) {
-        v.errors.push_back("the IFS has no maps: add at least one map");
+        error(Errc::Invalid, "the IFS has no maps: add at least one map");
+        return v;
+    }
+    if (ifs.maps.size() > kMaxIfsMaps) {
+        error(Errc::Budget, "the IFS has " + std::to_string(ifs.maps.size()) + " maps, more than the lab's limit of " +
+                                std::to_string(kMaxIfsMaps) + ": use at most " + std::to_string(kMaxIfsMaps) + " maps");
         return v;
     }
     bool finite = true;
@@ -235,8 +364,8 @@ Validation validate(const Ifs& ifs) {
             nums = {m.m[0], m.m[1], m.m[2], m.m[3], m.m[4], m.m[5], m.m[6], m.m[7], m.m[8], m.t[0], m.t[1], m.t[2], m.p};
         for (size_t k = 0; k < nums.size(); ++k)
             if (!std::isfinite(nums[k])) {
-                v.errors.push_back("map " + std::to_string(i + 1) + ": number " + std::to_string(k + 1) + " (" +
-                                   coeff_letter(ifs.dim, int(k)) + ") is not finite");
+                error(Errc::Invalid, "map " + std::to_string(i + 1) + ": number " + std::to_string(k + 1) + " (" +
+                                         coeff_letter(ifs.dim, int(k)) + ") is not finite");
                 finite = false;
             }
         if (ifs.mode == ProbMode::Given && std::isfinite(m.p) && m.p < 0)
@@ -244,14 +373,53 @@ Validation validate(const Ifs& ifs) {
                                   "map " + std::to_string(i + 1) + ": negative probability " + display_short(m.p) + " is treated as 0"});
     }
     if (!finite) return v;
+    bool in_range = true;
+    for (size_t i = 0; i < ifs.maps.size(); ++i)
+        for (int d = 0; d < ifs.dim; ++d) {
+            const double t = ifs.maps[i].t[size_t(d)];
+            if (std::fabs(t) <= kMaxIfsTranslation) continue;
+            const int k = ifs.dim == 2 ? 4 + d : 9 + d;  // index of the number in the row
+            error(Errc::Range, "map " + std::to_string(i + 1) + ": number " + std::to_string(k + 1) + " (" +
+                                   coeff_letter(ifs.dim, k) + ") = " + display_short(t) +
+                                   " is too large: the lab keeps every translation within ±" +
+                                   display_short(kMaxIfsTranslation) + " (it draws in single precision); scale the IFS down");
+            in_range = false;
+        }
+    if (!in_range) return v;
     auto p = probabilities(ifs);
-    if (!p) v.errors.push_back(p.error());
+    if (!p) error(Errc::Invalid, p.error());
+    std::optional<Growth> g;
+    if (p) {
+        auto gr = growth(ifs);
+        if (gr) g = gr.value();
+    }
+    if (g && g->runs_away()) {
+        const int w = g->worst;
+        const std::string mw = "map " + std::to_string(w + 1);
+        error(Errc::Degenerate,
+              "the IFS has no bounded attractor: " + mw + " stretches by " + factor_text(g->worst_factor) +
+                  " and is chosen with probability " + display_short(g->worst_p) + ", so on average the maps stretch by " +
+                  std::string(g->estimated() ? "about " : "") + per_step_text(g->rate) +
+                  " per step and the points run away. Make " + mw + " contract (factor < 1) or lower its probability");
+    }
     for (size_t i = 0; i < ifs.maps.size(); ++i) {
         const double f = contraction_factor(ifs.maps[i], ifs.dim);
         if (!(f < 1.0)) {
             v.non_contractive.push_back({int(i), f});
+            std::string why = "points that run away are dropped";
+            if (p && !(p.value()[i] > 0)) {
+                why = "its probability is 0, so the chaos game never uses it (the deterministic levels do)";
+            } else if (g && g->runs_away()) {
+                why = "see the error above";
+            } else if (g && g->rate < -kGrowthTolerance) {
+                const std::string how = g->estimated() ? "about " : g->rate == g->bound && g->bound < 0 ? "at most " : "";
+                why = "the maps still contract on average (" + how + per_step_text(g->rate) +
+                      " per step), so the picture is drawn and points that run away are dropped";
+            } else if (g) {
+                why = "on average the maps neither contract nor stretch, so the points wander; those that run away are dropped";
+            }
             v.warnings.push_back({WarnCode::NonContractive, "map " + std::to_string(i + 1) + " does not contract: factor " +
-                                                                 display_short(f) + " (>= 1); points that run away are dropped"});
+                                                                 factor_text(f) + " (>= 1); " + why});
         }
     }
     return v;
@@ -260,6 +428,14 @@ Validation validate(const Ifs& ifs) {
 // ---- 4. Similarity dimension -----------------------------------------------------------------------------
 std::optional<double> similarity_ratio(const IfsMap& map, int dim, double tol) {
     if (dim != 2 && dim != 3) return std::nullopt;
+    const double big = largest_entry(map, dim);          // scaled like contraction_factor(): 1e300 I has ratio 1e300
+    if (std::isfinite(big) && big > 0 && (big > 1e150 || big < 1e-150)) {
+        IfsMap scaled = map;
+        for (double& v : scaled.m) v /= big;
+        auto r = similarity_ratio(scaled, dim, tol);
+        if (r) *r *= big;
+        return r;
+    }
     auto g = gram(map, dim);
     double tr = 0;
     for (int i = 0; i < dim; ++i) tr += g[i * 3 + i];

@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include "ifs_limits.hpp"
 #include "result.hpp"
 #include "transform2d.hpp"
 
@@ -94,15 +95,44 @@ double contraction_factor(const IfsMap& map, int dim);   // largest singular val
 std::vector<double> contraction_factors(const Ifs& ifs); // one per map
 
 struct NonContractive { int index; double factor; };     // 0-based map index and its factor (>= 1)
+
+// Does the chaos game stay bounded? Its growth rate λ is the mean log stretch per step of the random
+// product of the linear parts (the top Lyapunov exponent): λ < 0 means the points settle on a bounded
+// picture (for every start point), λ > 0 that they run away with probability 1 — a map that stretches
+// can still be part of a picture when the others contract enough on average (Barnsley–Elton).
+// bound = Σ pᵢ log rᵢ (rᵢ the contraction factor, maps with pᵢ > 0) is an upper bound of λ:
+//   bound < 0                    -> contracts on average; rate = bound, no steps
+//   every used map a similarity  -> λ = bound exactly; rate = bound
+//   otherwise                    -> rate = min(bound, an estimate from kGrowthSteps seeded steps)
+struct Growth {
+    double bound = 0;                                    // Σ p log r over the maps with p > 0
+    double rate = 0;                                     // λ as decided (see above); -inf: a map collapses the plane
+    double spread = 0;                                   // estimate only: 3 standard errors of rate (else 0)
+    int steps = 0;                                       // work: steps of the estimate (0 when none was needed)
+    int worst = -1;                                      // 0-based map with p > 0 that stretches most
+    double worst_factor = 0, worst_p = 0;                // its contraction factor and normalized probability
+    bool estimated() const { return steps > 0; }
+    bool runs_away() const { return rate - spread > kGrowthTolerance; }   // what validate() refuses
+};
+// Errors: no maps, a number that is not finite, probabilities that do not normalize (probabilities()).
+Result<Growth> growth(const Ifs& ifs);
+
 struct Validation {
     std::vector<std::string> errors;                     // blocking: "map 2: number 5 (e) is not finite"
+    Errc code = Errc::Invalid;                           // the first error's code (Invalid when ok())
     std::vector<Warning> warnings;                       // non-blocking: NonContractive "map 3 does not contract: factor 1.000 (>= 1)"
     std::vector<NonContractive> non_contractive;         // maps with factor >= 1 (rendering stays bounded anyway)
     bool ok() const { return errors.empty(); }           // renderable
     std::string message() const;                         // errors then warnings, one per line
+    Error error() const;                                 // the errors joined by "; " with the first one's code
 };
-// Checks: at least one map, dim 2 or 3, every number finite (message names map index 1-based and the
-// coefficient letter), weights >= 0 with positive sum under the mode, contractivity (warnings).
+// Checks, in order (the limits are ifs_limits.hpp's):
+//   dim 2 or 3; at least one map and at most kMaxIfsMaps (Errc::Budget); every number finite (the message
+//   names the map, 1-based, and the coefficient letter); every translation within ±kMaxIfsTranslation
+//   (Errc::Range); weights >= 0 with a positive sum under the mode; the growth rate (growth()): maps that
+//   stretch on average have no bounded attractor (Errc::Degenerate: "the IFS has no bounded attractor: map
+//   1 stretches by 1e300 and is chosen with probability 0.5, ..."). Warnings: every map with factor >= 1
+//   (NonContractive), saying whether the maps still contract on average.
 Validation validate(const Ifs& ifs);
 
 // ---- 4. Similarity dimension -----------------------------------------------------------------------

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 namespace tl {
 
@@ -80,6 +81,14 @@ bool ends_with_3d(const std::string& name) {
 }
 
 
+// The text is longer than kMaxIfsFileBytes: the error at the first byte beyond the limit.
+IfsReadError size_error(std::string_view text, const std::string& found) {
+    Scanner at{text.substr(0, kMaxIfsFileBytes)};
+    while (!at.eof()) at.advance();
+    return IfsReadError{Errc::Budget, at.line, at.col, "",
+                        "an .ifs text of at most " + std::to_string(kMaxIfsFileBytes) + " bytes (4 MiB, the lab's limit)", found};
+}
+
 }  // namespace
 
 std::string IfsReadError::message() const {
@@ -93,21 +102,34 @@ std::string IfsReadError::message() const {
 IfsReadOutcome read_ifs_detailed(std::string_view text) {
     IfsReadOutcome out;
     Scanner sc{text};
-    auto fail = [&](int line, int col, const std::string& entry, const std::string& expected, const std::string& found) {
+    auto fail_code = [&](Errc code, int line, int col, const std::string& entry, const std::string& expected,
+                         const std::string& found) {
         out.ok = false;
         out.file = IfsFile{};
-        out.error = IfsReadError{line, col, entry, expected, found};
+        out.error = IfsReadError{code, line, col, entry, expected, found};
         return out;
     };
+    auto fail = [&](int line, int col, const std::string& entry, const std::string& expected, const std::string& found) {
+        return fail_code(Errc::Syntax, line, col, entry, expected, found);
+    };
+    if (text.size() > kMaxIfsFileBytes) {
+        out.error = size_error(text, std::to_string(text.size()) + " bytes");
+        return out;
+    }
     // Optional UTF-8 byte-order mark.
     if (text.size() >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)
         sc.i = 3;
 
+    std::unordered_set<std::string> seen;                // lower-cased names of the entries so far
     while (true) {
         sc.skip(false);
         if (sc.eof()) break;
         // -- entry name
         const int nline = sc.line, ncol = sc.col;
+        if (out.file.entries.size() >= kMaxIfsEntries)
+            return fail_code(Errc::Budget, nline, ncol, "",
+                             "at most " + std::to_string(kMaxIfsEntries) + " entries in one file (the lab's limit)",
+                             "entry " + std::to_string(out.file.entries.size() + 1));
         if (sc.peek() == '{' || sc.peek() == '}' || sc.peek() == ',')
             return fail(nline, ncol, "", "an entry name", show(std::string(1, sc.peek())));
         std::string name;
@@ -158,6 +180,10 @@ IfsReadOutcome read_ifs_detailed(std::string_view text) {
             if (!is_decimal(tok)) return fail(tl_, tc, name, "a number or '}'", show(tok));
             const double v = std::strtod(tok.c_str(), nullptr);
             if (!std::isfinite(v)) return fail(tl_, tc, name, "a number within the range of double", show(tok));
+            if (nums.size() == kMaxIfsMaps * size_t(per_row))
+                return fail_code(Errc::Budget, tl_, tc, name,
+                                 "'}': at most " + std::to_string(kMaxIfsMaps) + " maps in one entry (the lab's limit)",
+                                 "the start of map " + std::to_string(kMaxIfsMaps + 1));
             if (nums.size() % per_row == 0) { row_line = tl_; row_col = tc; }
             nums.push_back(v);
         }
@@ -192,16 +218,11 @@ IfsReadOutcome read_ifs_detailed(std::string_view text) {
         for (const auto& m : ifs.maps) sum += m.p;
         if (!(sum > 0))
             ifs.warnings.push_back({WarnCode::ZeroProbabilitySum, "probabilities sum to 0: use the equal or det probability mode"});
-        for (const auto& e : out.file.entries) {
-            std::string a = e.name, b = name;
-            for (char& c : a) c = char(std::tolower(static_cast<unsigned char>(c)));
-            for (char& c : b) c = char(std::tolower(static_cast<unsigned char>(c)));
-            if (a == b) {
-                ifs.warnings.push_back({WarnCode::DuplicateEntry, "duplicate entry name (line " + std::to_string(nline) +
-                                                                      "): the first one is used by name"});
-                break;
-            }
-        }
+        std::string lower = name;
+        for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (!seen.insert(std::move(lower)).second)
+            ifs.warnings.push_back({WarnCode::DuplicateEntry, "duplicate entry name (line " + std::to_string(nline) +
+                                                                  "): the first one is used by name"});
         for (const auto& w : ifs.warnings) out.file.warnings.push_back({w.code, "entry '" + name + "': " + w.message});
         out.file.entries.push_back(std::move(ifs));
     }
@@ -211,7 +232,7 @@ IfsReadOutcome read_ifs_detailed(std::string_view text) {
 
 Result<IfsFile> read_ifs(std::string_view text) {
     IfsReadOutcome o = read_ifs_detailed(text);
-    if (!o.ok) return Result<IfsFile>::fail(o.error.message(), o.error.column);
+    if (!o.ok) return Result<IfsFile>::fail(o.error.code, o.error.message(), o.error.column);
     return std::move(o.file);
 }
 
@@ -219,10 +240,17 @@ Result<IfsFile> read_ifs(std::string_view text) {
 Result<IfsFile> read_ifs_file(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
     if (!f) return Result<IfsFile>::fail("cannot open " + path);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    auto r = read_ifs(ss.str());
-    if (!r) return Result<IfsFile>::fail(path + ": " + r.error(), r.column());
+    // at most one byte more than the limit: enough for read_ifs to report it, never the whole of a huge file
+    std::string text(kMaxIfsFileBytes + 1, '\0');
+    f.read(&text[0], std::streamsize(text.size()));
+    text.resize(size_t(f.gcount()));
+    if (f.bad()) return Result<IfsFile>::fail("cannot read " + path);
+    if (text.size() > kMaxIfsFileBytes) {
+        const IfsReadError e = size_error(text, "a longer file");
+        return Result<IfsFile>::fail(e.code, path + ": " + e.message(), e.column);
+    }
+    auto r = read_ifs(text);
+    if (!r) return Result<IfsFile>::fail(r.code(), path + ": " + r.error(), r.column());
     return r;
 }
 

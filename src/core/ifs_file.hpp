@@ -12,12 +12,16 @@
 //   has one); an entry whose probabilities all are <= 0 is still read (validate() reports it).
 // Errors: "line L, column C: entry 'NAME': expected a number or '}', found 'x'" — Result::column()
 // is the column; IfsReadError carries the parts.
+// Limits (ifs_limits.hpp), each an error with code Errc::Budget at the line where it is passed: at most
+// kMaxIfsFileBytes bytes of text, kMaxIfsEntries entries, kMaxIfsMaps maps per entry. The work is linear
+// in the text (duplicate names are found with a hash set of lower-cased names).
 #pragma once
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ifs.hpp"
+#include "ifs_limits.hpp"
 #include "result.hpp"
 
 namespace tl {
@@ -28,6 +32,7 @@ struct IfsFile {
 };
 
 struct IfsReadError {
+    Errc code = Errc::Syntax;                            // Syntax, or Budget for a limit of ifs_limits.hpp
     int line = 0, column = 0;                            // 1-based position of the offending token
     std::string entry;                                   // entry being read ("" outside any entry)
     std::string expected;                                // "a number or '}'", "'{' after the entry name", ...
@@ -42,8 +47,10 @@ struct IfsReadOutcome {
 };
 
 IfsReadOutcome read_ifs_detailed(std::string_view text); // full parse, structured error
-Result<IfsFile> read_ifs(std::string_view text);        // same; error() = IfsReadError::message(), column() set
-Result<IfsFile> read_ifs_file(const std::string& path); // reads the file (error "cannot open PATH")
+Result<IfsFile> read_ifs(std::string_view text);        // same; error() = IfsReadError::message(), column() and code() set
+// Reads the file (error "cannot open PATH"): at most kMaxIfsFileBytes + 1 bytes are read, so a larger file
+// (or an endless one such as /dev/zero) fails with the size limit without being read whole.
+Result<IfsFile> read_ifs_file(const std::string& path);
 // The entry with that name (case-insensitive); error lists the available names.
 Result<Ifs> find_entry(const IfsFile& file, const std::string& name);
 

@@ -56,6 +56,9 @@ Result<Ifs> ifs_from_rows(const std::vector<double>& v, int dim, const std::stri
     const size_t per = dim == 2 ? 7 : 13;
     if (v.empty()) return R::fail("the IFS has no maps: add at least one map");
     if (v.size() % per != 0) return R::fail("each map needs " + std::to_string(per) + " numbers");
+    if (v.size() / per > kMaxIfsMaps)
+        return R::fail(Errc::Budget, "the IFS has " + std::to_string(v.size() / per) + " maps, more than the lab's limit of " +
+                                         std::to_string(kMaxIfsMaps) + ": use at most " + std::to_string(kMaxIfsMaps) + " maps");
     auto pm = parse_prob_mode(mode);
     if (!pm.ok()) return pm.err();
     Ifs ifs;
@@ -137,6 +140,7 @@ json ifs_info_json(const Ifs& ifs) {
     e["warnings"] = messages(reported_warnings(ifs, v));
     e["errors"] = v.errors;
     e["error"] = v.errors.empty() ? std::string() : v.errors.front();
+    if (!v.ok()) e["code"] = errc_name(v.code);
     e["non_contractive"] = json::array();
     e["non_contractive_factors"] = json::array();
     for (const auto& nc : v.non_contractive) {
@@ -146,16 +150,22 @@ json ifs_info_json(const Ifs& ifs) {
     return e;
 }
 
+json ifs_limits_json() {
+    return json{{"max_file_bytes", kMaxIfsFileBytes}, {"max_entries", kMaxIfsEntries}, {"max_maps", kMaxIfsMaps},
+                {"max_translation", kMaxIfsTranslation}};
+}
+
 json ifs_read_json(const IfsReadOutcome& out) {
     if (!out.ok) {
-        json o = failure_json(Error{Errc::Syntax, out.error.message(), out.error.column});
+        json o = failure_json(Error{out.error.code, out.error.message(), out.error.column});
         o["line"] = out.error.line;
         o["entry"] = out.error.entry;
         o["expected"] = out.error.expected;
         o["found"] = out.error.found;
+        o["limits"] = ifs_limits_json();
         return o;
     }
-    json o{{"ok", true}, {"entries", json::array()}, {"warnings", messages(out.file.warnings)}};
+    json o{{"ok", true}, {"entries", json::array()}, {"warnings", messages(out.file.warnings)}, {"limits", ifs_limits_json()}};
     for (const Ifs& e : out.file.entries)
         o["entries"].push_back(json{{"name", e.name}, {"dim", e.dim}, {"rows", numbers(fractint_rows(e))}, {"warnings", messages(e.warnings)}});
     return o;

@@ -35,14 +35,20 @@ nlohmann::json failure_json(const std::string& message); // {"ok": false, "error
 // when the reader has not reported negative probabilities already).
 std::vector<Warning> reported_warnings(const Ifs& ifs, const Validation& v);
 std::vector<double> fractint_rows(const Ifs& ifs);       // flat rows, 7 numbers per 2D map (a b c d e f p), 13 per 3D map
-// The inverse: flat rows (as the page holds them) + "given" | "equal" | "det" -> an IFS. Errors name the count.
+// The inverse: flat rows (as the page holds them) + "given" | "equal" | "det" -> an IFS. Errors name the count;
+// more than kMaxIfsMaps maps is Errc::Budget.
 Result<Ifs> ifs_from_rows(const std::vector<double>& rows, int dim, const std::string& mode);
 // Everything the info panel and `ifs-info` show: {"ok", "name", "dim", "maps" (rows without p),
 // "probabilities", "contraction", "det", "fractal_dimension" (null: not a similarity IFS), "warnings",
-// "errors", "error" (the first, "" when none), "non_contractive" (0-based indices), "non_contractive_factors"}.
+// "errors", "error" (the first, "" when none), "code" (the first error's Errc name; only when not ok),
+// "non_contractive" (0-based indices), "non_contractive_factors"}.
 nlohmann::json ifs_info_json(const Ifs& ifs);
-// A read file: {"ok": true, "entries": [{"name", "dim", "rows", "warnings"}], "warnings"} or
-// {"ok": false, "error", "code", "column", "line", "entry", "expected", "found"}.
+// The limits of ifs_limits.hpp, for the page and the CLI to quote the same numbers:
+// {"max_file_bytes": 4194304, "max_entries": 10000, "max_maps": 255, "max_translation": 1e12}.
+nlohmann::json ifs_limits_json();
+// A read file: {"ok": true, "entries": [{"name", "dim", "rows", "warnings"}], "warnings", "limits"} or
+// {"ok": false, "error", "code" ("syntax", or "budget" for a limit), "column", "line", "entry", "expected",
+// "found", "limits"}; "limits" is ifs_limits_json().
 nlohmann::json ifs_read_json(const IfsReadOutcome& out);
 
 // {"ok": true, "text"}: one entry in .ifs format (name "untitled" when empty)

@@ -100,6 +100,8 @@ Result<IfsImage> render_ifs_histogram(const Ifs& ifs, const ImageRequest& q) {
     if (q.width < 1 || q.height < 1 || q.width > 16384 || q.height > 16384)
         return R::fail(Errc::Range, "the image size must be 1..16384 pixels on each side");
     if (q.view && !q.view->valid()) return R::fail("the view window must have finite xmin < xmax and ymin < ymax");
+    const Validation checked = validate(ifs);             // every algorithm: the limits and a bounded attractor
+    if (!checked.ok()) return checked.error();
     const int W = q.width, H = q.height;
     const int planes = std::clamp(int(ifs.maps.size()), 0, std::max(0, q.max_planes));
     IfsImage out;

@@ -62,7 +62,8 @@ struct IfsImage {
     AdaptiveFit adaptive;                                // Adaptive: what was drawn
     size_t pieces = 0;                                   // Level: pieces drawn
 };
-// Errors: sizes out of range, Adaptive for a 3D IFS, and the algorithm's (engine, caps, bounds).
+// Errors: sizes out of range, validate()'s (with its code), Adaptive for a 3D IFS, and the algorithm's
+// (engine, caps, bounds).
 Result<IfsImage> render_ifs_histogram(const Ifs& ifs, const ImageRequest& request);
 
 }  // namespace tl

@@ -70,6 +70,8 @@ void fill_convex(RgbCanvas& c, const std::vector<Vec2>& p, const Rgb8& col) {
 Result<ShadedImage> render3d_shaded(const Ifs& ifs, const ShadedOptions& a) {
     using R = Result<ShadedImage>;
     if (a.size < 1 || a.size > 16384) return R::fail(Errc::Range, "the image size must be 1..16384 pixels");
+    const Validation checked = validate(ifs);             // the limits and a bounded attractor, for both pictures
+    if (!checked.ok()) return checked.error();
     const int W = a.size, H = a.size;
     const glm::dmat4& proj = a.projection;
     const glm::dvec3 light = glm::normalize(glm::dvec3(-0.45, 0.6, 0.66));

@@ -60,7 +60,7 @@ struct ShadedImage {
 // Chaos-game points kept by a depth buffer (the nearest per pixel), lit from the upper left with
 // normals from the depth buffer's slopes and fogged by depth, coloured by map; or (level >= 0) the
 // level-k images of the attractor's bounding box drawn back to front with flat-shaded faces.
-// Errors: the IFS's (engine, piece cap, bounds), a size outside 1..16384.
+// Errors: a size outside 1..16384, validate()'s (with its code), the IFS's (piece cap, bounds).
 Result<ShadedImage> render3d_shaded(const Ifs& ifs, const ShadedOptions& options);
 
 }  // namespace tl

@@ -463,3 +463,80 @@ TEST(CliGolden, AWrongPictureFailsTheTolerance) {
     EXPECT_TRUE(cm.iou < 0.93 || cm.mean_diff > 12.0) << "moved map: IoU " << cm.iou << ", diff " << cm.mean_diff;
     std::cout << "moved map: IoU " << cm.iou << ", mean grey difference " << cm.mean_diff << "\n";
 }
+
+// ---- hostile IFS: no hang, a message and exit 2 ------------------------------------------------------------
+namespace {
+// run_cli under `timeout`: a guard only (a hang shows as exit 124 instead of stalling the suite).
+tl::test::Run run_cli_guarded(std::vector<std::string> args) {
+    const std::string base = tmp("guard_" + std::to_string(args.size()));
+    std::string cmd = "timeout -k 5 120 " + tl::test::quote(TL_BINARY);
+    for (const auto& a : args) cmd += " " + tl::test::quote(a);
+    cmd += " >" + base + ".out 2>" + base + ".err";
+    tl::test::Run r;
+    const int status = std::system(cmd.c_str());
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(base + ".out");
+    r.err = slurp(base + ".err");
+    std::remove((base + ".out").c_str());
+    std::remove((base + ".err").c_str());
+    return r;
+}
+}  // namespace
+
+TEST(CliHostile, AHugeMapExitsTwoWithTheMessageInsteadOfRunningForEver) {
+    // 52 bytes that made `render` and `points` run until killed
+    const std::string f = write_tmp("huge.ifs", "huge { 1e300 0 0 1e300 0 0 .5\n .5 0 0 .5 .5 0 .5 }");
+    const std::string out = tmp("huge.png");
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"render", f, "--out", out, "--size", "64"},
+          std::vector<std::string>{"render", f, "--out", out, "--size", "64", "--deterministic", "3"},
+          std::vector<std::string>{"render", f, "--out", out, "--size", "64", "--adaptive"},
+          std::vector<std::string>{"points", f, "--n", "100"},
+          std::vector<std::string>{"points", f, "--n", "100", "--engine"},
+          std::vector<std::string>{"points", f, "--n", "1000", "--engine", "--histogram", "64"}}) {
+        auto r = run_cli_guarded(args);
+        EXPECT_EQ(r.code, 2) << args[0] << " " << args.back() << ": " << r.err;
+        EXPECT_NE(r.err.find("no bounded attractor: map 1 stretches by 1e300"), std::string::npos) << r.err;
+    }
+    // a 3D entry: the shaded points and boxes
+    const std::string f3 = write_tmp("huge3.ifs", "h(3D) { 1e300 0 0 0 1e300 0 0 0 1e300 0 0 0 .5\n"
+                                                  " .5 0 0 0 .5 0 0 0 .5 .5 0 0 .5 }");
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"render", f3, "--out", out, "--size", "64"},
+                                                 std::vector<std::string>{"render", f3, "--out", out, "--size", "64",
+                                                                          "--deterministic", "2"}}) {
+        auto r = run_cli_guarded(args);
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find("no bounded attractor"), std::string::npos) << r.err;
+    }
+    auto r3 = run_cli_guarded({"points", f3, "--n", "10"});
+    EXPECT_EQ(r3.code, 2) << r3.err;
+    // ifs-info shows the same error as a report (exit 0: the file reads)
+    auto info = run_cli_guarded({"ifs-info", f, "--json"});
+    ASSERT_EQ(info.code, 0) << info.err;
+    auto j = nlohmann::json::parse(info.out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded());
+    EXPECT_EQ(j["entries"][0]["code"], "degenerate");
+}
+
+TEST(CliHostile, ScaleTenThousandAndHugeTranslationsExitTwo) {
+    const std::string out = tmp("h.png");
+    const std::string s = write_tmp("s1e4.ifs", "s { 1e4 0 0 1e4 0 0 .5\n .5 0 0 .5 1 0 .5 }");
+    auto r = run_cli_guarded({"render", s, "--out", out, "--size", "64"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("map 1 stretches by 10000"), std::string::npos) << r.err;
+    const std::string t = write_tmp("t1e300.ifs", "t { .5 0 0 .5 1e300 0 .5\n .5 0 0 .5 0 0 .5 }");
+    auto q = run_cli_guarded({"render", t, "--out", out, "--size", "64"});
+    EXPECT_EQ(q.code, 2);
+    EXPECT_NE(q.err.find("map 1: number 5 (e) = 1e300 is too large"), std::string::npos) << q.err;
+}
+
+TEST(CliHostile, FilesPastTheReaderLimitsExitTwoWithTheLine) {
+    std::string many;
+    for (int i = 0; i < 10001; ++i) many += "e" + std::to_string(i) + "{.5 0 0 .5 0 0 1}\n";
+    auto e = run_cli_guarded({"ifs-info", write_tmp("many.ifs", many)});
+    EXPECT_EQ(e.code, 2);
+    EXPECT_NE(e.err.find("line 10001, column 1: expected at most 10000 entries in one file"), std::string::npos) << e.err;
+    auto z = run_cli_guarded({"render", write_tmp("big.ifs", std::string(5 << 20, ' ')), "--out", tmp("z.png")});
+    EXPECT_EQ(z.code, 2);
+    EXPECT_NE(z.err.find("at most 4194304 bytes"), std::string::npos) << z.err;
+}

@@ -190,8 +190,10 @@ TEST(ChaosEngine, HistogramsFromTwoSeedsMerge) {
 }
 
 TEST(ChaosEngine, RunawayPointsAreCountedAndDropped) {
+    // map 2 stretches by 1e6, chosen once in a hundred steps: on average the maps contract
+    // (0.99 log 0.5 + 0.01 log 1e6 < 0), yet a point it throws out twice in a row runs away
     Ifs f;
-    f.maps = {IfsMap::from_2d(0.5, 0, 0, 0.5, 0, 0, 0.5), IfsMap::from_2d(3, 0, 0, 3, 1, 0, 0.5)};  // map 2 expands
+    f.maps = {IfsMap::from_2d(0.5, 0, 0, 0.5, 0, 0, 0.99), IfsMap::from_2d(1e6, 0, 0, 1e6, 1, 0, 0.01)};
     Validation v = validate(f);
     ASSERT_TRUE(v.ok());
     ASSERT_EQ(v.non_contractive.size(), 1u);
@@ -386,4 +388,107 @@ TEST(ChaosEngineSimd, WalkersBeyondEightMixSimdAndScalar) {
         EXPECT_EQ(sum(h.counts), h.plotted);
         EXPECT_GT(h.covered(), 1500u) << walkers << " walkers";
     }
+}
+
+// ---- bounded work for IFS that run away (ifs_limits.hpp) ---------------------------------------------------
+namespace {
+// `huge { 1e300 0 0 1e300 0 0 .5  .5 0 0 .5 .5 0 .5 }`
+Ifs huge_map() {
+    Ifs f;
+    f.name = "huge";
+    f.maps = {IfsMap::from_2d(1e300, 0, 0, 1e300, 0, 0, .5), IfsMap::from_2d(.5, 0, 0, .5, .5, 0, .5)};
+    return f;
+}
+// Average contraction, but a map that stretches by 1e10 one step in fifty: nearly every use of it runs away.
+Ifs rare_blowup() {
+    Ifs f;
+    f.maps = {IfsMap::from_2d(.5, 0, 0, .5, 1, 0, .98), IfsMap::from_2d(1e10, 0, 0, 1e10, 0, 0, .02)};
+    return f;
+}
+}  // namespace
+
+TEST(ChaosBounded, AHugeMapIsRefusedEverywhereWithItsCode) {
+    const Ifs f = huge_map();
+    auto e = ChaosEngine::create(f);
+    ASSERT_FALSE(e.ok());
+    EXPECT_EQ(e.code(), Errc::Degenerate);
+    EXPECT_NE(e.error().find("map 1 stretches by 1e300"), std::string::npos) << e.error();
+    auto pts = chaos_points(f, 1, 1000);                 // was: restarted forever
+    ASSERT_FALSE(pts.ok());
+    EXPECT_EQ(pts.code(), Errc::Degenerate);
+    auto b = attractor_bounds(f, 60000, 3);              // was: restarted forever (the page's framing)
+    ASSERT_FALSE(b.ok());
+    EXPECT_EQ(b.code(), Errc::Degenerate);
+    EXPECT_NE(b.error().find("no bounded attractor"), std::string::npos) << b.error();
+    Histogram h = Histogram::make(8, 8, Bounds2{0, 1, 0, 1});
+    EXPECT_EQ(run_one_walker(f, h, 1000).code(), Errc::Degenerate);
+    EXPECT_EQ(coverage_mask(f, 8, 8, Bounds2{0, 1, 0, 1}, 1000).code(), Errc::Degenerate);
+    Ifs f3;                                              // the 3D path
+    f3.dim = 3;
+    f3.maps = {IfsMap::from_3d({1e300, 0, 0, 0, 1e300, 0, 0, 0, 1e300, 0, 0, 0}, .5),
+               IfsMap::from_3d({.5, 0, 0, 0, .5, 0, 0, 0, .5, 1, 0, 0}, .5)};
+    auto b3 = attractor_bounds3(f3, 100000, 5);
+    ASSERT_FALSE(b3.ok());
+    EXPECT_EQ(b3.code(), Errc::Degenerate);
+    EXPECT_EQ(attractor_bounds(f3, 1000, 1, oblique_projection()).code(), Errc::Degenerate);
+}
+
+TEST(ChaosBounded, PointsWhereEveryStepRunsAwayEndInTheStartPoint) {
+    // every point of this attractor has |x| + |y| = 2, beyond an escape radius of 1e-3: every step "runs
+    // away". points() used to restart for ever; now each point gets kMaxTriesPerPoint tries, then the start
+    // point, the fixed point (2, 0) of map 1.
+    Ifs f;
+    f.maps = {IfsMap::from_2d(.5, 0, 0, .5, 1, 0, .6), IfsMap::from_2d(.5, 0, 0, .5, 0, 1, .4)};
+    ChaosOptions o;
+    o.escape_radius = 1e-3;
+    o.burn_in = 10000;
+    auto e = ChaosEngine::create(f, o);
+    ASSERT_TRUE(e.ok()) << e.error();
+    const size_t n = 2000;
+    std::vector<float> pts = e.value().sample(n);
+    ASSERT_EQ(pts.size(), 2 * n);
+    for (size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(pts[2 * i], 2.0f) << i;
+        ASSERT_EQ(pts[2 * i + 1], 0.0f) << i;
+    }
+    EXPECT_EQ(e.value().fallbacks(), n);
+    EXPECT_EQ(e.value().runaways(), n * kMaxTriesPerPoint);
+    // the work: one step per try, restart burn-ins only within the budget (not 10,000 per restart)
+    EXPECT_LE(e.value().work(), n * kMaxTriesPerPoint + n * kRestartWorkPerPoint + kRestartWorkFloor);
+    // run(): every point is a runaway, counted and dropped, at most n + the budget steps
+    e.value().reseed(1);
+    Histogram h = Histogram::make(16, 16, Bounds2{0, 1, 0, 1});
+    const uint64_t m = 200000;
+    e.value().run(h, m);
+    EXPECT_EQ(h.runaway, m);
+    EXPECT_EQ(h.points(), 0u);
+    EXPECT_LE(e.value().work(), m + m * kRestartWorkPerPoint + kRestartWorkFloor);   // was m · (1 + 10000)
+}
+
+TEST(ChaosBounded, RestartsOfARareBlowUpStayWithinTheBudget) {
+    const Ifs f = rare_blowup();
+    ASSERT_TRUE(validate(f).ok()) << validate(f).message();
+    ChaosOptions o;
+    o.burn_in = 10000;
+    auto e = ChaosEngine::create(f, o);
+    ASSERT_TRUE(e.ok());
+    Histogram h = Histogram::make(64, 64, Bounds2{-1, 3, -1, 3});
+    const uint64_t n = 1000000;
+    e.value().run(h, n);
+    EXPECT_GT(h.runaway, n / 100);                       // about one step in fifty runs away
+    EXPECT_EQ(h.points() + h.runaway, n);
+    EXPECT_LE(e.value().work(), n + n * kRestartWorkPerPoint + kRestartWorkFloor);   // was about 200 n
+    EXPECT_GT(h.plotted, n / 2);                         // and the picture is still drawn
+    // the one-walker reference does not silently change its points: past the budget it is an error
+    auto pts = chaos_points(f, 1, 100000, 10000);
+    ASSERT_FALSE(pts.ok());
+    EXPECT_EQ(pts.code(), Errc::Budget);
+    EXPECT_NE(pts.error().find("the chaos game's points keep running away"), std::string::npos) << pts.error();
+    // with the default burn-in the same IFS is within the budget
+    auto ok = chaos_points(f, 1, 100000);
+    ASSERT_TRUE(ok.ok()) << ok.error();
+    EXPECT_EQ(ok->size(), 200000u);
+    auto b = attractor_bounds(f);
+    ASSERT_TRUE(b.ok()) << b.error();
+    EXPECT_TRUE(frame_view(b.value(), 64, 64).valid());   // (a flat box: every point is on the x axis)
 }

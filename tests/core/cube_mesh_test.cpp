@@ -230,3 +230,22 @@ TEST(CubeMesh, SkewedAndFlatPiecesStayFinite) {
     EXPECT_EQ(build_cube_mesh({bad}, kUnit).quads, 0u);
     EXPECT_EQ(build_cube_mesh({}, kUnit).quads, 0u);
 }
+
+TEST(CubeMesh, LevelsOfAHugeMapStayFiniteAndTheBoxIterationEnds) {
+    // validate() refuses this IFS (no bounded attractor); the mesh and the box iteration, called on
+    // their own, still finish with finite numbers: overflowed pieces are dropped, the box iteration
+    // stops where the box runs away
+    Ifs f;
+    f.dim = 3;
+    f.maps = {IfsMap::from_3d({1e300, 0, 0, 0, 1e300, 0, 0, 0, 1e300, 0, 0, 0}, .5),
+              IfsMap::from_3d({.5, 0, 0, 0, .5, 0, 0, 0, .5, .5, 0, 0}, .5)};
+    EXPECT_EQ(validate(f).code, Errc::Degenerate);
+    auto pieces = level_pieces(f, 3);
+    ASSERT_TRUE(pieces.ok());
+    const CubeMesh m = build_cube_mesh(pieces.value(), kUnit);
+    for (float v : m.vertices) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_GT(m.quads, 0u);                              // the pieces that never use map 1 twice
+    const Bounds3 b = invariant_box(f, kUnit);
+    EXPECT_EQ(b.lo, kUnit.lo);                           // not settled: the start box back
+    EXPECT_EQ(b.hi, kUnit.hi);
+}

@@ -2,8 +2,11 @@
 // round trips. The real iterated-dynamics files are read by tests/shared_data/real_ifs_files_test.cpp.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "ifs_file.hpp"
 #include "ifs_test_util.hpp"
@@ -239,4 +242,110 @@ TEST(IfsWrite, ExactValuesAndModes) {
     auto b3 = read_ifs(t3);
     ASSERT_TRUE(b3.ok());
     expect_same(t, b3->entries[0]);
+}
+
+// ---- limits (ifs_limits.hpp) ---------------------------------------------------------------------------------
+namespace {
+// n entries, one per line, each a small valid map; names of `name_len` characters (upper case, so that
+// every comparison of the old reader lower-cased both), the last 8 the entry's number modulo `distinct`.
+std::string many_entries(size_t n, size_t name_len, size_t distinct) {
+    std::string out;
+    char num[16];
+    for (size_t i = 0; i < n; ++i) {
+        std::snprintf(num, sizeof num, "%08zu", i % distinct);
+        out += std::string(name_len - 8, 'N') + num + "{.5 0 0 .5 0 0 1}\n";
+    }
+    return out;
+}
+}  // namespace
+
+TEST(IfsReadLimits, EntriesUpToTheLimitParseWithDuplicatesFoundByHash) {
+    // the limit's worth of entries with 300-character names, half of them repeats: the reader used to
+    // compare every name, lower-casing both, with every earlier one (5e7 comparisons here, 215 s for
+    // 32,000 entries in the page); with the hash set it is one pass
+    const std::string text = many_entries(kMaxIfsEntries, 300, kMaxIfsEntries / 2);
+    ASSERT_LE(text.size(), kMaxIfsFileBytes);
+    IfsReadOutcome o = read_ifs_detailed(text);
+    ASSERT_TRUE(o.ok) << o.error.message();
+    ASSERT_EQ(o.file.entries.size(), kMaxIfsEntries);
+    size_t dups = 0;
+    for (const auto& w : o.file.warnings) dups += w.code == WarnCode::DuplicateEntry;
+    EXPECT_EQ(dups, kMaxIfsEntries / 2);
+    EXPECT_TRUE(o.file.entries[kMaxIfsEntries / 2 - 1].warnings.empty());
+    ASSERT_EQ(o.file.entries[kMaxIfsEntries / 2].warnings.size(), 1u);
+    EXPECT_NE(o.file.entries[kMaxIfsEntries / 2].warnings[0].message.find("line 5001"), std::string::npos);
+}
+
+TEST(IfsReadLimits, ThirtyTwoThousandEntriesStopAtTheEntryLimitWithItsLine) {
+    const std::string text = many_entries(32000, 8, 32000);   // 32,000 distinct entries
+    ASSERT_LT(text.size(), kMaxIfsFileBytes);
+    IfsReadOutcome o = read_ifs_detailed(text);
+    ASSERT_FALSE(o.ok);
+    EXPECT_EQ(o.error.code, Errc::Budget);
+    EXPECT_EQ(o.error.line, int(kMaxIfsEntries) + 1);
+    EXPECT_EQ(o.error.column, 1);
+    EXPECT_EQ(o.error.message(), "line 10001, column 1: expected at most 10000 entries in one file (the lab's limit), "
+                                 "found entry 10001");
+    auto r = read_ifs(text);
+    EXPECT_EQ(r.code(), Errc::Budget);
+    EXPECT_EQ(r.column(), 1);
+}
+
+TEST(IfsReadLimits, MapsPerEntryUpToTheLimit) {
+    std::string rows;
+    for (size_t i = 0; i < kMaxIfsMaps; ++i) rows += " .5 0 0 .5 " + std::to_string(i) + " 0 1\n";
+    auto ok = read_ifs("big {\n" + rows + "}\n");
+    ASSERT_TRUE(ok.ok()) << ok.error();
+    EXPECT_EQ(ok->entries[0].maps.size(), kMaxIfsMaps);
+    IfsReadOutcome o = read_ifs_detailed("big {\n" + rows + " .5 0 0 .5 9 0 1\n}\n");
+    ASSERT_FALSE(o.ok);
+    EXPECT_EQ(o.error.code, Errc::Budget);
+    EXPECT_EQ(o.error.line, int(kMaxIfsMaps) + 2);        // the 256th map's line
+    EXPECT_EQ(o.error.column, 2);
+    EXPECT_EQ(o.error.entry, "big");
+    EXPECT_NE(o.error.message().find("at most 255 maps in one entry (the lab's limit), found the start of map 256"),
+              std::string::npos) << o.error.message();
+    // 10,000 maps (the page's 16 s) stop at the same place: the reader never holds more
+    std::string many;
+    for (int i = 0; i < 10000; ++i) many += ".5 0 0 .5 0 0 1\n";
+    EXPECT_EQ(read_ifs_detailed("m{\n" + many + "}").error.line, int(kMaxIfsMaps) + 2);
+    std::string rows3;   // 3D rows count maps, not numbers
+    for (size_t i = 0; i <= kMaxIfsMaps; ++i) rows3 += ".5 0 0 0 .5 0 0 0 .5 0 0 0 1\n";
+    IfsReadOutcome o3 = read_ifs_detailed("c(3D){\n" + rows3 + "}");
+    ASSERT_FALSE(o3.ok);
+    EXPECT_EQ(o3.error.line, int(kMaxIfsMaps) + 2);
+}
+
+TEST(IfsReadLimits, TextBeyondTheByteLimitNamesTheLineWhereItIsPassed) {
+    std::string text = "a {.5 0 0 .5 0 0 1}\n";
+    const std::string comment = "; " + std::string(97, 'x') + "\n";   // 100-byte lines
+    while (text.size() + comment.size() <= kMaxIfsFileBytes) text += comment;
+    text.resize(kMaxIfsFileBytes, ' ');
+    ASSERT_TRUE(read_ifs(text).ok());                    // exactly at the limit: read
+    const int lines = 1 + int((kMaxIfsFileBytes - 20) / 100);
+    text += "x";
+    IfsReadOutcome o = read_ifs_detailed(text);
+    ASSERT_FALSE(o.ok);
+    EXPECT_EQ(o.error.code, Errc::Budget);
+    EXPECT_EQ(o.error.line, lines + 1);
+    EXPECT_NE(o.error.message().find("expected an .ifs text of at most 4194304 bytes (4 MiB, the lab's limit), found 4194305 bytes"),
+              std::string::npos) << o.error.message();
+}
+
+TEST(IfsReadLimits, TheFileReaderReadsNoMoreThanTheLimit) {
+    // an endless file: read_ifs_file used to read it whole (memory without end)
+    auto z = read_ifs_file("/dev/zero");
+    ASSERT_FALSE(z.ok());
+    EXPECT_EQ(z.code(), Errc::Budget);
+    EXPECT_NE(z.error().find("/dev/zero: line 1, column 4194305: expected an .ifs text of at most 4194304 bytes"),
+              std::string::npos) << z.error();
+    EXPECT_NE(z.error().find("found a longer file"), std::string::npos) << z.error();
+    const std::string path = "/tmp/tl_ifs_limit_" + std::to_string(::getpid()) + ".ifs";
+    {
+        std::ofstream f(path, std::ios::binary);
+        f << "a {.5 0 0 .5 0 0 1}\n" << std::string(kMaxIfsFileBytes, '\n');
+    }
+    auto big = read_ifs_file(path);
+    EXPECT_EQ(big.code(), Errc::Budget);
+    std::remove(path.c_str());
 }

@@ -105,3 +105,41 @@ TEST(IfsJson, ViewAdaptiveMeshAndCamera) {
     EXPECT_DOUBLE_EQ(k["yaw"].get<double>(), 0.5);
     EXPECT_DOUBLE_EQ(k["pitch"].get<double>(), 0.25);
 }
+
+TEST(IfsJson, LimitsTravelWithEveryParsedFile) {
+    const json ok = ifs_read_json(read_ifs_detailed("a { .5 0 0 .5 0 0 1 }"));
+    ASSERT_TRUE(ok["ok"].get<bool>());
+    EXPECT_EQ(ok["limits"], ifs_limits_json());
+    EXPECT_EQ(ok["limits"]["max_file_bytes"], 4194304);
+    EXPECT_EQ(ok["limits"]["max_entries"], 10000);
+    EXPECT_EQ(ok["limits"]["max_maps"], 255);
+    EXPECT_EQ(ok["limits"]["max_translation"], 1e12);
+    std::string rows;
+    for (int i = 0; i < 256; ++i) rows += ".5 0 0 .5 0 0 1\n";
+    const json over = ifs_read_json(read_ifs_detailed("m {\n" + rows + "}"));
+    EXPECT_FALSE(over["ok"].get<bool>());
+    EXPECT_EQ(over["code"], "budget");                   // a limit, not a syntax error
+    EXPECT_EQ(over["line"], 257);
+    EXPECT_EQ(over["limits"]["max_maps"], 255);
+}
+
+TEST(IfsJson, RowsBeyondTheMapLimitAndUnboundedIfsCarryTheirCodes) {
+    std::vector<double> rows;
+    for (int i = 0; i < 10000; ++i) rows.insert(rows.end(), {.5, 0, 0, .5, double(i), 0, 1});   // the page's 10,000 maps
+    auto many = ifs_from_rows(rows, 2, "given");
+    ASSERT_FALSE(many.ok());
+    EXPECT_EQ(many.code(), Errc::Budget);
+    EXPECT_NE(many.error().find("10000 maps, more than the lab's limit of 255"), std::string::npos) << many.error();
+    rows.resize(255 * 7);
+    EXPECT_TRUE(ifs_from_rows(rows, 2, "given").ok());
+    auto huge = ifs_from_rows({1e300, 0, 0, 1e300, 0, 0, .5, .5, 0, 0, .5, .5, 0, .5}, 2, "given");
+    ASSERT_TRUE(huge.ok());
+    const json info = ifs_info_json(huge.value());
+    EXPECT_FALSE(info["ok"].get<bool>());
+    EXPECT_EQ(info["code"], "degenerate");
+    EXPECT_NE(info["error"].get<std::string>().find("map 1 stretches by 1e300"), std::string::npos) << info.dump();
+    EXPECT_FALSE(ifs_info_json(ifs_from_rows({.5, 0, 0, .5, 0, 0, 1}, 2, "given").value()).contains("code"));
+    const json pts = chaos_points_json(huge.value(), 1, 100, 20);
+    EXPECT_FALSE(pts["ok"].get<bool>());
+    EXPECT_EQ(pts["code"], "degenerate");
+}

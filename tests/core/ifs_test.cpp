@@ -254,3 +254,131 @@ TEST(Bounds, ParseAndAspect) {
     EXPECT_DOUBLE_EQ(wide.height(), 4);
     EXPECT_DOUBLE_EQ(0.5 * (wide.ymin + wide.ymax), 0.5);
 }
+
+// ---- bounded attractors, limits (ifs_limits.hpp) ---------------------------------------------------------
+namespace {
+// The .ifs entry `huge { 1e300 0 0 1e300 0 0 .5  .5 0 0 .5 .5 0 .5 }`: one map stretches by 1e300.
+Ifs huge_map() {
+    return make2({IfsMap::from_2d(1e300, 0, 0, 1e300, 0, 0, .5), IfsMap::from_2d(.5, 0, 0, .5, .5, 0, .5)});
+}
+}  // namespace
+
+TEST(Growth, AHugeMapHasNoBoundedAttractor) {
+    Validation v = validate(huge_map());
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.code, Errc::Degenerate);
+    EXPECT_EQ(v.error().code, Errc::Degenerate);
+    EXPECT_TRUE(has(v.errors, "the IFS has no bounded attractor: map 1 stretches by 1e300 and is chosen with probability 0.5"))
+        << v.message();
+    EXPECT_TRUE(has(v.errors, "Make map 1 contract")) << v.message();
+    auto g = growth(huge_map());
+    ASSERT_TRUE(g.ok()) << g.error();
+    EXPECT_EQ(g->steps, 0);                              // similarities: λ = Σ p log r exactly, no steps
+    EXPECT_NEAR(g->rate, 0.5 * std::log(1e300) + 0.5 * std::log(0.5), 1e-9);
+    EXPECT_TRUE(g->runs_away());
+    EXPECT_EQ(g->worst, 0);
+    EXPECT_DOUBLE_EQ(g->worst_factor, 1e300);            // not inf: the squares are taken scaled
+}
+
+TEST(Growth, ScaleTenThousandAtHalfProbabilityIsRefusedAndAtLowProbabilityDrawn) {
+    Ifs f = make2({IfsMap::from_2d(1e4, 0, 0, 1e4, 0, 0, .5), IfsMap::from_2d(.5, 0, 0, .5, 1, 0, .5)});
+    Validation v = validate(f);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.code, Errc::Degenerate);
+    EXPECT_TRUE(has(v.errors, "map 1 stretches by 10000")) << v.message();
+    // the same map chosen once in a thousand steps: on average the maps contract, so the lab draws it and
+    // warns (a stretching map with p > 0 makes the attractor unbounded in theory; the points settle anyway)
+    f.maps[0].p = 0.001;
+    f.maps[1].p = 0.999;
+    Validation w = validate(f);
+    EXPECT_TRUE(w.ok()) << w.message();
+    ASSERT_EQ(w.non_contractive.size(), 1u);
+    EXPECT_TRUE(has(w.warnings, WarnCode::NonContractive, "map 1 does not contract: factor 10000 (>= 1); the maps still "
+                                                          "contract on average (at most ×"))
+        << w.message();
+}
+
+TEST(Growth, AShearThatStretchesButShrinksInTheLongRunIsDrawn) {
+    // |A| = 2.1 but A² = 0.25·[1 8; 0 1] ... Aⁿ -> 0: the growth rate is log 0.5, found by the estimate
+    Ifs f = make2({IfsMap::from_2d(.5, 2, 0, .5, 0, 0, 1)});
+    auto g = growth(f);
+    ASSERT_TRUE(g.ok());
+    EXPECT_GT(g->bound, 0.0);
+    EXPECT_EQ(g->steps, kGrowthSteps);                   // the work of the estimate: exactly its steps
+    EXPECT_NEAR(g->rate, std::log(0.5), 0.01);
+    EXPECT_FALSE(g->runs_away());
+    Validation v = validate(f);
+    EXPECT_TRUE(v.ok()) << v.message();
+    EXPECT_TRUE(has(v.warnings, WarnCode::NonContractive, "contract on average (about ×0.5")) << v.message();
+}
+
+TEST(Growth, IsometriesAreNeutralAndUnusedMapsDoNotCount) {
+    const double c = std::cos(0.7), s = std::sin(0.7);
+    Ifs f = make2({IfsMap::from_2d(c, -s, s, c, 0, 0, 1), IfsMap::from_2d(-1, 0, 0, 1, 2, 0, 1)});
+    Validation v = validate(f);
+    EXPECT_TRUE(v.ok()) << v.message();
+    EXPECT_TRUE(has(v.warnings, WarnCode::NonContractive, "neither contract nor stretch")) << v.message();
+    // a map that stretches but has probability 0 is never used by the chaos game
+    Ifs u = make2({IfsMap::from_2d(1e300, 0, 0, 1e300, 0, 0, 0), IfsMap::from_2d(.5, 0, 0, .5, 0, 0, 1)});
+    Validation w = validate(u);
+    EXPECT_TRUE(w.ok()) << w.message();
+    EXPECT_TRUE(has(w.warnings, WarnCode::NonContractive, "its probability is 0")) << w.message();
+}
+
+TEST(Growth, ThreeDMapsAndModes) {
+    Ifs f;
+    f.dim = 3;
+    f.maps = {IfsMap::from_3d({1e300, 0, 0, 0, 1e300, 0, 0, 0, 1e300, 0, 0, 0}, 1),
+              IfsMap::from_3d({.5, 0, 0, 0, .5, 0, 0, 0, .5, 1, 0, 0}, 1)};
+    Validation v = validate(f);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.code, Errc::Degenerate);
+    // the det mode gives the huge map almost all the weight: still refused
+    f.mode = ProbMode::Det;
+    EXPECT_EQ(validate(f).code, Errc::Degenerate);
+    // equal weights of a 3D stretch by 3 and a contraction by 0.1: Σ p log r = (log 3 + log 0.1) / 2 < 0
+    f.mode = ProbMode::Equal;
+    f.maps[0] = IfsMap::from_3d({3, 0, 0, 0, 3, 0, 0, 0, 3, 0, 0, 0});
+    f.maps[1] = IfsMap::from_3d({.1, 0, 0, 0, .1, 0, 0, 0, .1, 1, 0, 0});
+    EXPECT_TRUE(validate(f).ok()) << validate(f).message();
+}
+
+TEST(Validation, TranslationsBeyondTheLimitAreARangeError) {
+    Ifs f = make2({IfsMap::from_2d(.5, 0, 0, .5, 1e300, 0, 1), IfsMap::from_2d(.5, 0, 0, .5, 0, -2e12, 1)});
+    Validation v = validate(f);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.code, Errc::Range);
+    EXPECT_TRUE(has(v.errors, "map 1: number 5 (e) = 1e300 is too large")) << v.message();
+    EXPECT_TRUE(has(v.errors, "map 2: number 6 (f) = -2e12 is too large")) << v.message();
+    f.maps[0].t[0] = kMaxIfsTranslation;                 // at the limit: fine
+    f.maps[1].t[1] = -kMaxIfsTranslation;
+    EXPECT_TRUE(validate(f).ok()) << validate(f).message();
+}
+
+TEST(Validation, MapsAtTheLimitAndOneMore) {
+    std::vector<IfsMap> maps(kMaxIfsMaps, IfsMap::from_2d(.5, 0, 0, .5, 0, 0, 1));
+    for (size_t i = 0; i < maps.size(); ++i) maps[i].t[0] = double(i);
+    Ifs f = make2(maps);
+    EXPECT_TRUE(validate(f).ok()) << validate(f).message();
+    f.maps.push_back(f.maps.back());
+    Validation v = validate(f);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.code, Errc::Budget);
+    EXPECT_TRUE(has(v.errors, "the IFS has 256 maps, more than the lab's limit of 255")) << v.message();
+    Ifs many = make2(std::vector<IfsMap>(10000, IfsMap::from_2d(.5, 0, 0, .5, 0, 0, 1)));
+    EXPECT_EQ(validate(many).code, Errc::Budget);
+}
+
+TEST(Probabilities, WeightsNearTheTopOfTheDoubleRangeNormalize) {
+    Ifs f = make2({IfsMap::from_2d(.5, 0, 0, .5, 0, 0, 1e308), IfsMap::from_2d(.5, 0, 0, .5, 1, 0, 1.7e308)});
+    auto p = probabilities(f);
+    ASSERT_TRUE(p.ok()) << p.error();   // the plain sum is inf
+    EXPECT_NEAR(p.value()[0], 1 / 2.7, 1e-15);
+    EXPECT_NEAR(p.value()[1], 1.7 / 2.7, 1e-15);
+}
+
+TEST(Contraction, HugeAndTinyEntriesDoNotOverflow) {
+    EXPECT_DOUBLE_EQ(contraction_factor(IfsMap::from_2d(1e300, 0, 0, 1e300, 0, 0), 2), 1e300);
+    EXPECT_DOUBLE_EQ(contraction_factor(IfsMap::from_2d(0, -1e-300, 1e-300, 0, 0, 0), 2), 1e-300);
+    EXPECT_NEAR(contraction_factor(IfsMap::from_3d({0, 0, 2e200, 0, 1e200, 0, 1e190, 0, 0, 0, 0, 0}), 3) / 2e200, 1.0, 1e-12);
+}

@@ -97,3 +97,25 @@ TEST(RenderIfsHistogram, GivenViewIsKeptAndBadRequestsFail) {
     a.algorithm = ImageAlgorithm::Adaptive;
     EXPECT_FALSE(render_ifs_histogram(tet, a).ok());   // adaptive is 2D only
 }
+
+TEST(RenderIfsHistogram, UnboundedOrOutOfRangeIfsFailWithTheirCodeForEveryAlgorithm) {
+    Ifs huge;   // `huge { 1e300 0 0 1e300 0 0 .5  .5 0 0 .5 .5 0 .5 }`: used to restart for ever while framing
+    huge.maps = {IfsMap::from_2d(1e300, 0, 0, 1e300, 0, 0, .5), IfsMap::from_2d(.5, 0, 0, .5, .5, 0, .5)};
+    Ifs far;    // a 1e300 translation: beyond the single-precision engine
+    far.maps = {IfsMap::from_2d(.5, 0, 0, .5, 1e300, 0, .5), IfsMap::from_2d(.5, 0, 0, .5, 0, 0, .5)};
+    for (ImageAlgorithm alg : {ImageAlgorithm::Chaos, ImageAlgorithm::Level, ImageAlgorithm::Adaptive}) {
+        ImageRequest q;
+        q.width = q.height = 32;
+        q.points = 10000;
+        q.level = 3;
+        q.algorithm = alg;
+        auto h = render_ifs_histogram(huge, q);
+        ASSERT_FALSE(h.ok());
+        EXPECT_EQ(h.code(), Errc::Degenerate);
+        EXPECT_NE(h.error().find("no bounded attractor"), std::string::npos) << h.error();
+        auto f = render_ifs_histogram(far, q);
+        ASSERT_FALSE(f.ok());
+        EXPECT_EQ(f.code(), Errc::Range);
+        EXPECT_NE(f.error().find("map 1: number 5 (e) = 1e300 is too large"), std::string::npos) << f.error();
+    }
+}

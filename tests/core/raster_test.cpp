@@ -80,3 +80,21 @@ TEST(RenderShaded, ErrorsAreResultsNotCrashes) {
     ASSERT_FALSE(too_deep.ok());
     EXPECT_EQ(too_deep.code(), Errc::Budget);
 }
+
+TEST(RenderShaded, AHuge3DMapIsRefusedForPointsAndBoxes) {
+    Ifs f;   // a 3D IFS with one map stretching by 1e300: its framing used to restart for ever
+    f.dim = 3;
+    f.maps = {IfsMap::from_3d({1e300, 0, 0, 0, 1e300, 0, 0, 0, 1e300, 0, 0, 0}, .5),
+              IfsMap::from_3d({.5, 0, 0, 0, .5, 0, 0, 0, .5, .5, 0, 0}, .5)};
+    ShadedOptions o;
+    o.size = 32;
+    o.points = 10000;
+    auto pts = render3d_shaded(f, o);
+    ASSERT_FALSE(pts.ok());
+    EXPECT_EQ(pts.code(), Errc::Degenerate);
+    o.level = 2;
+    auto boxes = render3d_shaded(f, o);
+    ASSERT_FALSE(boxes.ok());
+    EXPECT_EQ(boxes.code(), Errc::Degenerate);
+    EXPECT_NE(boxes.error().find("map 1 stretches by 1e300"), std::string::npos) << boxes.error();
+}
