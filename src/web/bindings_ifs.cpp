@@ -50,6 +50,7 @@
 #include "ifs.hpp"
 #include "ifs_file.hpp"
 #include "ifs_json.hpp"
+#include "ifs_limits.hpp"
 #include "ifs_renderer.hpp"
 #include "ifs_view.hpp"
 #include "tonemap.hpp"
@@ -66,9 +67,10 @@ constexpr size_t kMaxAdaptivePieces = 3000000;  // adaptive deterministic pieces
 constexpr int kMaxPlanes = 12;               // per-map colour planes (more maps fold into the last one)
 constexpr int kMaxImageSide = 8192;          // PNG export
 constexpr uint64_t kAdaptiveBoundsPoints = 100000;  // chaos-game points of the adaptive start box estimate
-// The largest .ifs text the page hands to the reader (file picker, paste, drop; 2D and 3D): the page
-// refuses a bigger one before reading it, naming both sizes. Read by the page through ifsLimits().
-constexpr double kMaxImportBytes = 4.0 * 1024 * 1024;
+// The largest .ifs text the page hands to the reader (file picker, paste, drop; 2D and 3D) is the
+// reader's own cap: the page refuses a bigger one before reading it, naming both sizes. Read by the
+// page through ifsLimits().
+constexpr double kMaxImportBytes = double(tl::kMaxIfsFileBytes);
 
 // ---- 1. Marshalling helpers ------------------------------------------------------------------------
 using tl::json_text;
