@@ -649,13 +649,18 @@ public:
         return true;
     }
 
-    // "(" inner ")" where `open` is the '(' token: nesting counted, the ')' required.
+    // "(" inner ")" where `open` is the '(' token: nesting counted, the ')' required. A bracket that opens
+    // with a sign, "(-", is one level with its sign (which counts itself): so the printer's a - (-(-x)) for
+    // a---x stays within the limit the input met (fuzz.expr_fuzz found 99 signs printed as 101 levels).
     template <class F>
     bool parenthesized(const Token& open, F&& inner) {
-        if (++depth_ > kMaxExprNesting) return fail(open.col, too_nested());
+        const Token& next = t_[pos_ + 1];
+        const int level = (next.type == Tok::Op && (next.op == '-' || next.op == '+')) ? 0 : 1;
+        depth_ += level;
+        if (depth_ > kMaxExprNesting) return fail(open.col, too_nested());
         ++pos_;
         const bool ok = inner();
-        --depth_;
+        depth_ -= level;
         if (!ok) return false;
         if (!(cur().type == Tok::Op && cur().op == ')'))
             return fail(cur().col, "expected ')' to close the '(' at column " + std::to_string(open.col) + ", found " +

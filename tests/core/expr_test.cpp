@@ -546,6 +546,31 @@ TEST(ExprLimits, NestedChainsCountTheirLevelsTogether) {
     EXPECT_NE(eval_transform(invs + "I" + std::string(150, ')')).error().find("nested too deeply"), std::string::npos);
 }
 
+TEST(ExprLimits, SignsWithinTheNestingLimitPrintToATextThatParsesAgain) {
+    // the printer writes a---x as a - (-(-x)); a bracket opening with a sign counts one level with it, so the
+    // printed text of any accepted input stays within the limit (found by fuzz.expr_fuzz: 61 signs printed
+    // as 122 levels, then 99 signs as 101)
+    for (int n : {61, 100, 101}) {   // "a - " and then up to 100 signs
+        const std::string text = "S(10^-4 " + std::string(n, '-') + "1)";
+        auto e = parse_transform(text);
+        ASSERT_TRUE(e.ok()) << n << ": " << e.error();
+        const std::string printed = print(e.value());
+        EXPECT_NE(printed.find("-(-(-"), std::string::npos) << printed;
+        auto again = parse_transform(printed);
+        ASSERT_TRUE(again.ok()) << n << ": " << again.error();
+        EXPECT_EQ(print(again.value()), printed);
+        EXPECT_EQ(eval_transform(printed).value(), eval_transform(text).value());
+    }
+    // the limit itself still holds for signs, with or without brackets
+    EXPECT_NE(eval_number(std::string(101, '-') + "1").error().find("nested too deeply"), std::string::npos);
+    std::string bracketed;
+    for (int i = 0; i < 101; ++i) bracketed += "-(";
+    EXPECT_NE(eval_number(bracketed + "1" + std::string(101, ')')).error().find("nested too deeply"), std::string::npos);
+    // and brackets alone
+    EXPECT_NE(eval_number(std::string(101, '(') + "1" + std::string(101, ')')).error().find("nested too deeply"), std::string::npos);
+    EXPECT_TRUE(eval_number(std::string(100, '(') + "1" + std::string(100, ')')).ok());
+}
+
 TEST(ExprLimits, HandBuiltTreesTooDeepToWalkAreRefusedByEvaluate) {
     NumExpr n = number_literal(1);
     for (int i = 0; i < kMaxExprWalkDepth; ++i) {
