@@ -135,7 +135,10 @@ std::optional<Expr> angles_negated(const Expr& e) {
 std::optional<Expr> angle_units_swapped(const Expr& e) {
     Expr out = e;
     bool any = rewrite_angles(out, [](NumExpr& a) {
-        if (a.op == NumExpr::Rad) a = a.kids[0];       // radians read as degrees
+        if (a.op == NumExpr::Rad) {                     // radians read as degrees
+            NumExpr inner = std::move(a.kids[0]);         // (a = a.kids[0] would read a freed child)
+            a = std::move(inner);
+        }
         else a = wrap(NumExpr::Rad, a);                 // degrees read as radians
     });
     if (!any) return std::nullopt;
