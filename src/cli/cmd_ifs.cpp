@@ -56,9 +56,9 @@ int failed(const std::string& msg) {
     return kError;
 }
 
-// A .ifs file: a regular file of at most kMaxInputBytes (io.hpp), parsed by the core's reader.
+// A .ifs file: a regular file of at most kMaxIfsInputBytes (limits.hpp: the reader's own limit), parsed by the core's reader.
 Result<IfsFile> read_ifs_input(const std::string& path) {
-    auto text = read_input_file(path);
+    auto text = read_input_file(path, kMaxIfsInputBytes);
     if (!text) return Result<IfsFile>(text.err());
     auto r = read_ifs(text.value());
     if (!r) return Result<IfsFile>::fail(r.code(), path + ": " + r.error(), r.column());

@@ -18,6 +18,7 @@
 #include "worksheet/api.hpp"
 #include "commands.hpp"
 #include "io.hpp"
+#include "limits.hpp"
 #include "options.hpp"
 #include "worksheet/validate.hpp"
 
@@ -26,9 +27,9 @@ using nlohmann::json;
 
 namespace {
 
-// A regular file of at most kMaxInputBytes (io.hpp); `why` says what went wrong otherwise.
+// A regular file of at most kMaxInputBytes (limits.hpp); `why` says what went wrong otherwise.
 bool read_file(const fs::path& p, std::string& out, std::string& why) {
-    auto r = tl::cli::read_input_file(p.string());
+    auto r = tl::cli::read_input_file(p.string(), tl::cli::kMaxInputBytes);
     if (!r) { why = r.error(); return false; }
     out = std::move(r.value());
     return true;

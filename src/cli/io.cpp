@@ -10,11 +10,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "limits.hpp"
 
 namespace tl::cli {
 
-Result<std::string> read_input_file(const std::string& path) {
+Result<std::string> read_input_file(const std::string& path, std::uintmax_t max_bytes) {
     // open first, then fstat the descriptor (no race between the check and the read); O_NONBLOCK so that
     // opening a FIFO without a writer does not hang (it is refused as "not a regular file" below)
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -25,8 +24,8 @@ Result<std::string> read_input_file(const std::string& path) {
     if (S_ISDIR(st.st_mode)) return Result<std::string>::fail(path + ": is a folder, not a file");
     if (!S_ISREG(st.st_mode))
         return Result<std::string>::fail(path + ": not a regular file (a device, pipe or socket): give a file");
-    const std::string limit = std::to_string(kMaxInputBytes >> 20) + " MiB";
-    if (std::uintmax_t(st.st_size) > kMaxInputBytes)
+    const std::string limit = std::to_string(max_bytes >> 20) + " MiB";
+    if (std::uintmax_t(st.st_size) > max_bytes)
         return Result<std::string>::fail(Errc::Budget, path + ": " + std::to_string(st.st_size) +
                                                            " bytes, more than the " + limit + " an input file may have");
     std::string text;
@@ -39,7 +38,7 @@ Result<std::string> read_input_file(const std::string& path) {
             return Result<std::string>::fail("cannot read " + path + ": " + std::strerror(errno));
         }
         if (n == 0) break;
-        if (text.size() + size_t(n) > kMaxInputBytes)   // it grew while being read
+        if (text.size() + size_t(n) > max_bytes)   // it grew while being read
             return Result<std::string>::fail(Errc::Budget, path + ": more than the " + limit + " an input file may have");
         text.append(buf, size_t(n));
     }

@@ -1,5 +1,6 @@
 // io.hpp — the tool's file reading and output checks: bounded input files, checked writes.
 #pragma once
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
@@ -7,9 +8,10 @@
 
 namespace tl::cli {
 
-// The text of a regular file of at most kMaxInputBytes (limits.hpp). Errors name the path and the reason:
-// a folder, a device/pipe, a file above the limit, or the system's error when it cannot be opened or read.
-Result<std::string> read_input_file(const std::string& path);
+// The text of a regular file of at most max_bytes (limits.hpp: kMaxInputBytes for worksheets, kMaxIfsInputBytes
+// for .ifs files). Errors name the path and the reason: a folder, a device/pipe, a file above the limit, or the
+// system's error when it cannot be opened or read.
+Result<std::string> read_input_file(const std::string& path, std::uintmax_t max_bytes);
 
 // Flushes stdout (std::cout and C stdio) and reports a failed write on stderr ("error: cannot write to
 // standard output: No space left on device"); false when anything written to stdout was lost.

@@ -4,12 +4,16 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "ifs_limits.hpp"
+
 namespace tl::cli {
 
 // Input files (.ifs for render/ifs-info/points, worksheets and index.json for validate): a regular file of at
 // most this many bytes. Devices (/dev/zero), pipes and folders are refused before anything is read, and no
 // more than this many bytes are ever read (a file that grows while it is read is refused too).
-constexpr std::uintmax_t kMaxInputBytes = 16u << 20;   // 16 MiB (the shipped library is 30 KiB)
+constexpr std::uintmax_t kMaxInputBytes = 16u << 20;   // 16 MiB: worksheets and index.json
+// .ifs files: the core reader's own limit (ifs_limits.hpp), the same number the page refuses above.
+constexpr std::uintmax_t kMaxIfsInputBytes = tl::kMaxIfsFileBytes;   // 4 MiB (the shipped library is 30 KiB)
 
 // render: the image is --size x --size pixels; the histogram, tone map and PNG need about 27 bytes per
 // pixel (measured: --size 16384 took 7.3 GB), so 4096 x 4096 = 16.8 Mpx needs about 0.5 GB, which fits a

@@ -118,21 +118,25 @@ TEST(HostileCli, FifoAsFileDoesNotHang) {
 }
 
 TEST(HostileCli, FileAboveTheInputLimitIsRefused) {
-    // a sparse file one byte above 16 MiB (kMaxInputBytes): refused from its size, never read
+    // sparse files one byte above the limits: 4 MiB for .ifs (the core reader's kMaxIfsFileBytes, the same as
+    // the page's), 16 MiB for worksheets (kMaxInputBytes): refused from their size, never read
     const std::string big = tmp("big.ifs"), bigws = tmp("big.json");
-    for (const auto& p : {big, bigws}) {
-        std::ofstream(p).close();
-        fs::resize_file(p, (16u << 20) + 1);
-    }
+    std::ofstream(big).close();
+    fs::resize_file(big, (4u << 20) + 1);
+    std::ofstream(bigws).close();
+    fs::resize_file(bigws, (16u << 20) + 1);
     for (const auto& args : std::vector<std::vector<std::string>>{
-             {"ifs-info", big}, {"render", big, "--out", tmp("b.png")}, {"points", big}, {"validate", bigws}}) {
+             {"ifs-info", big}, {"render", big, "--out", tmp("b.png")}, {"points", big}}) {
         const CliRun r = run_cli(args);
         EXPECT_EQ(r.code, 2) << joined(args);
-        EXPECT_NE(r.err.find("16777217 bytes, more than the 16 MiB an input file may have"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("4194305 bytes, more than the 4 MiB an input file may have"), std::string::npos) << r.err;
     }
+    const CliRun ws = run_cli({"validate", bigws});
+    EXPECT_EQ(ws.code, 2);
+    EXPECT_NE(ws.err.find("16777217 bytes, more than the 16 MiB an input file may have"), std::string::npos) << ws.err;
     // at the limit: read and parsed (a comment-only file has no entries)
-    std::ofstream(big, std::ios::trunc) << "; " << std::string((16u << 20) - 3, 'x') << "\n";
-    ASSERT_EQ(fs::file_size(big), 16u << 20);
+    std::ofstream(big, std::ios::trunc) << "; " << std::string((4u << 20) - 3, 'x') << "\n";
+    ASSERT_EQ(fs::file_size(big), 4u << 20);
     const CliRun r = run_cli({"ifs-info", big});
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("0 entries"), std::string::npos) << r.out;
@@ -258,7 +262,9 @@ TEST(HostileCli, IfsInfoSaysWhatOverflowsAndExits2OnErrors) {
         EXPECT_TRUE(r.code == 0 || r.code == 2) << r.err;
         EXPECT_FALSE(names_nan_or_inf(r.out)) << r.out;   // it printed "contraction nan"
         EXPECT_FALSE(names_nan_or_inf(r.err)) << r.err;
-        if (!js) EXPECT_NE(r.out.find("contraction (beyond double range)"), std::string::npos) << r.out;
+        // the core computes the factor without overflow and refuses the IFS: it stretches on average
+        if (!js) EXPECT_NE(r.out.find("contraction 1e308"), std::string::npos) << r.out;
+        EXPECT_EQ(r.code, 2) << r.out;
     }
     const std::string z = write_tmp("zero.ifs", "z { .5 0 0 .5 0 0 0 .5 0 0 .5 1 0 0 }\nok { .5 0 0 .5 0 0 1 }\n");
     for (bool js : {false, true}) {

@@ -510,9 +510,9 @@ TEST(CliHostile, AHugeMapExitsTwoWithTheMessageInsteadOfRunningForEver) {
     }
     auto r3 = run_cli_guarded({"points", f3, "--n", "10"});
     EXPECT_EQ(r3.code, 2) << r3.err;
-    // ifs-info shows the same error as a report (exit 0: the file reads)
+    // ifs-info shows the same error in its report, and exits 2 as for every entry with errors
     auto info = run_cli_guarded({"ifs-info", f, "--json"});
-    ASSERT_EQ(info.code, 0) << info.err;
+    ASSERT_EQ(info.code, 2) << info.err;
     auto j = nlohmann::json::parse(info.out, nullptr, false);
     ASSERT_FALSE(j.is_discarded());
     EXPECT_EQ(j["entries"][0]["code"], "degenerate");
@@ -538,5 +538,5 @@ TEST(CliHostile, FilesPastTheReaderLimitsExitTwoWithTheLine) {
     EXPECT_NE(e.err.find("line 10001, column 1: expected at most 10000 entries in one file"), std::string::npos) << e.err;
     auto z = run_cli_guarded({"render", write_tmp("big.ifs", std::string(5 << 20, ' ')), "--out", tmp("z.png")});
     EXPECT_EQ(z.code, 2);
-    EXPECT_NE(z.err.find("at most 4194304 bytes"), std::string::npos) << z.err;
+    EXPECT_NE(z.err.find("5242880 bytes, more than the 4 MiB"), std::string::npos) << z.err;   // the tool refuses it before reading
 }
