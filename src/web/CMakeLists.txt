@@ -16,7 +16,7 @@ add_executable(transformlab_wasm ${TL_WEB_SOURCES} "${TL_SHADER_HEADER}")
 set_target_properties(transformlab_wasm PROPERTIES OUTPUT_NAME transformlab SUFFIX ".mjs")
 target_include_directories(transformlab_wasm PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(transformlab_wasm PRIVATE tlcore)
-target_compile_options(transformlab_wasm PRIVATE -O3)
+target_compile_options(transformlab_wasm PRIVATE -Os)   # bindings and renderers marshal: size over speed (the hot loops are tlcore_hot, -O3)
 target_link_options(transformlab_wasm PRIVATE
   --bind -O3
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createTransformlab

@@ -1,5 +1,5 @@
 // size-budget.spec.mjs — the download budget: the wasm module plus every JS module the 2D figures
-// (compose, invert, classify) load stays under 300 KiB gzipped (zlib level 9, as tools/bench-site.mjs
+// (compose, invert, classify) load stays under 320 KiB gzipped (zlib level 9, as tools/bench-site.mjs
 // measures it). The files are the ones Chromium actually fetched for each figure (resource timing),
 // so a new import anywhere in their module graph counts. The IFS labs' totals are printed beside it.
 import assert from 'node:assert/strict';
@@ -8,7 +8,11 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { labTest, SITE } from './harness.mjs';
 
-const BUDGET = 300 * 1024;
+// 300 KiB until the hardening work: the expression and IFS limits, the growth-rate check, the restore
+// paths after a lost WebGL context, the trap guard, the deep-link decoder took it to 319 KiB; compiling
+// the bindings and renderers with -Os (they marshal; the hot loops stay -O3 in tlcore_hot) brought it
+// back to 311 KiB. The budget catches growth nobody decided on: raise it only with the reason here.
+const BUDGET = 320 * 1024;
 
 // The wasm and JS files a fresh page fetched for `hash` (site-relative paths).
 async function loadedFiles(lab, hash) {
@@ -35,7 +39,7 @@ function gzipTotal(files) {
 }
 const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
 
-labTest('the wasm + JS of the 2D figures stays under 300 KiB gzipped', '', async ({ lab }) => {
+labTest('the wasm + JS of the 2D figures stays under 320 KiB gzipped', '', async ({ lab }) => {
   const figures = new Set();
   for (const fig of ['compose', 'invert', 'classify']) (await loadedFiles(lab, `#fig=${fig}`)).forEach((f) => figures.add(f));
   const files = [...figures];
