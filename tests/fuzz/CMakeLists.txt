@@ -16,6 +16,8 @@ if(NOT TL_CLANGXX)
   return()
 endif()
 set(TL_FUZZ_TIME 20 CACHE STRING "seconds each fuzz target runs in ctest")
+# a fixed seed: the run in ctest explores the same inputs each time (a red CI is reproducible); set another to explore
+set(TL_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the ctest runs")
 
 get_target_property(core_sources tlcore SOURCES)
 get_target_property(hot_sources tlcore_hot SOURCES)
@@ -68,7 +70,7 @@ foreach(src ${TL_FUZZERS})
   file(MAKE_DIRECTORY "${corpus}")
   # a fixed short run, seeded with the regression inputs (new finds go to the build-tree corpus)
   add_test(NAME "fuzz.${name}"
-           COMMAND "${exe}" -max_total_time=${TL_FUZZ_TIME} -timeout=10 -rss_limit_mb=2048
+           COMMAND "${exe}" -max_total_time=${TL_FUZZ_TIME} -seed=${TL_FUZZ_SEED} -timeout=10 -rss_limit_mb=2048
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- "${corpus}" "${regress}")
   set_tests_properties("fuzz.${name}" PROPERTIES TIMEOUT 120 LABELS fuzz)
   # replay every regression input once (libFuzzer runs the files given on the command line)

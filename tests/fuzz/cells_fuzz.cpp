@@ -18,12 +18,12 @@
 
 #include "expr.hpp"
 #include "worksheet/compare.hpp"
+#include "fuzz_check.hpp"
 
 namespace {
 
-void check(bool ok) {
-    if (!ok) std::abort();
-}
+using fuzzcheck::check;
+
 
 void check_read(const tl::ws::ReadCells& r) {
     check(r.ok == r.errors.empty());

@@ -24,8 +24,12 @@
 #include "worksheet/api.hpp"
 #include "worksheet/check.hpp"
 #include "worksheet/model.hpp"
+#include "fuzz_check.hpp"
 
 namespace {
+
+using fuzzcheck::check;
+using fuzzcheck::check_finite;
 
 using nlohmann::json;
 
@@ -40,15 +44,7 @@ struct Sheet {
 };
 std::vector<Sheet> sheets;
 
-void check(bool ok) {
-    if (!ok) std::abort();
-}
 
-void check_finite(const json& j) {
-    if (j.is_number_float()) check(std::isfinite(j.get<double>()));
-    else if (j.is_structured())
-        for (const auto& kid : j) check_finite(kid);
-}
 
 }  // namespace
 

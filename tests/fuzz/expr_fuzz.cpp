@@ -19,12 +19,12 @@
 #include <string>
 
 #include "expr.hpp"
+#include "fuzz_check.hpp"
 
 namespace {
 
-void check(bool ok) {
-    if (!ok) std::abort();
-}
+using fuzzcheck::check;
+
 
 bool same_bits(const tl::Mat3& a, const tl::Mat3& b) {
     for (int r = 0; r < 3; ++r)

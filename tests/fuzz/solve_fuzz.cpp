@@ -20,6 +20,7 @@
 
 #include "../../src/cli/cmd_transform.cpp"
 #include "report2d.hpp"
+#include "fuzz_check.hpp"
 
 int& tl::cli::exit_code() {   // main.cpp's, which this target does not link
     static int code = 0;
@@ -28,15 +29,10 @@ int& tl::cli::exit_code() {   // main.cpp's, which this target does not link
 
 namespace {
 
-void check(bool ok) {
-    if (!ok) std::abort();
-}
+using fuzzcheck::check;
+using fuzzcheck::check_finite;
 
-void check_finite(const nlohmann::json& j) {
-    if (j.is_number_float()) check(std::isfinite(j.get<double>()));
-    else if (j.is_structured())
-        for (const auto& kid : j) check_finite(kid);
-}
+
 
 // the page's answer for pairs: the report (matrix rows) or an error
 nlohmann::json page_solve(const std::string& text) {

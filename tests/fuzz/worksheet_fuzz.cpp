@@ -24,21 +24,16 @@
 #include "worksheet/model.hpp"
 #include "worksheet/render.hpp"
 #include "worksheet/solution.hpp"
+#include "fuzz_check.hpp"
 
 namespace {
 
+using fuzzcheck::check;
+using fuzzcheck::check_finite;
+
 using nlohmann::json;
 
-void check(bool ok) {
-    if (!ok) std::abort();
-}
 
-// every number finite (a json holding NaN/Inf dumps it as null, so look at the values themselves)
-void check_finite(const json& j) {
-    if (j.is_number_float()) check(std::isfinite(j.get<double>()));
-    else if (j.is_structured())
-        for (const auto& kid : j) check_finite(kid);
-}
 
 json answer_of(const std::string& text) {
     json j = json::parse(text, nullptr, false);
