@@ -132,18 +132,18 @@ export function createIo(ctx) {
     ctx.busy.hide();
     if (r.cancelled) { say(`Reading “${source}” was cancelled: nothing was imported. Still showing ${shownName()}.`, 'warning'); return false; }
     if (!r.ok) {
-      say(`Could not import “${source}”: ${r.error}. The previous IFS is kept.`);
+      say(`Could not import “${source}”: ${r.error}. The previous IFS is kept: still showing ${shownName()}.`);
       ui.message.dataset.line = String(r.line);
       ui.message.dataset.column = String(r.column);
       return false;
     }
-    if (!r.entries.length) { say(`“${source}” holds no IFS entries. The previous IFS is kept.`); return false; }
+    if (!r.entries.length) { say(`“${source}” holds no IFS entries. The previous IFS is kept: still showing ${shownName()}.`); return false; }
     addImported(r.entries, source);
     fillEntrySelect();
     const names = r.entries.map((e) => e.name);
     const two = r.entries.filter((e) => e.dim === 2);
     if (!two.length) {
-      say(`“${source}” holds only 3D entries (${list(names)}): open them in IFS 3D. The previous IFS is kept.`, 'warning');
+      say(`“${source}” holds only 3D entries (${list(names)}): open them in IFS 3D. The previous IFS is kept: still showing ${shownName()}.`, 'warning');
       return false;
     }
     const head = `Imported ${r.entries.length} ${r.entries.length === 1 ? 'entry' : 'entries'} from “${source}”: ${list(names)}`;
