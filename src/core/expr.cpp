@@ -967,7 +967,7 @@ bool too_long(const std::string& text, std::string& msg, int& col) {
 }
 
 // The depth of a tree without recursion (a transform's numbers are one level below it); when `limit` is
-// reached, `over_col` gets the column of the first node (left to right, shallowest first) past it.
+// reached, `over_col` gets the column of the first node past it in a left-to-right depth-first walk.
 int tree_depth(const Expr* e, const NumExpr* n, int limit = -1, int* over_col = nullptr) {
     struct Item { const Expr* e; const NumExpr* n; int d; };
     std::vector<Item> stack{{e, n, 1}};
@@ -997,15 +997,23 @@ bool too_deep(const Expr* e, const NumExpr* n, std::string& msg, int& col) {
     return true;
 }
 
-// Parses a whole transform expression into `out`; on failure fills msg/col/code.
-bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr& out, std::string& msg, int& col,
-                          Errc& code) {
+// The tokens of a text within kMaxExprChars: the step both parses start with; on failure fills msg/col/code.
+bool lex_bounded(const std::string& text, std::vector<Token>& tokens, std::string& msg, int& col, Errc& code) {
     code = Errc::Range;
     if (too_long(text, msg, col)) return false;
     code = Errc::Syntax;
     LexResult lx = lex(text);
     if (!lx.error.empty()) { msg = lx.error; col = lx.error_col; return false; }
-    Parser p(std::move(lx.tokens), opt);
+    tokens = std::move(lx.tokens);
+    return true;
+}
+
+// Parses a whole transform expression into `out`; on failure fills msg/col/code.
+bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr& out, std::string& msg, int& col,
+                          Errc& code) {
+    std::vector<Token> tokens;
+    if (!lex_bounded(text, tokens, msg, col, code)) return false;
+    Parser p(std::move(tokens), opt);
     if (!p.product(out)) { msg = p.error; col = p.error_col; code = p.error_code; return false; }
     if (!p.at_end()) {
         const Token& t = p.cur();
@@ -1022,12 +1030,9 @@ bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr
 
 bool parse_number_tree(const std::string& text, const ParseOptions& opt, NumExpr& n, std::string& msg, int& col,
                        Errc& code) {
-    code = Errc::Range;
-    if (too_long(text, msg, col)) return false;
-    code = Errc::Syntax;
-    LexResult lx = lex(text);
-    if (!lx.error.empty()) { msg = lx.error; col = lx.error_col; return false; }
-    Parser p(std::move(lx.tokens), opt);
+    std::vector<Token> tokens;
+    if (!lex_bounded(text, tokens, msg, col, code)) return false;
+    Parser p(std::move(tokens), opt);
     if (p.at_end()) { msg = "column 1: empty: expected a number such as 2, 1/2, sqrt(2)/2 or cos(45)"; col = 1; return false; }
     if (!p.numexpr(n, false, false, "")) { msg = p.error; col = p.error_col; code = p.error_code; return false; }
     if (!p.at_end()) {
