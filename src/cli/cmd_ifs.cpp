@@ -56,10 +56,14 @@ int failed(const std::string& msg) {
     return kError;
 }
 
+// The FILE argument's help: the size limit from limits.hpp.
+const std::string kIfsFileHelp =
+    "a Fractint .ifs file (a regular file of at most " + std::to_string(kMaxIfsInputBytes >> 20) + " MiB)";
+
 // A .ifs file: a regular file of at most kMaxIfsInputBytes (limits.hpp: the reader's own limit), parsed by the core's reader.
 Result<IfsFile> read_ifs_input(const std::string& path) {
     auto text = read_input_file(path, kMaxIfsInputBytes);
-    if (!text) return Result<IfsFile>(text.err());
+    if (!text) return Result<IfsFile>::fail(text.code(), path + ": " + text.error());
     auto r = read_ifs(text.value());
     if (!r) return Result<IfsFile>::fail(r.code(), path + ": " + r.error(), r.column());
     return r;
@@ -410,7 +414,7 @@ void register_ifs_commands(CLI::App& app) {
     // render
     auto ra = std::make_shared<RenderArgs>();
     CLI::App* r = app.add_subcommand("render", "render an IFS attractor to a PNG (chaos game, --deterministic K or --adaptive)");
-    r->add_option("file", ra->file, "a Fractint .ifs file (a regular file of at most 16 MiB)")->required();
+    r->add_option("file", ra->file, kIfsFileHelp)->required();
     r->add_option("--entry", ra->entry, "entry name (default: the first entry)");
     r->add_option("--out", ra->out, "output PNG")->required();
     add_whole(r, "--size", ra->size, 1, kMaxRenderSize,
@@ -445,7 +449,7 @@ void register_ifs_commands(CLI::App& app) {
     auto ipath = std::make_shared<std::string>();
     auto ijson = std::make_shared<bool>(false);
     CLI::App* i = app.add_subcommand("ifs-info", "entries, maps, probabilities, contraction factors, dimension (exit 2 when an entry has errors)");
-    i->add_option("file", *ipath, "a Fractint .ifs file (a regular file of at most 16 MiB)")->required();
+    i->add_option("file", *ipath, kIfsFileHelp)->required();
     i->add_flag("--json", *ijson, "print JSON");
     i->callback([ipath, ijson] { ifs_info(*ipath, *ijson); });
 
@@ -463,7 +467,7 @@ void register_ifs_commands(CLI::App& app) {
     struct PointsArgs { std::string file, entry; uint64_t n = 10, seed = 1; int burn_in = 20; bool engine = false; int walkers = 8; int histogram = 0; };
     auto pa = std::make_shared<PointsArgs>();
     CLI::App* p = app.add_subcommand("points", "print the first N chaos-game points as JSON (native/wasm parity reference)");
-    p->add_option("file", pa->file, "a Fractint .ifs file (a regular file of at most 16 MiB)")->required();
+    p->add_option("file", pa->file, kIfsFileHelp)->required();
     p->add_option("--entry", pa->entry, "entry name (default: the first entry)");
     add_whole(p, "--n", pa->n, uint64_t(0), kMaxHistogramPoints,
               "number of points (default 10; at most 1e7 printed, 2e8 with --histogram)");

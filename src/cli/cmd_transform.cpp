@@ -67,38 +67,6 @@ CLI::App* add_expr_command(CLI::App& app, const char* name, const char* help, st
     return s;
 }
 
-// "x,y->u,v": split at "->", then each side at its top-level comma; numbers may be expressions.
-bool parse_pair(const std::string& text, int index, tl::PointPair& out, std::string& err) {
-    const std::string form = "pair " + std::to_string(index) + " \"" + text + "\": ";
-    auto arrow = text.find("->");
-    if (arrow == std::string::npos) {
-        err = form + "expected x,y->u,v (e.g. 0,0->3,1)";
-        return false;
-    }
-    auto split = [&](const std::string& side, const char* which, tl::Vec2& v) {
-        int depth = 0;
-        size_t comma = std::string::npos;
-        for (size_t i = 0; i < side.size(); ++i) {
-            if (side[i] == '(') ++depth;
-            else if (side[i] == ')') --depth;
-            else if (side[i] == ',' && depth == 0) {
-                if (comma != std::string::npos) { err = form + "the " + which + " point has more than 2 coordinates; expected x,y->u,v"; return false; }
-                comma = i;
-            }
-        }
-        if (comma == std::string::npos) { err = form + "the " + which + " point needs 2 coordinates separated by ','; expected x,y->u,v"; return false; }
-        const std::string parts[2] = {side.substr(0, comma), side.substr(comma + 1)};
-        double xy[2];
-        for (int k = 0; k < 2; ++k) {
-            auto r = tl::eval_number(parts[k]);
-            if (!r) { err = form + which + " " + (k ? "y" : "x") + " \"" + parts[k] + "\": " + r.error(); return false; }
-            xy[k] = r.value();
-        }
-        v = tl::Vec2(xy[0], xy[1]);
-        return true;
-    };
-    return split(text.substr(0, arrow), "source", out.from) && split(text.substr(arrow + 2), "image", out.to);
-}
 
 }  // namespace
 
@@ -275,11 +243,12 @@ void tl::cli::register_transform_commands(CLI::App& app) {
             }
             std::vector<PointPair> pp(n);
             for (size_t k = 0; k < n; ++k) {
-                std::string err;
-                if (!parse_pair(a->pairs[k], static_cast<int>(k + 1), pp[k], err)) {
-                    bad("solve", err);
+                auto p = parse_point_pair(a->pairs[k], static_cast<int>(k + 1));
+                if (!p) {
+                    bad("solve", p.error());
                     return;
                 }
+                pp[k] = p.value();
             }
             auto r = solve_pairs(pp);
             if (!r) {

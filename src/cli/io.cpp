@@ -17,17 +17,17 @@ Result<std::string> read_input_file(const std::string& path, std::uintmax_t max_
     // open first, then fstat the descriptor (no race between the check and the read); O_NONBLOCK so that
     // opening a FIFO without a writer does not hang (it is refused as "not a regular file" below)
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return Result<std::string>::fail(Errc::NotFound, "cannot open " + path + ": " + std::strerror(errno));
+    if (fd < 0) return Result<std::string>::fail(Errc::NotFound, std::string("cannot open: ") + std::strerror(errno));
     struct Closer { int fd; ~Closer() { ::close(fd); } } closer{fd};
     struct stat st{};
-    if (::fstat(fd, &st) != 0) return Result<std::string>::fail("cannot read " + path + ": " + std::strerror(errno));
-    if (S_ISDIR(st.st_mode)) return Result<std::string>::fail(path + ": is a folder, not a file");
+    if (::fstat(fd, &st) != 0) return Result<std::string>::fail(std::string("cannot read: ") + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) return Result<std::string>::fail("is a folder, not a file");
     if (!S_ISREG(st.st_mode))
-        return Result<std::string>::fail(path + ": not a regular file (a device, pipe or socket): give a file");
+        return Result<std::string>::fail("not a regular file (a device, pipe or socket): give a file");
     const std::string limit = std::to_string(max_bytes >> 20) + " MiB";
     if (std::uintmax_t(st.st_size) > max_bytes)
-        return Result<std::string>::fail(Errc::Budget, path + ": " + std::to_string(st.st_size) +
-                                                           " bytes, more than the " + limit + " an input file may have");
+        return Result<std::string>::fail(Errc::Budget, std::to_string(st.st_size) + " bytes, more than the " + limit +
+                                                           " an input file may have");
     std::string text;
     text.reserve(size_t(st.st_size));
     char buf[65536];
@@ -35,11 +35,11 @@ Result<std::string> read_input_file(const std::string& path, std::uintmax_t max_
         const ssize_t n = ::read(fd, buf, sizeof buf);
         if (n < 0) {
             if (errno == EINTR) continue;
-            return Result<std::string>::fail("cannot read " + path + ": " + std::strerror(errno));
+            return Result<std::string>::fail(std::string("cannot read: ") + std::strerror(errno));
         }
         if (n == 0) break;
         if (text.size() + size_t(n) > max_bytes)   // it grew while being read
-            return Result<std::string>::fail(Errc::Budget, path + ": more than the " + limit + " an input file may have");
+            return Result<std::string>::fail(Errc::Budget, "more than the " + limit + " an input file may have (it grew while being read)");
         text.append(buf, size_t(n));
     }
     return text;

@@ -51,6 +51,13 @@ std::string display_matrix(const Mat3& m, const std::string& indent) {
     return out;
 }
 
+std::string display_quoted(const std::string& text) {
+    if (text.size() <= kQuotedBytes) return "\"" + text + "\"";
+    std::size_t cut = kQuotedBytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    return "\"" + text.substr(0, cut) + "…\" (" + std::to_string(text.size()) + " bytes)";
+}
+
 std::string display_decimals(double v, int decimals) {
     if (std::fabs(v) < 5e-13) return "0";
     char buf[48];

@@ -11,6 +11,7 @@
 //     says what went wrong in words (e.g. "entries too large to decompose: scale the matrix"). As a last
 //     line of defence a non-finite value prints as "(not a finite number)".
 #pragma once
+#include <cstddef>
 #include <string>
 
 #include "transform2d.hpp"
@@ -30,6 +31,11 @@ std::string display_point(double x, double y);
 // The matrix as the lecture prints it: three bracketed rows, columns right-aligned, display_number() entries,
 // each row prefixed by `indent` and ended by a newline.
 std::string display_matrix(const Mat3& m, const std::string& indent = "");
+// A text a person typed, quoted in a message: in full up to kQuotedBytes bytes, else its start (never cut
+// inside a UTF-8 character), "…" and its length — a hostile 60,000-character input must not make a
+// 60,000-character message. "\"1,2\"", "\"1+1+1+…\" (60003 bytes)".
+constexpr std::size_t kQuotedBytes = 60;
+std::string display_quoted(const std::string& text);
 // Old names (kept compiling for existing callers).
 inline std::string display_number(double v, double /*scale, no longer used: nothing is rounded to 0*/) {
     return display_number(v);

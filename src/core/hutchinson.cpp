@@ -34,12 +34,7 @@ Result<size_t> piece_count(size_t maps, int level, size_t cap) {
     }
     if (!over) return n;
     // the count itself, for the message (saturating)
-    std::string count;
-    double exact = std::pow(double(maps), double(level));
-    char buf[64];
-    if (exact < 1e15) std::snprintf(buf, sizeof buf, "%.0f", exact);
-    else std::snprintf(buf, sizeof buf, "%.3g", exact);
-    count = buf;
+    const std::string count = display_number(std::pow(double(maps), double(level)));
     return R::fail(Errc::Budget, "level " + std::to_string(level) + " of a " + std::to_string(maps) + "-map IFS has " +
                    std::to_string(maps) + "^" + std::to_string(level) + " = " + count + " pieces, more than the cap of " +
                    std::to_string(cap) + ": choose level <= " + std::to_string(std::max(0, max_level)));

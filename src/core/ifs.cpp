@@ -497,23 +497,24 @@ Bounds2 Bounds2::with_aspect(double aspect) const {
 
 Result<Bounds2> parse_bounds(const std::string& s) {
     using R = Result<Bounds2>;
+    const std::string q = "bounds " + display_quoted(s);
     double v[4];
     const char* p = s.c_str();
     for (int i = 0; i < 4; ++i) {
         while (*p == ' ') ++p;
         char* end = nullptr;
         v[i] = std::strtod(p, &end);
-        if (end == p) return R::fail("bounds '" + s + "': expected 4 numbers xmin,xmax,ymin,ymax", int(p - s.c_str()) + 1);
+        if (end == p) return R::fail(q + ": expected 4 numbers xmin,xmax,ymin,ymax", int(p - s.c_str()) + 1);
         p = end;
         while (*p == ' ') ++p;
         if (i < 3) {
-            if (*p != ',') return R::fail("bounds '" + s + "': expected ',' after number " + std::to_string(i + 1), int(p - s.c_str()) + 1);
+            if (*p != ',') return R::fail(q + ": expected ',' after number " + std::to_string(i + 1), int(p - s.c_str()) + 1);
             ++p;
         }
     }
-    if (*p != '\0') return R::fail("bounds '" + s + "': unexpected text after 4 numbers", int(p - s.c_str()) + 1);
+    if (*p != '\0') return R::fail(q + ": unexpected text after 4 numbers", int(p - s.c_str()) + 1);
     Bounds2 b{v[0], v[1], v[2], v[3]};
-    if (!b.valid()) return R::fail("bounds '" + s + "': need finite xmin < xmax and ymin < ymax");
+    if (!b.valid()) return R::fail(q + ": need finite xmin < xmax and ymin < ymax");
     return b;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "display.hpp"
+#include "expr.hpp"
 #include "linalg.hpp"
 
 namespace tl {
@@ -236,6 +237,43 @@ Result<Mat3> solve_projective(const std::array<PointPair, 4>& pairs, double tol)
     }
     if (auto ok = check_solution(hn, H, fs, fd, src); !ok) return R(ok.err());
     return without_negative_zero(H);
+}
+
+// ---- Reading one "x,y->u,v" pair ------------------------------------------------------------------------
+Result<PointPair> parse_point_pair(const std::string& text, int index) {
+    using R = Result<PointPair>;
+    const std::string form = "pair " + std::to_string(index) + " " + display_quoted(text) + ": ";
+    const auto arrow = text.find("->");
+    if (arrow == std::string::npos) return R::fail(form + "expected x,y->u,v (e.g. 0,0->3,1)");
+    // one side "x,y" -> the point, or the message
+    auto side = [&](const std::string& t, const char* which) -> Result<Vec2> {
+        int depth = 0;
+        size_t comma = std::string::npos;
+        for (size_t i = 0; i < t.size(); ++i) {
+            if (t[i] == '(') ++depth;
+            else if (t[i] == ')') --depth;
+            else if (t[i] == ',' && depth == 0) {
+                if (comma != std::string::npos)
+                    return Result<Vec2>::fail(form + "the " + which + " point has more than 2 coordinates; expected x,y->u,v");
+                comma = i;
+            }
+        }
+        if (comma == std::string::npos)
+            return Result<Vec2>::fail(form + "the " + which + " point needs 2 coordinates separated by ','; expected x,y->u,v");
+        const std::string parts[2] = {t.substr(0, comma), t.substr(comma + 1)};
+        double xy[2];
+        for (int k = 0; k < 2; ++k) {
+            auto r = eval_number(parts[k]);
+            if (!r) return Result<Vec2>::fail(r.code(), form + which + " " + (k ? "y" : "x") + " " + display_quoted(parts[k]) + ": " + r.error());
+            xy[k] = r.value();
+        }
+        return Vec2(xy[0], xy[1]);
+    };
+    auto from = side(text.substr(0, arrow), "source");
+    if (!from) return from.err();
+    auto to = side(text.substr(arrow + 2), "image");
+    if (!to) return to.err();
+    return PointPair{from.value(), to.value()};
 }
 
 }  // namespace tl

@@ -1,6 +1,7 @@
 // solve.hpp — the affine map or homography taking given points to given images (part of transform2d.hpp).
 #pragma once
 #include <array>
+#include <string>
 
 #include "transform2d.hpp"
 
@@ -22,5 +23,10 @@ Result<Mat3> solve_affine(const std::array<PointPair, 3>& pairs, double tol = kT
 // of the solve (8 eps times the largest entry), else to unit norm with its first clearly non-zero entry positive.
 // No 3 of the 4 sources (or of the images) may be collinear.
 Result<Mat3> solve_projective(const std::array<PointPair, 4>& pairs, double tol = kTol);
+
+// One pair as the tool's `solve` reads it: "x,y->u,v", each side split at its top-level comma, every number an
+// expression ("1/2,sqrt(2)->0,cos(45)"). Errors start with "pair <index> \"<text>\": " (the text quoted by
+// display_quoted) and say what is missing or which coordinate does not read.
+Result<PointPair> parse_point_pair(const std::string& text, int index);
 
 }  // namespace tl

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "display.hpp"
 #include "expr.hpp"
 
 namespace tl::ws {
@@ -15,15 +16,8 @@ namespace {
 // values ("90", not "9e+01") and "-0" as "0": the expression language's own formatter.
 std::string fmt(double v) { return format_number(v); }
 
-// A text quoted in a message: in full when short, else its start and its length (a hostile 60,000-character
-// expression must not make a 60,000-character message).
-std::string quoted(const std::string& text) {
-    constexpr std::size_t kShown = 60;
-    if (text.size() <= kShown) return "\"" + text + "\"";
-    std::size_t cut = kShown;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
-    return "\"" + text.substr(0, cut) + "…\" (" + std::to_string(text.size()) + " bytes)";
-}
+// A text quoted in a message (display.hpp).
+std::string quoted(const std::string& text) { return display_quoted(text); }
 
 }  // namespace
 
@@ -229,7 +223,7 @@ Result<std::string> substitute_text(const std::string& text, const Params& param
         while (!inner.empty() && inner.back() == ' ') inner.pop_back();
         if (!inner.empty() && inner[0] == '=') {
             auto v = eval_over(inner.substr(1), params);
-            if (!v) return Result<std::string>::fail("{{" + (inner.size() <= 60 ? inner : quoted(inner)) + "}}: " + v.error());
+            if (!v) return Result<std::string>::fail("{{" + (inner.size() <= kQuotedBytes ? inner : quoted(inner)) + "}}: " + v.error());
             out += fmt(*v);
         } else if (inner.rfind("matrix:", 0) == 0 || inner.rfind("expr:", 0) == 0) {
             // left for the worksheet layer: keep verbatim

@@ -19,16 +19,17 @@
 //     7 numbers per 2D map (a b c d e f p) or 13 per 3D map (a … l p); mode is "given" | "equal" | "det".
 //     The JS side owns the editable model (undo/redo, the numeric editor); C++ owns everything numeric.
 //   * Classes: IfsLab2D (canvas + histogram + engine: the 2D page and its live preview), IfsChaosJob (no GL:
-//     one engine into its own histogram — what each Web Worker and the benchmark run), IfsLab3D (canvas +
+//     one engine into its own histogram — what each Web Worker and the benchmark run), IfsImageJob (no GL:
+//     one deterministic or adaptive picture or a PNG export, on the worker), IfsMeshJob, IfsLab3D (canvas +
 //     orbit camera + points/cubes). Module functions: ifsParse, ifsWrite, ifsInfo, ifsPieceCount,
 //     ifsBenchOneWalker, ifsChaosPoints (parity), ifsMapColours, ifsFrameView. All names carry an
 //     "ifs"/"Ifs" prefix so they cannot clash with the other binding files.
 //
 // Section index
 //   1. Marshalling helpers (JS rows -> Ifs, JSON text)
-//   2. Module functions (parse, write, info, parity, one-walker benchmark)
+//   2. Module functions (parse, write, info, parity, one-walker benchmark); 2b. one 2D picture's request
 //   3. IfsChaosJob (worker / benchmark engine)
-//   4. IfsLab2D
+//   4. IfsLab2D; 4a. IfsImageJob (worker: a level, the adaptive algorithm, a PNG export); 4b. cube meshes
 //   5. IfsLab3D
 //   6. EMSCRIPTEN_BINDINGS
 #include <emscripten/bind.h>
@@ -193,6 +194,62 @@ tl::ToneOptions tone_from(const std::string& mode, double gamma, double brightne
     return t;
 }
 
+// ---- 2b. One 2D picture: a deterministic level, the adaptive algorithm or a chaos-game export --------
+// The page (IfsLab2D::showPicture, exportImage) and the worker (IfsImageJob) build the same request, so
+// a picture drawn off the page thread is the one the page would draw (core render_ifs_histogram).
+//   algo "level":    level k of the unit square or triangle (`start`), at most kMax2dPieces pieces
+//   algo "adaptive": pieces of at most `pixels` px (0.25 … 64), doubled up to `max_pixels` while the
+//                    count passes kMaxAdaptivePieces; the start box from kAdaptiveBoundsPoints points
+//   algo "chaos":    `points` chaos-game points (1,000 … 200 M) from `seed`
+// The view is grown to the image's aspect (an export of another shape than the canvas).
+tl::Result<tl::ImageRequest> picture_request(const std::string& algo, int w, int h, const tl::Bounds2& view,
+                                             double points, int level, const std::string& start, double pixels,
+                                             double max_pixels, double seed) {
+    using R = tl::Result<tl::ImageRequest>;
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+        return R::fail(tl::Errc::Range, "the image size must be between 1 and " + std::to_string(kMaxImageSide) + " pixels");
+    if (!view.valid()) return R::fail("the view window is empty or not finite");
+    tl::ImageRequest q;
+    q.width = w;
+    q.height = h;
+    q.view = view.with_aspect(double(w) / double(h));    // the screen's view already has its aspect
+    q.max_planes = kMaxPlanes;
+    q.seed = uint64_t(std::clamp(std::isfinite(seed) ? seed : 1.0, 1.0, 9e15));
+    if (algo == "level") {
+        q.algorithm = tl::ImageAlgorithm::Level;
+        q.level = level;
+        q.start = start == "triangle" ? tl::StartShape::Triangle : tl::StartShape::Square;
+        q.cap = kMax2dPieces;
+    } else if (algo == "adaptive") {
+        if (!(pixels >= 0.25 && pixels <= 64)) return R::fail(tl::Errc::Range, "the piece size must be between 0.25 and 64 pixels");
+        q.algorithm = tl::ImageAlgorithm::Adaptive;
+        q.piece_pixels = pixels;
+        q.max_piece_pixels = std::clamp(std::isfinite(max_pixels) ? max_pixels : pixels, pixels, 64.0);
+        q.cap = kMaxAdaptivePieces;
+        q.bounds_points = kAdaptiveBoundsPoints;
+    } else if (algo == "chaos") {
+        q.algorithm = tl::ImageAlgorithm::Chaos;
+        q.points = uint64_t(std::clamp(std::isfinite(points) ? points : 0.0, 1000.0, 200e6));
+    } else {
+        return R::fail("the algorithm '" + algo + "': expected level, adaptive or chaos");
+    }
+    return q;
+}
+
+// What was drawn: { ok, width, height, planes, plotted, outside, runaway } and, for a level, "pieces";
+// for the adaptive algorithm adaptive_json's fields (pieces, min_level, max_level, pixels, cap).
+std::string picture_json(const tl::ImageRequest& q, const tl::IfsImage& img) {
+    json j = q.algorithm == tl::ImageAlgorithm::Adaptive ? tl::adaptive_json(img.adaptive, q.cap) : json{{"ok", true}};
+    if (q.algorithm == tl::ImageAlgorithm::Level) j["pieces"] = img.pieces;
+    j["width"] = img.hist.width;
+    j["height"] = img.hist.height;
+    j["planes"] = img.hist.planes;
+    j["plotted"] = double(img.hist.plotted);
+    j["outside"] = double(img.hist.outside);
+    j["runaway"] = double(img.hist.runaway);
+    return json_text(j);
+}
+
 // ---- 3. IfsChaosJob -------------------------------------------------------------------------------------
 // One ChaosEngine into its own histogram. A Web Worker holds one; the benchmark holds one per worker.
 class IfsChaosJob {
@@ -290,35 +347,19 @@ public:
         engine_->run(hist_, uint64_t(std::min(n, kMaxRunPerCall)));
         return double(hist_.points());
     }
-    // Deterministic algorithm: level k from the unit square ("square") or triangle ("triangle"),
-    // rasterized into the (cleared) histogram. { ok, pieces, error }.
-    std::string showLevel(int level, const std::string& start) {
+    // A deterministic level ("level", level k of `start`) or the adaptive algorithm ("adaptive", pieces
+    // of at most `pixels` px, coarser up to `max_pixels` only when the cap says so) of the current view,
+    // drawn on this thread into the histogram. picture_json; the previous picture stays on error.
+    // (The page sends a large job to the worker's IfsImageJob instead and adopts its histogram.)
+    std::string showPicture(const std::string& algo, int level, const std::string& start, double pixels, double max_pixels) {
         if (!has_ifs_) return failure("no IFS");
         fit();
-        reset_histogram();
-        const tl::Polygon shape = start == "triangle" ? tl::unit_triangle() : tl::unit_square();
-        auto lv = tl::hutchinson_level(ifs_, shape, level, kMax2dPieces);
-        if (!lv.ok()) return failure(lv.err());
-        tl::rasterize_level(lv.value(), hist_);
-        return json_text(json{{"ok", true}, {"pieces", lv.value().pieces.size()}});
-    }
-    // Adaptive deterministic algorithm: every image of the attractor's bounding box split until it
-    // is at most `pixels` pixels across, rasterized into the (cleared) histogram. With `coarser` a size
-    // whose piece count passes the cap is doubled (up to 32 px) until one fits.
-    // adaptive_json: { ok, pieces, min_level, max_level, pixels (the size used), cap }. The previous picture
-    // stays on error (the cap, a map that does not contract).
-    std::string showAdaptive(double pixels, bool coarser) {
-        if (!has_ifs_) return failure("no IFS");
-        if (!(pixels >= 0.25 && pixels <= 64)) return failure("the piece size must be between 0.25 and 64 pixels");
-        fit();
-        tl::Histogram h = tl::Histogram::make(width_, height_, view_, std::min<int>(int(ifs_.maps.size()), kMaxPlanes));
-        auto box = tl::attractor_bounds(ifs_, kAdaptiveBoundsPoints);
-        if (!box.ok()) return failure(box.err());
-        auto st = tl::rasterize_adaptive_fit(ifs_, tl::rect_polygon(box.value()), h, pixels, coarser ? 32.0 : pixels,
-                                             kMaxAdaptivePieces);
-        if (!st.ok()) return failure(st.err());
-        hist_ = std::move(h);
-        return json_text(tl::adaptive_json(st.value(), kMaxAdaptivePieces));
+        auto q = picture_request(algo, width_, height_, view_, 0, level, start, pixels, max_pixels, 1);
+        if (!q.ok()) return failure(q.err());
+        auto img = tl::render_ifs_histogram(ifs_, q.value());
+        if (!img.ok()) return failure(img.err());
+        hist_ = std::move(img.value().hist);
+        return picture_json(q.value(), img.value());
     }
     // Tone-map the histogram, upload it as the texture, draw the quad.
     void render() {
@@ -369,38 +410,19 @@ public:
         return tl::merge(hist_, scratch_).ok();
     }
 
-    // PNG export: the current view at width×height with `points` chaos-game points (or level k when
-    // level >= 0, or the adaptive algorithm down to `adaptive_pixels` export pixels when that is > 0,
-    // coarser only if the cap says so), tone-mapped (core render_ifs_histogram + tonemap).
-    // { ok, width, height }; the pixels: exportPixels() (RGBA, a view: copy it before anything else runs).
-    std::string exportImage(int w, int h, double points, int level, const std::string& start, double adaptive_pixels) {
+    // PNG export on this thread (the page uses the worker's IfsImageJob when it has one): the current view
+    // at width×height with picture_request's algorithm, tone-mapped (core render_ifs_histogram + tonemap).
+    // { ok, width, height, … picture_json }; the pixels: exportPixels() (RGBA, a view: copy it at once).
+    std::string exportImage(const std::string& algo, int w, int h, double points, int level, const std::string& start,
+                            double pixels) {
         if (!has_ifs_) return failure("no IFS");
-        if (w < 16 || h < 16 || w > kMaxImageSide || h > kMaxImageSide)
-            return failure("the image size must be between 16 and " + std::to_string(kMaxImageSide) + " pixels");
-        tl::ImageRequest q;
-        q.width = w;
-        q.height = h;
-        q.view = view_.with_aspect(double(w) / double(h));
-        q.max_planes = kMaxPlanes;
-        q.seed = seed_;
-        if (level >= 0) {
-            q.algorithm = tl::ImageAlgorithm::Level;
-            q.level = level;
-            q.start = start == "triangle" ? tl::StartShape::Triangle : tl::StartShape::Square;
-            q.cap = kMax2dPieces;
-        } else if (adaptive_pixels > 0) {
-            q.algorithm = tl::ImageAlgorithm::Adaptive;
-            q.piece_pixels = adaptive_pixels;
-            q.max_piece_pixels = 64.0;
-            q.cap = kMaxAdaptivePieces;
-            q.bounds_points = kAdaptiveBoundsPoints;
-        } else {
-            q.points = uint64_t(std::clamp(points, 1000.0, 200e6));
-        }
-        auto img = tl::render_ifs_histogram(ifs_, q);
+        if (w < 16 || h < 16) return failure(tl::Error{tl::Errc::Range, "the image size must be between 16 and " + std::to_string(kMaxImageSide) + " pixels", -1});
+        auto q = picture_request(algo, w, h, view_, points, level, start, pixels, 64.0, double(seed_));
+        if (!q.ok()) return failure(q.err());
+        auto img = tl::render_ifs_histogram(ifs_, q.value());
         if (!img.ok()) return failure(img.err());
         export_ = tl::tonemap(img.value().hist, tone_);
-        return json_text(json{{"ok", true}, {"width", w}, {"height", h}});
+        return picture_json(q.value(), img.value());
     }
     // The last export's RGBA pixels (width·height·4), a view of wasm memory.
     val exportPixels() { return val(emscripten::typed_memory_view(export_.size(), export_.data())); }
@@ -435,6 +457,37 @@ private:
     double tone_ms_ = 0, gl_ms_ = 0;
     int width_ = 1, height_ = 1, scale_ = 1;
     uint64_t seed_ = 1;
+};
+
+// ---- 4a. IfsImageJob ---------------------------------------------------------------------------------
+// One 2D picture off the page thread (ifs-worker.js 'image'): a deterministic level or the adaptive
+// algorithm for the screen (the page adopts counts()/mapCounts() into its histogram through
+// mergeScratch), or a PNG export (tonemap() then rgba()). Same picture_request as IfsLab2D.
+class IfsImageJob {
+public:
+    // build(rows, mode, algo, width, height, xmin, xmax, ymin, ymax, points, level, start, pixels, max_pixels, seed)
+    // -> picture_json, or a failure.
+    std::string build(const val& rows, const std::string& mode, const std::string& algo, int w, int h, double xmin,
+                      double xmax, double ymin, double ymax, double points, int level, const std::string& start,
+                      double pixels, double max_pixels, double seed) {
+        auto r = ifs_from_rows(rows, 2, mode);
+        if (!r.ok()) return failure(r.err());
+        auto q = picture_request(algo, w, h, tl::Bounds2{xmin, xmax, ymin, ymax}, points, level, start, pixels, max_pixels, seed);
+        if (!q.ok()) return failure(q.err());
+        auto img = tl::render_ifs_histogram(r.value(), q.value());
+        if (!img.ok()) return failure(img.err());
+        hist_ = std::move(img.value().hist);
+        return picture_json(q.value(), img.value());
+    }
+    val counts() { return val(emscripten::typed_memory_view(hist_.counts.size(), hist_.counts.data())); }
+    val mapCounts() { return val(emscripten::typed_memory_view(hist_.map_counts.size(), hist_.map_counts.data())); }
+    // The picture tone-mapped as IfsLab2D::setTone would (RGBA, width·height·4): rgba() after this.
+    void tonemap(const std::string& mode, double gamma, double brightness) { rgba_ = tl::tonemap(hist_, tone_from(mode, gamma, brightness)); }
+    val rgba() { return val(emscripten::typed_memory_view(rgba_.size(), rgba_.data())); }
+
+private:
+    tl::Histogram hist_;
+    std::vector<uint8_t> rgba_;
 };
 
 // ---- 4b. The 3D cube meshes (shared by IfsLab3D and the worker's IfsMeshJob) ---------------------------
@@ -681,6 +734,14 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("covered", &IfsChaosJob::covered)
         .function("fingerprint", &IfsChaosJob::fingerprint);
 
+    class_<IfsImageJob>("IfsImageJob")
+        .constructor<>()
+        .function("build", &IfsImageJob::build)
+        .function("counts", &IfsImageJob::counts)
+        .function("mapCounts", &IfsImageJob::mapCounts)
+        .function("tonemap", &IfsImageJob::tonemap)
+        .function("rgba", &IfsImageJob::rgba);
+
     class_<IfsLab2D>("IfsLab2D")
         .constructor<std::string>()
         .function("ok", &IfsLab2D::ok)
@@ -694,8 +755,7 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("setScale", &IfsLab2D::setScale)
         .function("clear", &IfsLab2D::clear)
         .function("run", &IfsLab2D::run)
-        .function("showLevel", &IfsLab2D::showLevel)
-        .function("showAdaptive", &IfsLab2D::showAdaptive)
+        .function("showPicture", &IfsLab2D::showPicture)
         .function("render", &IfsLab2D::render)
         .function("points", &IfsLab2D::points)
         .function("plotted", &IfsLab2D::plotted)

@@ -87,7 +87,10 @@ TEST(HostileCli, DevicesAsFileAreRefusedWithoutReading) {
             const CliRun r = run_cli(args);
             EXPECT_LT(seconds_since(t0), 10.0) << joined(args);   // unbounded, it read 2.1 GB in 20 s
             EXPECT_EQ(r.code, 2) << joined(args) << r.err;
-            EXPECT_NE(r.err.find(std::string(dev) + ": not a regular file"), std::string::npos) << r.err;
+            // the file is named once, where the tool says it: "PATH: reason" or validate's "PATH:1: reason"
+            const std::string named = std::string(dev) + (args[0] == "validate" ? ":1: " : ": ") + "not a regular file";
+            EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+            EXPECT_EQ(r.err.find(dev, r.err.find(dev) + 1), std::string::npos) << "the path is repeated: " << r.err;
             EXPECT_TRUE(r.out.empty() || args[0] == "validate") << r.out;
         }
     }

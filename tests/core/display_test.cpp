@@ -67,3 +67,17 @@ TEST(Display, MatrixRowsAlignedWithFullDisplayNumbers) {
     EXPECT_EQ(display_matrix(m, "  "), "  [ 2     0  3 ]\n  [ 0 1e-13 -1 ]\n  [ 0     0  1 ]\n");
     EXPECT_EQ(matrix_text(m), display_matrix(m));  // the old name
 }
+
+TEST(Display, QuotedTextIsBoundedAndNeverCutInsideACharacter) {
+    EXPECT_EQ(display_quoted("1,2"), "\"1,2\"");
+    const std::string at(kQuotedBytes, 'x');
+    EXPECT_EQ(display_quoted(at), "\"" + at + "\"");                 // at the limit: in full
+    const std::string huge(60000, '1');
+    const std::string q = display_quoted(huge);
+    EXPECT_LT(q.size(), kQuotedBytes + 40) << q;
+    EXPECT_NE(q.find("(60000 bytes)"), std::string::npos) << q;
+    // a 2-byte character straddling the cut is left out whole
+    const std::string accents = std::string(kQuotedBytes - 1, 'a') + "é" + std::string(10, 'b');
+    const std::string qa = display_quoted(accents);
+    EXPECT_EQ(qa.substr(0, kQuotedBytes + 4), "\"" + std::string(kQuotedBytes - 1, 'a') + "…\"") << qa;
+}

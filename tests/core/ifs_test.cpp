@@ -249,6 +249,12 @@ TEST(Bounds, ParseAndAspect) {
     auto bad = parse_bounds("0,x,0,1");
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.column(), 3);
+    EXPECT_EQ(bad.error(), "bounds \"0,x,0,1\": expected 4 numbers xmin,xmax,ymin,ymax");
+    // a huge --bounds is quoted by its start and length, not echoed whole
+    auto huge = parse_bounds("0,1,0,1" + std::string(100000, ' ') + "x");
+    ASSERT_FALSE(huge.ok());
+    EXPECT_LT(huge.error().size(), 200u) << huge.error();
+    EXPECT_NE(huge.error().find("(100008 bytes)"), std::string::npos) << huge.error();
     Bounds2 wide = Bounds2{0, 4, 0, 1}.with_aspect(1.0);
     EXPECT_DOUBLE_EQ(wide.width(), 4);
     EXPECT_DOUBLE_EQ(wide.height(), 4);

@@ -296,3 +296,28 @@ TEST(Solve, M22IsOneWheneverItIsNotNoise) {
     EXPECT_EQ(at(*h, 2, 2), 1);
     EXPECT_NEAR(at(*h, 0, 0), 1e6, 1e-3);
 }
+
+TEST(PointPairText, ReadsExpressionsAndNamesWhatIsWrong) {
+    auto p = tl::parse_point_pair("1/2,sqrt(4)->cos(0),-3", 1);
+    ASSERT_TRUE(p.ok()) << p.error();
+    EXPECT_DOUBLE_EQ(p->from.x, 0.5);
+    EXPECT_DOUBLE_EQ(p->from.y, 2);
+    EXPECT_DOUBLE_EQ(p->to.x, 1);
+    EXPECT_DOUBLE_EQ(p->to.y, -3);
+    auto commas = tl::parse_point_pair("max(1,2),0->0,0", 2);     // a comma inside brackets is not a separator
+    EXPECT_FALSE(commas.ok());                                     // (max is not a name: the x does not read)
+    EXPECT_EQ(commas.error().rfind("pair 2 \"max(1,2),0->0,0\": source x \"max(1,2)\": ", 0), 0u) << commas.error();
+    auto arrow = tl::parse_point_pair("0,0 3,1", 3);
+    ASSERT_FALSE(arrow.ok());
+    EXPECT_EQ(arrow.error(), "pair 3 \"0,0 3,1\": expected x,y->u,v (e.g. 0,0->3,1)");
+    auto three = tl::parse_point_pair("0,0,0->1,1", 4);
+    ASSERT_FALSE(three.ok());
+    EXPECT_EQ(three.error(), "pair 4 \"0,0,0->1,1\": the source point has more than 2 coordinates; expected x,y->u,v");
+    auto one = tl::parse_point_pair("0,0->1", 5);
+    ASSERT_FALSE(one.ok());
+    EXPECT_EQ(one.error(), "pair 5 \"0,0->1\": the image point needs 2 coordinates separated by ','; expected x,y->u,v");
+    // a huge pair is quoted by its start and length
+    auto huge = tl::parse_point_pair(std::string(50000, '1') + ",0->0,0", 6);
+    ASSERT_FALSE(huge.ok());
+    EXPECT_LT(huge.error().size(), 600u);
+}

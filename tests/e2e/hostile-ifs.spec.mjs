@@ -64,6 +64,18 @@ labTest('2D: a 13 MB paste is refused with both sizes before the core reads it, 
   }, 5 * MB);
   assert.deepEqual(landed, { prevented: true, value: 0 });
   assert.match(await message(page), /“pasted text” is 5\.0 MB \(5,242,880 bytes\)/);
+  // text put into the box another way (typed, a script, an extension) past the cap: said at once, Load
+  // disabled until it fits again
+  await page.getByLabel('Or paste .ifs text').evaluate((box, n) => {
+    box.value = 'y'.repeat(n);
+    box.dispatchEvent(new Event('input', { bubbles: true }));
+  }, 5 * MB + 7);
+  assert.match(await message(page), /“pasted text” is 5\.0 MB \(5,242,887 bytes\)/);
+  assert.ok(await page.getByRole('button', { name: 'Load pasted text' }).isDisabled(), 'Load waits until the text fits');
+  await page.getByLabel('Or paste .ifs text').fill('tri { 0.5 0 0 0.5 0 0 0.34 }');
+  assert.ok(await page.getByRole('button', { name: 'Load pasted text' }).isEnabled(), 'Load is back once the text fits');
+  assert.doesNotMatch(await message(page), /5\.0 MB/, 'the size message went away');
+  await page.getByLabel('Or paste .ifs text').fill('');
   // the file picker and a dropped file: the same cap, checked before the file is read
   await page.getByLabel('Import .ifs file').setInputFiles({ name: 'large.ifs', mimeType: 'text/plain', buffer: Buffer.alloc(5 * MB, 0x20) });
   await waitMessage(page, /“large\.ifs” is 5\.0 MB/);

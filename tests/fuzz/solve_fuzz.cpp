@@ -1,5 +1,5 @@
 // solve_fuzz.cpp — libFuzzer target for the point-pair readers of `solve`: the tool's "x,y->u,v" pairs
-// (parse_pair in src/cli/cmd_transform.cpp, file-local, so that file is compiled into this target) and
+// (parse_point_pair, solve.hpp) and
 // the page's JSON pairs [[x, y, u, v], …] (api2d::solve, report2d.hpp), then solve_pairs. Input: text
 // starting with '[' is the page's JSON; any other text is one pair per line, as the tool's arguments.
 // Never a crash, hang or sanitizer report; what holds:
@@ -18,14 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../../src/cli/cmd_transform.cpp"
+#include "solve.hpp"
 #include "report2d.hpp"
 #include "fuzz_check.hpp"
-
-int& tl::cli::exit_code() {   // main.cpp's, which this target does not link
-    static int code = 0;
-    return code;
-}
 
 namespace {
 
@@ -58,14 +53,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (int index = 1; start <= text.size() && index <= 6; ++index) {
         size_t end = text.find('\n', start);
         if (end == std::string::npos) end = text.size();
-        tl::PointPair p;
-        std::string err;
         const std::string line = text.substr(start, end - start);
-        if (parse_pair(line, index, p, err)) {
+        auto pr = tl::parse_point_pair(line, index);
+        if (pr) {
+            const tl::PointPair& p = pr.value();
             check(std::isfinite(p.from.x) && std::isfinite(p.from.y) && std::isfinite(p.to.x) && std::isfinite(p.to.y));
             pairs.push_back(p);
         } else {
-            check(err.rfind("pair " + std::to_string(index), 0) == 0);
+            check(pr.error().rfind("pair " + std::to_string(index), 0) == 0);
             return 0;
         }
         start = end + 1;

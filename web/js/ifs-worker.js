@@ -16,6 +16,11 @@
 //   → { type: 'parse', gen, text }        ← { type: 'parsed', gen, ok, …ifsParse's JSON }, the rows as Float64Array
 //   → { type: 'frame', gen, rows, mode, width, height }   ← { type: 'framed', gen, ok, view } (ifsFrame)
 //   → { type: 'mesh', gen, rows, mode, level }  ← { type: 'mesh', gen, ok, info (cube_mesh_json), parts: [[v, i, h, p], [v, i, h, p]] }
+//   → { type: 'image', gen, rows, mode, algo ('level' | 'adaptive' | 'chaos'), view, width, height, points,
+//       level, start, pixels, maxPixels, seed, tone? }   one 2D picture (IfsImageJob: a deterministic level,
+//                                        the adaptive algorithm, a PNG export)
+//   ← { type: 'image', gen, ok, error, code, info (picture_json), counts, mapCounts }   (the histogram), or
+//     with `tone` ({ mode, gamma, brightness }) { …, rgba } (the tone-mapped pixels) instead
 import createTransformlab from '../transformlab.mjs';
 import { fromCore } from './core-json.js';
 
@@ -54,6 +59,24 @@ async function handle(m) {
     }
     mj.delete();
     self.postMessage({ type: 'mesh', gen: m.gen, ok: info.ok, error: info.error, info, parts }, transfer);
+  } else if (m.type === 'image') {
+    const ij = new core.IfsImageJob();
+    const v = m.view;
+    const info = fromCore(ij.build(m.rows, m.mode, m.algo, m.width, m.height, v.xmin, v.xmax, v.ymin, v.ymax,
+      m.points || 0, m.level || 0, m.start || 'square', m.pixels || 0, m.maxPixels || 0, m.seed || 1));
+    const reply = { type: 'image', gen: m.gen, ok: info.ok, error: info.error, code: info.code, info };
+    const transfer = [];
+    if (info.ok && m.tone) {
+      ij.tonemap(m.tone.mode, m.tone.gamma, m.tone.brightness);
+      reply.rgba = ij.rgba().slice();                      // copies out of wasm memory
+      transfer.push(reply.rgba.buffer);
+    } else if (info.ok) {
+      reply.counts = ij.counts().slice();
+      reply.mapCounts = ij.mapCounts().slice();
+      transfer.push(reply.counts.buffer, reply.mapCounts.buffer);
+    }
+    ij.delete();
+    self.postMessage(reply, transfer);
   } else if (m.type === 'run') {
     if (m.gen !== gen || !job) return;                     // superseded: the page has moved on
     job.clear();

@@ -12,7 +12,8 @@
 //   io.js         library entries, .ifs import, .ifs and PNG export
 //   controls.js   algorithm, points, level, tone, undo/redo buttons and keys
 //   overlay.js    the SVG parallelograms and their handles (drag geometry)
-//   busy.js       the busy bar with Cancel over the picture while heavy work runs on the worker (ctx.task)
+//   busy.js       the busy bar with Cancel over the picture while heavy work runs on a worker (ctx.task:
+//                 imports, framing; ctx.rasterTask: large levels, the adaptive algorithm, PNG export)
 //   format.js     the lab's number formatting (one place); constants.js its fixed numbers
 // Here: the messages, handing the model to the core (applyModel), start-up and unmount.
 import { ChaosPool, IfsTask } from '../ifs-pool.js';
@@ -54,6 +55,7 @@ export async function mount(container, { core, params }) {
     core, lab, ui, container,
     pool: new ChaosPool(),
     task: new IfsTask(),                  // one-off heavy jobs off the page thread (read an import, frame a view)
+    rasterTask: new IfsTask(),            // the pictures off the page thread (a large level, adaptive, PNG export)
     busy: createBusy(ui.stage, { prefix: 'ifs' }),
     model: new IfsModel(),
     // algo: 'chaos' | 'det' | 'adaptive'; lastInfo: the core's info on the drawn IFS; dead: unmounted
@@ -154,6 +156,7 @@ export async function mount(container, { core, params }) {
       ctx.controls.dispose();
       ctx.pool.terminate();
       ctx.task.terminate();
+      ctx.rasterTask.terminate();
       ctx.busy.dispose();
       lab.delete();
     },

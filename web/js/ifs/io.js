@@ -11,7 +11,7 @@
 //   io.dispose()                        remove the page-wide paste listener
 //   download(blob, filename)            offer a blob as a downloaded file
 import { fromCore } from '../core-json.js';
-import { addImported, allEntries, displayName, importSizeError, parseImport, textBytes } from '../ifs-library.js';
+import { addImported, allEntries, displayName, ifsLimits, importSizeError, parseImport, textBytes } from '../ifs-library.js';
 import { esc, fmtBytes } from './format.js';
 
 // Framing an entry (the chaos-game estimate of its bounds, on the worker) that takes longer than this is
@@ -185,6 +185,14 @@ export function createIo(ctx) {
     const tooBig = importSizeError(core, textBytes(text), 'pasted text');
     if (tooBig) { ev.preventDefault(); say(tooBig); }
   });
+  // text typed or put into the box by a script past the cap: said at once, and Load waits until it fits
+  ui.paste.addEventListener('input', () => {
+    const v = ui.paste.value;
+    const tooBig = v.length * 3 > ifsLimits(core).max_import_bytes ? importSizeError(core, textBytes(v), 'pasted text') : null;
+    ui.pasteLoad.disabled = !!tooBig;
+    if (tooBig) ctx.showMessage(tooBig, 'error', 'paste-box');
+    else ctx.clearMessage('paste-box');
+  });
   ui.stage.addEventListener('dragover', (ev) => { ev.preventDefault(); ui.dropHint.hidden = false; });
   ui.stage.addEventListener('dragleave', () => { ui.dropHint.hidden = true; });
   ui.stage.addEventListener('drop', async (ev) => {
@@ -207,21 +215,42 @@ export function createIo(ctx) {
     if (!r.ok) { ctx.showMessage(r.error); return; }
     download(new Blob([r.text], { type: 'text/plain' }), `${fileStem(model.name)}.ifs`);
   });
-  ui.exportPng.addEventListener('click', () => {
+  // PNG export: on the worker (ctx.rasterTask, the busy bar with Cancel) when there is one, else here.
+  ui.exportPng.addEventListener('click', async () => {
     const w = Number(ui.pngSize.value);
     const h = Math.max(16, Math.round((w * lab.height()) / lab.width()));
     const area = (w * h) / Math.max(1, lab.width() * lab.height());
-    const pts = Math.min(5e7, Math.max(2e6, state.targetPoints * area));
+    const points = Math.min(5e7, Math.max(2e6, state.targetPoints * area));
     // adaptive: the picture's piece size in export pixels (the core goes coarser only when the cap says so)
     const adaptive = ctx.render.adaptive;
-    const r = fromCore(lab.exportImage(w, h, pts, state.algo === 'det' ? Number(ui.level.value) : -1, ui.start.value,
-      state.algo === 'adaptive' ? (adaptive ? adaptive.pixels : Number(ui.piece.value)) : 0));
-    if (!r.ok) { ctx.showMessage(r.error); return; }
-    const rgba = lab.exportPixels().slice();                 // copy out of wasm memory at once
+    const algo = state.algo === 'det' ? 'level' : state.algo;
+    const level = Number(ui.level.value), start = ui.start.value;
+    const pixels = state.algo === 'adaptive' ? (adaptive ? adaptive.pixels : Number(ui.piece.value)) : 0;
+    let info, rgba;
+    if (ctx.rasterTask.available && !ctx.rasterTask.busy) {
+      const good = model.good();
+      let cancelled = false;
+      ctx.busy.show(`Exporting a ${w} × ${h} PNG…`, () => { cancelled = true; ctx.rasterTask.cancel(); });
+      const m = await ctx.rasterTask.run({ type: 'image', rows: model.rows(good.maps), mode: good.mode, algo,
+        view: fromCore(lab.view()), width: w, height: h, points, level, start, pixels, maxPixels: 64, seed: 1,
+        tone: { mode: ui.tone.value, gamma: Number(ui.gamma.value), brightness: Number(ui.brightness.value) } });
+      ctx.busy.hide();
+      if (m.cancelled) {
+        if (cancelled) ctx.showMessage('The PNG export was stopped: nothing was saved.', 'warning', 'export');
+        return;
+      }
+      if (!m.unavailable) { info = m.ok ? m.info : m; rgba = m.rgba; }
+    }
+    if (!info) {
+      info = fromCore(lab.exportImage(algo, w, h, points, level, start, pixels));
+      if (info.ok) rgba = lab.exportPixels().slice();        // copy out of wasm memory at once
+    }
+    if (!info.ok) { ctx.showMessage(`The PNG was not exported: ${info.error}.`, 'error', 'export'); return; }
+    ctx.clearMessage('export');
     const cv = document.createElement('canvas');
-    cv.width = r.width; cv.height = r.height;
-    cv.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer), r.width, r.height), 0, 0);
-    cv.toBlob((blob) => download(blob, `${fileStem(model.name)}-${r.width}x${r.height}.png`), 'image/png');
+    cv.width = info.width; cv.height = info.height;
+    cv.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer), info.width, info.height), 0, 0);
+    cv.toBlob((blob) => download(blob, `${fileStem(model.name)}-${info.width}x${info.height}.png`), 'image/png');
   });
 
   return { fillEntrySelect, syncEntrySelect, loadEntry, importText, dispose() { document.removeEventListener('paste', onPaste); } };

@@ -11,9 +11,16 @@
 //   r.beginDrag() / r.endDrag()   live preview at half resolution while a map is dragged
 //   r.updateStatus(), r.updateOverlay(), r.adaptive (the last adaptive result), r.stop()
 //
-// window.ifsLabStats = { fps, lastFrameMs, previewPoints } (read by the browser tests and bench.html).
+// window.ifsLabStats = { fps, lastFrameMs, previewPoints, pictureThread ('page' | 'worker': where the last
+// deterministic picture was drawn) } (read by the browser tests and bench.html).
 import { fromCore } from '../core-json.js';
 import { PREVIEW_POINTS } from './constants.js';
+
+// A level of at most this many pieces is drawn on the page thread (a few milliseconds); a larger one, and
+// every adaptive picture, on the worker with the busy bar. MAX_LEVEL_PIECES is the core's cap
+// (kMax2dPieces in bindings_ifs.cpp): a level above it is refused at once, on the page.
+const SYNC_PIECES = 20000;
+const MAX_LEVEL_PIECES = 300000;
 import { fmtInt } from './format.js';
 
 export function createRenderLoop(ctx) {
@@ -23,8 +30,10 @@ export function createRenderLoop(ctx) {
   let dirty = false;                 // the model changed since the last preview frame
   let refineTimer = 0;
   let fallbackTimer = 0;
-  let levelPieces = 0;
+  let shownLevel = null;             // the level drawn { level, start, pieces } (the controls may ask for another)
   let adaptive = null;               // the last adaptive result { pieces, min_level, max_level, pixels, cap }
+  let picturePending = false;        // the model changed while the worker drew a picture during a drag
+  let pictureBusy = false;           // the busy bar is showing the worker's picture
   const fps = { frames: 0, since: performance.now(), value: 0, lastMs: 0 };
   window.ifsLabStats = { fps: 0, lastFrameMs: 0, previewPoints: PREVIEW_POINTS };
 
@@ -36,26 +45,16 @@ export function createRenderLoop(ctx) {
     clearTimeout(fallbackTimer);
     if (!model.hasGood) return;
     const t0 = performance.now();
-    if (state.algo === 'det') {
-      const r = fromCore(lab.showLevel(Number(ui.level.value), ui.start.value));
-      if (!r.ok) ctx.showMessage(r.error);
-      lab.render();
-      levelPieces = r.ok ? r.pieces : 0;
-    } else if (state.algo === 'adaptive') {
-      // the chosen largest piece, or (when that needs more pieces than the cap, as the maple's
-      // overlapping maps do at 1 px) the next size up to 32 px that fits, with a note saying so
-      const want = Number(ui.piece.value);
-      const r = fromCore(lab.showAdaptive(want, true));
-      if (!r.ok) {
-        ctx.showMessage(`${r.error}. Still showing the previous picture.`, 'error', 'adaptive');
-      } else {
-        adaptive = r;
-        if (r.pixels !== want) {
-          ctx.showMessage(`Pieces of at most ${want} px would need more than ${fmtInt(r.cap)} of them (these maps overlap), so this is drawn with pieces of at most ${r.pixels} px.`, 'warning', 'adaptive');
-        } else ctx.clearMessage('adaptive');
+    if (state.algo === 'det' || state.algo === 'adaptive') {
+      const req = pictureRequest();
+      if (offThread(req)) {
+        drawOffThread(req);
+        return;
       }
-      lab.render();
+      cancelPicture();
+      showPicture(req, fromCore(lab.showPicture(req.algo, req.level, req.start, req.pixels, req.maxPixels)));
     } else {
+      cancelPicture();
       lab.clear();
       lab.run(Math.min(state.targetPoints, PREVIEW_POINTS));
       lab.render();
@@ -64,6 +63,105 @@ export function createRenderLoop(ctx) {
     fps.lastMs = performance.now() - t0;
     updateOverlay();
     updateStatus();
+  }
+
+  // ---- Deterministic pictures (a level, the adaptive algorithm) ---------------------------------------
+  // What to draw: { algo: 'level' | 'adaptive', level, start, pixels, maxPixels, pieces (a level's count) }.
+  // Adaptive: the chosen largest piece, or (when that needs more pieces than the cap, as the maple's
+  // overlapping maps do at 1 px) the next size up to 32 px that fits, with a note saying so.
+  function pictureRequest() {
+    if (state.algo === 'adaptive') {
+      const want = Number(ui.piece.value);
+      return { algo: 'adaptive', level: 0, start: 'square', pixels: want, maxPixels: 32, pieces: 0 };
+    }
+    const k = Number(ui.level.value);
+    return { algo: 'level', level: k, start: ui.start.value, pixels: 0, maxPixels: 0,
+      pieces: Math.pow(Math.max(1, model.good().maps.length), k) };
+  }
+  // The worker draws a picture that takes more than a few milliseconds: every adaptive one, a level of
+  // more than SYNC_PIECES pieces (a level over the core's cap is refused at once, on the page).
+  function offThread(req) {
+    if (!ctx.rasterTask || !ctx.rasterTask.available) return false;
+    return req.algo === 'adaptive' || (req.pieces > SYNC_PIECES && req.pieces <= MAX_LEVEL_PIECES);
+  }
+  // The core's answer (picture_json or a failure) becomes the status and the messages; on a failure the
+  // previous picture stays.
+  function showPicture(req, r, thread = 'page') {
+    if (r.ok) window.ifsLabStats.pictureThread = thread;
+    if (!r.ok) {
+      ctx.showMessage(`${r.error}. Still showing the previous picture.`, 'error', 'picture');
+    } else if (req.algo === 'adaptive') {
+      ctx.clearMessage('picture');
+      adaptive = r;
+      if (r.pixels !== req.pixels) {
+        ctx.showMessage(`Pieces of at most ${req.pixels} px would need more than ${fmtInt(r.cap)} of them (these maps overlap), so this is drawn with pieces of at most ${r.pixels} px.`, 'warning', 'adaptive');
+      } else ctx.clearMessage('adaptive');
+    } else {
+      ctx.clearMessage('picture');
+      shownLevel = { level: req.level, start: req.start, pieces: r.pieces };
+    }
+    lab.render();
+    updateOverlay();
+    updateStatus();
+  }
+  // On the worker (ctx.rasterTask, IfsImageJob): the picture behind stays until the new one is adopted
+  // into the page's histogram. While a map is dragged, a picture still being drawn is not abandoned:
+  // the newest model is drawn once it is done (the drag stays fluid, the picture follows). Otherwise a
+  // new request supersedes the running one, and the busy bar's Cancel stops it.
+  function drawOffThread(req) {
+    if (state.dragging && ctx.rasterTask.busy) { picturePending = true; return; }
+    picturePending = false;
+    pictureBusy = !state.dragging;
+    const good = model.good();
+    const view = fromCore(lab.view());
+    const width = lab.width(), height = lab.height();
+    let cancelledByUser = false;
+    if (!state.dragging) {
+      ctx.busy.show(req.algo === 'adaptive'
+        ? `Adaptive algorithm: splitting the images of the bounding box until each is at most ${req.pixels} px…`
+        : `Drawing level ${req.level}: ${fmtInt(req.pieces)} pieces…`, () => { cancelledByUser = true; ctx.rasterTask.cancel(); });
+    }
+    ctx.rasterTask.run({ type: 'image', rows: model.rows(good.maps), mode: good.mode, algo: req.algo, view, width, height,
+      level: req.level, start: req.start, pixels: req.pixels, maxPixels: req.maxPixels, seed: 1 }).then((m) => {
+      if (state.dead) return;
+      if (m.cancelled) {
+        if (cancelledByUser) {
+          pictureBusy = false;
+          ctx.busy.hide();
+          ctx.showMessage(`Stopped: still showing the previous picture. A lower level${req.algo === 'adaptive' ? ' (or larger pieces)' : ''} draws faster.`, 'warning', 'picture');
+          updateStatus();
+        }
+        return;                                             // superseded: the newer request is running
+      }
+      if (pictureBusy) ctx.busy.hide();
+      pictureBusy = false;
+      if (m.unavailable) {                                  // the worker failed: draw on the page
+        showPicture(req, fromCore(lab.showPicture(req.algo, req.level, req.start, req.pixels, req.maxPixels)));
+        return;
+      }
+      if (m.ok) {
+        // adopt the worker's histogram, unless the canvas or the view changed meanwhile (draw again)
+        lab.clear();
+        const sameView = JSON.stringify(fromCore(lab.view())) === JSON.stringify(view);
+        const sc = lab.scratchCounts();
+        if (!sameView || lab.width() !== width || lab.height() !== height || sc.length !== m.counts.length) { restart(); return; }
+        sc.set(m.counts);
+        const sm = lab.scratchMapCounts();
+        if (sm.length === m.mapCounts.length) sm.set(m.mapCounts);
+        lab.mergeScratch(m.info.plotted, m.info.outside, m.info.runaway);
+      }
+      showPicture(req, m.ok ? m.info : m, 'worker');
+      if (picturePending) restart();
+    });
+  }
+
+  // Another kind of picture (or a small level) replaces the one being drawn on the worker: stop that one.
+  function cancelPicture() {
+    picturePending = false;
+    if (!ctx.rasterTask || !ctx.rasterTask.busy) return;
+    ctx.rasterTask.cancel();
+    if (pictureBusy) ctx.busy.hide();
+    pictureBusy = false;
   }
 
   // Idle refinement: the remaining points on the worker pool (every core), merged as they arrive.
@@ -115,8 +213,10 @@ export function createRenderLoop(ctx) {
       return;
     }
     if (state.algo === 'det') {
-      const k = Number(ui.level.value);
-      ui.status.textContent = `Level ${k}: ${fmtInt(levelPieces)} pieces = ${model.maps.length}^${k} images of the ${ui.start.value === 'triangle' ? 'triangle' : 'unit square'}.`;
+      const v = shownLevel;
+      ui.status.textContent = v
+        ? `Level ${v.level}: ${fmtInt(v.pieces)} pieces = ${model.maps.length}^${v.level} images of the ${v.start === 'triangle' ? 'triangle' : 'unit square'}.`
+        : '';
       return;
     }
     const pts = lab.points();
@@ -155,7 +255,7 @@ export function createRenderLoop(ctx) {
       const now = performance.now();
       fps.frames += 1;
       if (now - fps.since > 500) { fps.value = (fps.frames * 1000) / (now - fps.since); fps.frames = 0; fps.since = now; }
-      window.ifsLabStats = { fps: fps.value, lastFrameMs: fps.lastMs, previewPoints: Math.min(state.targetPoints, PREVIEW_POINTS) };
+      window.ifsLabStats = { ...window.ifsLabStats, fps: fps.value, lastFrameMs: fps.lastMs, previewPoints: Math.min(state.targetPoints, PREVIEW_POINTS) };
     });
   }
 
@@ -165,6 +265,7 @@ export function createRenderLoop(ctx) {
   // unmount: no refinement, no timer, no worker delta acts any more
   function stop() {
     gen += 1;
+    cancelPicture();
     clearTimeout(refineTimer);
     clearTimeout(fallbackTimer);
   }
