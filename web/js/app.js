@@ -1,6 +1,7 @@
 // app.js — the router of the static shell. The hash picks what is shown:
 //   #fig=<name>[&k=v…]  a figure module from FIGURES   #ws=<id>[&step=n&seed=s]  a worksheet
 //   (empty)             the home page                   ?embed=1                  no site chrome (iframes)
+//                                                       ?embed=1&student=1        and no instructor buttons
 // Every view module exports `mount(container, { core, params })` and may return `{ unmount() }`.
 // When the view is mounted, window.transformlabReady becomes true and window.transformlabRoutedHash
 // names the hash it was mounted for (the browser tests wait for both after a hash-only navigation).
@@ -21,10 +22,24 @@ const view = document.getElementById('view');
 const message = document.getElementById('route-message');
 let current = null;
 
-export const embed = new URLSearchParams(location.search).get('embed') === '1';
+const query = new URLSearchParams(location.search);
+export const embed = query.get('embed') === '1';
+// student=1 (only with embed=1): the worksheet leaves out Import progress, Reset progress, Copy embed code
+export const student = embed && query.get('student') === '1';
 if (embed) document.documentElement.classList.add('embed');
 // In an iframe: post {type: "transformlab:resize", height} to the parent (see worksheet/embed.js).
 if (embed) import('./worksheet/embed.js').then((m) => m.startResizeMessages());
+
+// The skip links are in-page links whose href would change the hash (and so the route): move the focus
+// to their target instead. A view may name a better target (the worksheet names its step) with data-skip-target.
+document.addEventListener('click', (e) => {
+  const a = e.target instanceof Element ? e.target.closest('a.skip-link') : null;
+  if (!a) return;
+  e.preventDefault();
+  const target = view.querySelector('[data-skip-target]') || view;
+  if (!target.hasAttribute('tabindex')) target.setAttribute('tabindex', '-1');
+  target.focus();
+});
 
 export function parseHash(hash = location.hash) {
   return new URLSearchParams(hash.replace(/^#/, ''));
@@ -55,7 +70,8 @@ async function route() {
     if (current && current.unmount) current.unmount();
     current = null;
     view.replaceChildren();
-    current = (await mod.mount(view, { core, params, embed })) || null;
+    current = (await mod.mount(view, { core, params, embed, student })) || null;
+    if (kind === 'figure' && modulePath !== HOME) await figureExtras(name);
     document.querySelectorAll('.site-chrome nav a').forEach((a) => {
       if (a.getAttribute('href') === location.hash) a.setAttribute('aria-current', 'page');
       else a.removeAttribute('aria-current');
@@ -67,6 +83,31 @@ async function route() {
   }
   window.transformlabRoutedHash = routedHash;  // which hash the mounted view was mounted for
   window.transformlabReady = true;
+}
+
+// A figure page: in embed mode its "Link to this figure" opens the full lab in a new tab; otherwise it
+// gets a "Copy embed code" button (the snippet shows the figure as its link is now).
+async function figureExtras(name) {
+  const m = await import('./worksheet/embed.js');
+  if (embed) { m.newTabLinks(view); return; }
+  const heading = view.querySelector('h1');
+  const title = `transformlab figure: ${heading ? heading.textContent.trim() : name}`;
+  const box = document.createElement('div');
+  box.className = 'ws-embed-box';
+  box.hidden = true;
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'embed-button';
+  button.textContent = 'Copy embed code';
+  const href = () => {
+    const link = view.querySelector('a.deeplink');
+    return link ? link.href : location.href;
+  };
+  button.addEventListener('click', () => m.embedCodeBox(box, { title, href, idPrefix: 'fig-embed' }));
+  const tools = document.createElement('div');
+  tools.className = 'fig-embed-tools ws-noprint';
+  tools.append(button, box);
+  view.append(tools);
 }
 
 // WebGL context loss (GPU reset, or WEBGL_lose_context): the C++ renderers (gl_util.hpp ContextWatch)

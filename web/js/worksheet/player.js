@@ -24,14 +24,14 @@
 import { h, vh, isInt, parseJson, coreError, renderSegments, fetchText } from './dom.js';
 import * as progress from './progress.js';
 import { fitToWorksheet } from './progress-decode.js';
-import { notifyResize, embedSnippet } from './embed.js';
+import { notifyResize, embedCodeBox } from './embed.js';
 import { buildPrintView, capturePrintFigures, fillPrintFigure } from './print.js';
 import { STEP_FIGURES } from './figures.js';
 import { ID_RE, loadIndex, mountList, importControl } from './list.js';
 import { StepView } from './step.js';
 
 // ---- 2. mount -----------------------------------------------------------------------------------
-export async function mount(container, { core, params, embed = false }) {
+export async function mount(container, { core, params, embed = false, student = false }) {
   const id = (params.get('ws') || '').trim();
   const root = h('div', { class: 'ws-root' });
   container.append(root);
@@ -64,20 +64,27 @@ export async function mount(container, { core, params, embed = false }) {
       h('p', {}, h('a', { href: '#ws=index', text: 'Open the list of worksheets' }))));
     return { unmount() { root.remove(); } };
   }
-  const player = new Player(root, { core, id, text, params, embed, index });
+  const player = new Player(root, { core, id, text, params, embed, student, index });
   player.start();
   notifyResize();
   return { unmount() { player.destroy(); root.remove(); } };
 }
 
 // ---- 3. One worksheet ------------------------------------------------------------------------------
+// The one-column layout of worksheet.css (the step list above the step).
+const NARROW = '(max-width: 800px)';
+
 class Player {
-  constructor(root, { core, id, text, params, embed, index }) {
-    Object.assign(this, { root, core, id, text, embed, index });
+  constructor(root, { core, id, text, params, embed, student = false, index }) {
+    Object.assign(this, { root, core, id, text, embed, student, index });
     this.params = params;
     this.view = null;              // the StepView of the step shown
     this.disposers = [];
     this.printImages = new Map();  // step index -> [dataURL] captured figures
+    // On a phone the variant bar + tools and the step list start folded (the step is what the student
+    // came for); opening or closing one is kept while the page is shown.
+    const narrow = typeof matchMedia === 'function' && matchMedia(NARROW).matches;
+    this.open = { tools: !narrow, steps: !narrow };
   }
 
   // Read the link, the stored progress and the worksheet; show the step or a clear message.
@@ -194,6 +201,11 @@ class Player {
     this.root.replaceChildren();
     this.root.classList.add('ws-player');
     const head = h('header', { class: 'ws-head' });
+    // keyboard: the first stop of the worksheet jumps over its tools and step list to the step
+    head.append(h('a', { href: '#ws-step-title', class: 'ws-skip ws-noprint', text: 'Skip to the step', onclick: (e) => {
+      e.preventDefault();  // a hash link would change the route
+      if (this.view) this.view.title.focus();
+    } }));
     if (!this.embed) head.append(h('p', { class: 'ws-crumb ws-noprint' }, h('a', { href: '#ws=index', text: '← All worksheets' })));
     this.titleEl = h('h1', { class: 'ws-title', text: ws.title });
     head.append(this.titleEl, h('p', { class: 'ws-section', text: ws.section ? `Follows ${ws.section}` : '' }));
@@ -225,7 +237,11 @@ class Player {
       vInput.removeAttribute('aria-invalid');
       this.changeVariant(Number(v));
     });
-    head.append(vForm);
+    // the variant bar and the tools fold into one disclosure (folded at first on a phone)
+    this.toolsSummary = h('summary', { class: 'ws-fold-summary' });
+    const fold = h('details', { class: 'ws-fold ws-noprint', open: this.open.tools }, this.toolsSummary, vForm);
+    fold.addEventListener('toggle', () => { this.open.tools = fold.open; notifyResize(); });
+    head.append(fold);
 
     // tools
     const imp = importControl((ids, msg) => {
@@ -249,17 +265,20 @@ class Player {
     });
     this.importStatus = imp.status;
     const embedBox = h('div', { class: 'ws-embed-box', hidden: true });
-    const tools = h('div', { class: 'ws-tools ws-noprint', role: 'group', 'aria-label': 'Worksheet tools' },
+    // student=1 in an embed: no Import progress, Reset progress or Copy embed code (the instructor's)
+    const instructor = !this.student;
+    const tools = h('div', { class: 'ws-tools', role: 'group', 'aria-label': 'Worksheet tools' },
       h('button', { type: 'button', text: 'Print for pair work', onclick: () => this.print() }),
       h('button', { type: 'button', text: 'Export progress', onclick: () => {
         this.flushAnswer();
         progress.downloadJson(progress.exportDocument([this.id]), `transformlab-progress-${this.id}.json`);
         this.setNotice(`Your progress on “${this.ws.title}” was saved as transformlab-progress-${this.id}.json.`);
       } }),
-      imp.button, imp.input,
-      h('button', { type: 'button', text: 'Reset progress', onclick: () => this.askReset() }),
-      h('button', { type: 'button', text: 'Copy embed code', onclick: () => this.copyEmbed(embedBox) }));
-    head.append(tools, imp.status, embedBox);
+      instructor ? [imp.button, imp.input] : null,
+      instructor ? h('button', { type: 'button', text: 'Reset progress', onclick: () => this.askReset() }) : null,
+      instructor ? h('button', { type: 'button', text: 'Copy embed code', onclick: () => this.copyEmbed(embedBox) }) : null);
+    fold.append(tools);
+    head.append(imp.status, embedBox);
     this.resetBox = h('div', { class: 'ws-reset-box ws-noprint', hidden: true });
     head.append(this.resetBox);
     this.notice = h('p', { class: 'ws-notice', role: 'status', hidden: true });
@@ -268,8 +287,10 @@ class Player {
     // steps nav + step area
     this.stepList = h('ol', { class: 'ws-step-list' });
     this.progressLine = h('p', { class: 'ws-progress-line' });
-    const nav = h('nav', { class: 'ws-steps ws-noprint', 'aria-label': 'Steps' },
-      h('h2', { class: 'ws-steps-title', text: 'Steps' }), this.stepList, this.progressLine);
+    this.stepsSummary = h('summary', { class: 'ws-fold-summary ws-steps-title' });
+    this.stepsFold = h('details', { class: 'ws-steps-fold', open: this.open.steps }, this.stepsSummary, this.stepList, this.progressLine);
+    this.stepsFold.addEventListener('toggle', () => { this.open.steps = this.stepsFold.open; notifyResize(); });
+    const nav = h('nav', { class: 'ws-steps ws-noprint', 'aria-label': 'Steps' }, this.stepsFold);
     this.stepArea = h('section', { class: 'ws-step', 'aria-labelledby': 'ws-step-title' });
     const body = h('div', { class: 'ws-body ws-screen' }, nav, this.stepArea);
     this.printView = h('section', { class: 'ws-print', 'aria-label': 'Printable worksheet' });
@@ -302,6 +323,7 @@ class Player {
     const n = this.rec.seed;
     this.variantLabel.replaceChildren(h('strong', { text: `Variant ${n}` }),
       n === 1 ? ' (the lecture’s numbers)' : ' (numbers drawn for this variant)');
+    this.toolsSummary.replaceChildren(h('strong', { text: `Variant ${n}` }), ' · change it, print, export');
     this.variantInput.value = String(n);
   }
 
@@ -321,11 +343,16 @@ class Player {
       a.addEventListener('click', (e) => {
         if (e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey) return;
         e.preventDefault();
+        // on a phone the list folds again once a step is picked: the step is right below it
+        if (matchMedia(NARROW).matches) { this.stepsFold.open = false; this.open.steps = false; }
         this.go(i);
       });
       this.stepList.append(h('li', { class: completed ? 'ws-done' : '' }, a));
     });
     this.progressLine.textContent = `${done} of ${this.count} steps completed`;
+    const cur = this.cur === undefined ? 0 : this.cur;
+    this.stepsSummary.replaceChildren(h('span', { class: 'ws-steps-word', text: 'Steps' }),
+      ` · step ${cur + 1} of ${this.count}, ${done} completed`);
   }
 
   changeVariant(n) {
@@ -365,20 +392,8 @@ class Player {
     box.querySelector('button').focus();
   }
 
-  async copyEmbed(box) {
-    const snippet = embedSnippet(location.href, `transformlab worksheet: ${this.ws.title}`);
-    const area = h('textarea', { id: 'ws-embed-code', readonly: true, rows: '3', class: 'ws-embed-code' });
-    area.value = snippet;
-    const status = h('p', { role: 'status', class: 'ws-tool-status' });
-    box.replaceChildren(h('label', { for: 'ws-embed-code', text: 'Embed code (paste it into your course page)' }), area, status);
-    box.hidden = false;
-    area.focus();
-    area.select();
-    let copied = false;
-    try {
-      if (navigator.clipboard && window.isSecureContext) { await navigator.clipboard.writeText(snippet); copied = true; }
-    } catch (e) { copied = false; }
-    status.textContent = copied ? 'Copied to the clipboard.' : 'Selected: press Ctrl+C (⌘C) to copy it.';
+  copyEmbed(box) {
+    return embedCodeBox(box, { title: `transformlab worksheet: ${this.ws.title}`, studentOption: true, idPrefix: 'ws-embed' });
   }
 
   // ---- 4. Going to a step ----------------------------------------------------------------------------

@@ -12,7 +12,7 @@
 //   7. The feedback live region
 import { h, vh, renderSegments, segmentsText, parseJson, coreError, demoteHeadings } from './dom.js';
 import { matrixToMathML } from '../mathml.js';
-import { postProgress, notifyResize } from './embed.js';
+import { postProgress, notifyResize, newTabLinks } from './embed.js';
 import { fillPrintFigure } from './print.js';
 import { STEP_FIGURES } from './figures.js';
 import { readVerdict, addsAttempt, offers, feedbackNodes } from './feedback.js';
@@ -55,23 +55,30 @@ export class StepView {
     const { i, st, p } = this;
     const s = this.rec;
     area.replaceChildren();
-    this.title = h('h2', { id: 'ws-step-title', tabindex: '-1', class: 'ws-step-title' },
+    this.title = h('h2', { id: 'ws-step-title', tabindex: '-1', class: 'ws-step-title', 'data-skip-target': true },
       `Step ${i + 1} of ${p.count}: ${st.title || ''}`,
       s.completed ? h('span', { class: 'ws-tick', 'aria-hidden': 'true', text: ' ✓' }) : null,
       s.completed ? vh(' (completed)') : null);
     area.append(this.title);
     area.append(renderSegments(h('div', { class: 'ws-prompt' }), st.prompt || st.prompt_text || ''));
 
+    // Order: the answer comes before the figure (its cells would otherwise be dozens of Tab stops before
+    // the step's own button), except in a "manipulate" step, whose answer IS the figure above it.
+    let figureBox = null;
     if (st.figure && st.figure.figure) {
       this.figureEl = h('div', { class: 'ws-figure', 'data-figure': st.figure.figure });
-      area.append(this.figureEl);
-      this.mountFigure(this.figureEl, st.figure);
+      figureBox = this.figureEl;
     }
+    let triesBox = null;
     if (Array.isArray(st.tries) && st.tries.length) {
       const ul = h('ul', { class: 'ws-tries' });
       for (const t of st.tries) ul.append(renderSegments(h('li'), typeof t === 'string' ? [{ text: t }] : t));
-      area.append(h('div', { class: 'ws-tries-box' }, h('h3', { text: 'Try this' }), ul));
+      triesBox = h('div', { class: 'ws-tries-box' }, h('h3', { text: 'Try this' }), ul);
     }
+    const figureFirst = st.kind === 'manipulate';
+    if (figureFirst) area.append(...[figureBox, triesBox].filter(Boolean));
+    else if (triesBox) area.append(triesBox);
+    if (figureBox) this.mountFigure(figureBox, st.figure);
 
     // the answer form
     const form = h('form', { class: 'ws-answer', 'aria-label': `Your answer to step ${i + 1}`, novalidate: true });
@@ -92,7 +99,7 @@ export class StepView {
     }
     form.append(actions);
     form.addEventListener('submit', (e) => { e.preventDefault(); this.check(); });
-    form.addEventListener('input', () => p.scheduleSave());
+    form.addEventListener('input', (e) => { this.edited(e.target); p.scheduleSave(); });
     form.addEventListener('change', () => p.scheduleSave());
     area.append(form);
 
@@ -102,6 +109,7 @@ export class StepView {
     this.solutionBox = h('div', { class: 'ws-solution', hidden: true });
     this.otherBox = h('div', { class: 'ws-other', hidden: true });
     area.append(this.hintBox, this.solutionBox, this.otherBox);
+    if (!figureFirst && figureBox) area.append(figureBox);
 
     const last = i === p.count - 1;
     const pager = h('div', { class: 'ws-pager' },
@@ -153,6 +161,7 @@ export class StepView {
       const handle = await mod.mount(el, { core: this.p.core, params, embed: true, worksheet: true, value });
       if (token !== this.figureToken) { if (handle && handle.unmount) handle.unmount(); return; }
       demoteHeadings(el);
+      newTabLinks(el);  // "Link to this figure" must not replace the worksheet
       this.figureHandle = handle || null;
       const rec = this.rec;
       if (this.st.kind === 'manipulate' && rec.correct && rec.answer) this.check({ replay: true });
@@ -177,6 +186,20 @@ export class StepView {
   }
 
   // ---- 4. Check ----------------------------------------------------------------------------------------------
+  // An edit after a verdict that was not "correct": the edited cell loses its mark and the feedback,
+  // which speaks of the answer as it was, goes (once; the next Check says what the new answer is).
+  edited(target) {
+    if (this.answer.edited) this.answer.edited(target);
+    if (!this.staleOnEdit) return;
+    this.staleOnEdit = false;
+    this.feedback.className = 'ws-feedback';
+    delete this.feedback.dataset.status;
+    delete this.feedback.dataset.rule;
+    this.feedback.replaceChildren();
+    this.sayToken = (this.sayToken || 0) + 1;  // a fill still waiting for its frame is dropped
+    notifyResize();
+  }
+
   check({ replay = false } = {}) {
     const { i, st, p } = this;
     const s = this.rec;
@@ -185,7 +208,7 @@ export class StepView {
     if (answer.missing && replay) return;  // a manipulate step replays once its figure is mounted
     if (st.kind !== 'explore' && !replay) {
       const empty = this.answer.empty(answer);
-      if (empty) { this.say([empty], 'note'); return; }
+      if (empty) { this.say([empty], 'note'); this.staleOnEdit = true; return; }
     }
     const wrongBefore = Math.max(0, s.attempts - (s.correct ? 1 : 0));
     const payload = Object.assign({}, answer);
@@ -217,6 +240,7 @@ export class StepView {
     }
     const { nodes, tone } = feedbackNodes(v, parts);
     this.say(nodes, tone, { status: v.status, rule: v.refusal && v.refusal.rule });
+    this.staleOnEdit = !v.solved;
     if (v.solved) this.showSolved(res, replay);
     p.renderStepList();
     this.updateHintButton();
@@ -310,6 +334,7 @@ export class StepView {
     if (rule) fb.dataset.rule = rule; else delete fb.dataset.rule;
     fb.replaceChildren();
     const content = h('div', { class: 'ws-feedback-body' }, ...nodes);
-    requestAnimationFrame(() => { fb.replaceChildren(content); notifyResize(); });
+    const token = this.sayToken = (this.sayToken || 0) + 1;
+    requestAnimationFrame(() => { if (token === this.sayToken) { fb.replaceChildren(content); notifyResize(); } });
   }
 }

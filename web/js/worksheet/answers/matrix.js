@@ -2,7 +2,7 @@
 // transform expression, or a choice between the two when the step accepts both.
 //
 // Section index
-//   1. build(form, ctx) -> { collect, empty, mark, clear }
+//   1. build(form, ctx) -> { collect, empty, mark, clear, edited }
 //   2. Empty cells (before the core is asked), marks from the verdict (wrong or unreadable cells)
 import { h } from '../dom.js';
 import { createMatrixEditor } from '../../matrix-editor.js';
@@ -45,13 +45,16 @@ export function build(form, { step: st, saved, core, index, check }) {
       }
     }
     if (cells) for (let r = 0; r < size; r++) for (let c = 0; c < size; c++) editor.cell(r, c).dispatchEvent(new Event('input', { bubbles: false }));
-    matrixBox.append(h('p', { class: 'ws-help', text: 'Type each entry (fractions such as 1/2, sqrt(2)/2 or cos(45) are fine). Arrow keys or Enter move between cells; Ctrl+Enter checks.' }));
+    matrixBox.append(h('p', { class: 'ws-help', text: 'Type each entry (fractions such as 1/2, sqrt(2)/2 or cos(45) are fine). Arrow keys or Enter move between cells; Enter in the last cell, or Ctrl+Enter, checks.' }));
   }
   if (saved.expression) exprInput.value = saved.expression;
   show();
-  // Enter in a cell moves down in the editor; Ctrl+Enter checks
+  // Enter in a cell moves down in the editor; in the last cell (bottom right) it checks, and so does
+  // Ctrl+Enter anywhere
+  const lastCell = () => (editor ? editor.cell(size - 1, size - 1) : null);
   matrixBox.addEventListener('keydown', (e) => {
-    if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) { e.preventDefault(); check(); }
+    if (e.key !== 'Enter' || e.altKey || e.shiftKey) return;
+    if (e.ctrlKey || e.metaKey || e.target === lastCell()) { e.preventDefault(); check(); }
   });
 
   const collect = () => {
@@ -69,7 +72,7 @@ export function build(form, { step: st, saved, core, index, check }) {
     const blank = [];
     answer.cells.forEach((row, r) => row.forEach((v, c) => { if (v === '') blank.push([r, c]); }));
     if (!blank.length) return '';
-    if (editor) editor.markCells(blank, { kind: 'wrong', message: 'empty' });
+    if (editor) { editor.markCells(blank, { kind: 'wrong', message: 'empty' }); markInvalid(); }
     const first = blank[0];
     return `Fill in every cell first: ${blank.length} ${blank.length === 1 ? 'is' : 'are'} empty (the first is row ${first[0] + 1}, column ${first[1] + 1}). This did not count as an attempt.`;
   };
@@ -79,13 +82,43 @@ export function build(form, { step: st, saved, core, index, check }) {
     editor.clearMarks();
     if (v.status === 'input_error' && v.cellErrors.length) {
       editor.markCells(pairs(v.cellErrors), { kind: 'wrong', message: 'cannot be read' });
+      markInvalid();
       return '';
     }
     const wrong = v.solved || !Array.isArray(res.wrong_cells) ? [] : pairs(res.wrong_cells);
     if (!wrong.length) return '';
     editor.markCells(wrong, { kind: 'wrong' });
+    markInvalid();
     return `Wrong cells: ${wrong.map(([r, c]) => `row ${r + 1} column ${c + 1}`).join(', ')}.`;
   };
-  const clear = () => { if (editor) editor.clearMarks(); };
-  return { collect, empty, mark, clear };
+  // A cell marked wrong by the verdict is aria-invalid too (the editor sets and clears aria-invalid for
+  // cells it cannot read, so ours are kept apart in data-ws-wrong and set again after each of its updates).
+  const cellList = () => { const l = []; for (let r = 0; r < size; r++) for (let c = 0; c < size; c++) l.push(editor.cell(r, c)); return l; };
+  function markInvalid() {
+    if (!editor) return;
+    for (const cell of cellList()) {
+      if (cell.classList.contains('me-mark-wrong')) { cell.dataset.wsWrong = '1'; cell.setAttribute('aria-invalid', 'true'); }
+    }
+  }
+  const clear = () => {
+    if (!editor) return;
+    for (const cell of cellList()) {
+      if (cell.dataset.wsWrong) { delete cell.dataset.wsWrong; if (!cell.hasAttribute('aria-describedby')) cell.removeAttribute('aria-invalid'); }
+    }
+    editor.clearMarks();
+  };
+  // The student edits a cell after a verdict: that cell is no longer "wrong" (the others stay marked).
+  const edited = (target) => {
+    if (!editor) return;
+    const cells = cellList();
+    const i = cells.indexOf(target);
+    if (i >= 0 && target.classList.contains('me-mark-wrong')) {
+      target.classList.remove('me-mark-wrong');
+      delete target.dataset.wsWrong;
+      target.setAttribute('aria-label', `Answer, row ${Math.floor(i / size) + 1}, column ${(i % size) + 1}`);
+      if (!target.hasAttribute('aria-describedby')) target.removeAttribute('aria-invalid');
+    }
+    for (const cell of cells) if (cell.dataset.wsWrong) cell.setAttribute('aria-invalid', 'true');
+  };
+  return { collect, empty, mark, clear, edited };
 }
