@@ -1,5 +1,6 @@
 // worksheet-embed.spec.mjs — ?embed=1 inside an iframe of a page served from ANOTHER origin (a second
-// static server on another port): the parent receives {type:"transformlab:resize", height} and, after a
+// static server on another port): the parent receives {type:"transformlab:resize", height} (going down as
+// well as up, from a tall step to a short one) and, after a
 // Check, {type:"transformlab:progress", worksheet, step, correct, attempts}; no site chrome is shown;
 // "Copy embed code" gives an iframe snippet for the current page with ?embed=1.
 import assert from 'node:assert/strict';
@@ -85,6 +86,31 @@ test('embedded in a page from another origin: the parent gets resize and progres
     // the feedback made the page taller or shorter: a fresh resize message followed
     const heights = await page.evaluate(() => window.received.filter((m) => m.data.type === 'transformlab:resize').map((m) => m.data.height));
     assert.ok(heights.length >= 2, `several resize messages (${heights.join(', ')})`);
+
+    // heights go down as well as up: the reported height is the content's, not the iframe's own
+    // (a document's scrollHeight is at least its viewport: the iframe could only ever grow)
+    const lastHeight = () => page.evaluate(() => window.received.filter((m) => m.data.type === 'transformlab:resize').at(-1).data.height);
+    const contentHeight = () => frame.locator('body').evaluate((b) => b.getBoundingClientRect().height);
+    const settled = async () => {
+      await page.waitForFunction(() => { const f = document.querySelector('iframe'); return Math.abs(f.getBoundingClientRect().height - (window.received.filter((m) => m.data.type === 'transformlab:resize').at(-1).data.height)) < 2; });
+      await page.waitForTimeout(400);
+      await page.waitForFunction(() => { const f = document.querySelector('iframe'); return Math.abs(f.getBoundingClientRect().height - (window.received.filter((m) => m.data.type === 'transformlab:resize').at(-1).data.height)) < 2; });
+    };
+    await frame.getByRole('link', { name: /^1\./ }).click();   // step 1: the Compose figure, a tall step
+    await frame.getByRole('heading', { name: /^Step 1 of/ }).waitFor();
+    await frame.locator('.ws-figure canvas').first().waitFor();
+    await settled();
+    const tall = await lastHeight();
+    await frame.getByRole('link', { name: new RegExp(`^${n}\\.`) }).click();   // back to the short matrix step
+    await frame.getByRole('heading', { name: new RegExp(`^Step ${n} of`) }).waitFor();
+    await settled();
+    const short = await lastHeight();
+    assert.ok(short < tall - 300, `the iframe shrinks: ${tall} px at step 1, then ${short} px at step ${n}`);
+    const content = await contentHeight();
+    const iframeH = await page.evaluate(() => document.querySelector('iframe').getBoundingClientRect().height);
+    assert.ok(Math.abs(iframeH - content) <= 2, `no blank space: the iframe is ${iframeH} px, its content ${content} px`);
+    // and nothing scrolls inside the iframe (the content fits the height it reported)
+    assert.equal(await frame.locator('html').evaluate((d) => d.scrollHeight <= d.clientHeight + 1), true);
     assert.deepEqual(errors, []);
     if (process.env.TL_SCREENSHOT_ALWAYS) await page.screenshot({ path: path.join(ARTIFACTS, 'worksheet_embed_parent.png'), fullPage: true });
   } catch (e) {
