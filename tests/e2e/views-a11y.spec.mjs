@@ -91,6 +91,25 @@ async function checkView(label) {
   return problems;
 }
 
+test('the checks can fail: a planted image without alt text and a too-wide box are found', async () => {
+  await open('');
+  await page.addScriptTag({ url: `${server.url}${AXE_PATH}` });
+  assert.equal(await page.evaluate(() => typeof window.axe), 'object', 'axe-core was injected (the CSP allows a same-origin script)');
+  await page.evaluate(() => {
+    const img = document.createElement('img');
+    img.src = 'data:image/gif;base64,R0lGODlhAQABAAAAACw=';
+    img.id = 'planted';
+    const wide = document.createElement('div');
+    wide.style.cssText = 'width: 600px; height: 10px';
+    document.getElementById('view').append(img, wide);
+  });
+  const before = failures.length;
+  const problems = await checkView('planted problems (expected)');
+  failures.length = before;   // expected: not a failure of the site
+  assert.ok(problems.some((p) => p.startsWith('image-alt')), problems.join('\n'));
+  assert.ok(problems.some((p) => p.startsWith('wider than the viewport')), problems.join('\n'));
+});
+
 test('every view at 390 px: no horizontal overflow, no axe-core violation', async () => {
   await open('');
   await checkView('home');
@@ -109,6 +128,8 @@ test('every view at 390 px: no horizontal overflow, no axe-core violation', asyn
   await checkView('?embed=1#ws=composition&step=1');
   await open('#fig=compose', '?embed=1');
   await checkView('?embed=1#fig=compose');
+  await open('#ws=composition&step=2', '?embed=1&student=1');
+  await checkView('?embed=1&student=1#ws=composition&step=2');
   assert.deepEqual(errors, [], 'no console or page errors');
 });
 
@@ -133,7 +154,7 @@ test('representative states at 390 px: wrong answer, hints and solution, solved,
   await checkView('hint and worked solution open (composition step 2)');
   // solved
   const good = [[2, 0, 3], [0, 2, 1], [0, 0, 1]];
-  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) await page.getByLabel(`Answer, row ${r + 1}, column ${c + 1}`, { exact: true }).fill(String(good[r][c]));
+  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) await page.getByLabel(new RegExp(`^Answer, row ${r + 1}, column ${c + 1}\\b`)).fill(String(good[r][c]));
   await page.getByRole('button', { name: 'Check', exact: true }).click();
   await page.locator('.ws-feedback.ws-good .ws-feedback-body').waitFor();
   await settle();
