@@ -55,10 +55,12 @@ test('each use keeps its digits', async () => {
   // worked solutions: 6 significant digits
   assert.equal(d.formatValue(Math.PI), '3.14159');
   assert.equal(d.formatValue(7), '7');
-  // matrix cells: the exact spelling when short, 5 significant digits otherwise
+  // matrix cells: the spelling of the matrix entries beside them (formatEntry), so the two always agree
   assert.equal(d.formatCell(0.5, '0.5'), '0.5');
-  assert.equal(d.formatCell(Math.SQRT1_2, '0.7071067811865476'), '0.70711');
-  assert.equal(d.formatCell(123456789, '123456789'), '123460000');
+  assert.equal(d.formatCell(Math.SQRT1_2, '0.7071067811865476'), '0.7071');
+  assert.equal(d.formatCell(Math.sqrt(3) / 2), '0.866');
+  assert.equal(d.formatCell(123456789, '123456789'), '123456789');
+  for (const x of [0.5, Math.SQRT1_2, -1 / 3, 123456789, 1e-7, 2.0000000000001, -0]) assert.equal(d.formatCell(x), d.formatEntry(x));
 });
 
 test('a matrix is formatted entry by entry, from rows or a flat list', async () => {

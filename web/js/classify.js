@@ -20,30 +20,49 @@ const PROPERTIES = ['lengths', 'angles', 'ratios of lengths', 'areas', 'parallel
   'straight lines', 'orientation', 'the origin'];
 const BLUE = '#2457c5';
 
-// The nested-classes picture (SVG). Regions by name; `band` is the linear maps (no translation).
+// The nested-classes picture (SVG). Regions by name; `band` is the linear maps (no translation). Drawn at
+// about its own size (340 units wide, text 14 units) so its words stay >= 12 CSS px wherever the panel
+// is at least 292 px wide (narrower, fitNestedText() enlarges the text); the band's label sits on a
+// white chip, so its purple reads the same on every region colour.
 const SVG = `
-<svg class="nested" viewBox="0 0 420 330" role="img" aria-labelledby="nested-title nested-desc">
+<svg class="nested" viewBox="0 0 340 330" role="img" aria-labelledby="nested-title nested-desc">
   <title id="nested-title">Classes of plane transforms</title>
   <desc id="nested-desc"></desc>
-  <g data-region="projective"><rect x="6" y="6" width="408" height="318" rx="14"/><text x="18" y="26">projective · straight lines</text></g>
-  <g data-region="affine"><rect x="24" y="36" width="372" height="280" rx="12"/><text x="36" y="55">affine · parallel lines</text></g>
-  <g data-region="similarity"><rect x="44" y="66" width="258" height="238" rx="10"/><text x="56" y="85">similarity · angles</text></g>
-  <g data-region="rigid"><rect x="66" y="96" width="218" height="184" rx="8"/><text x="78" y="115">rigid · lengths</text></g>
-  <g data-region="identity"><rect x="196" y="206" width="80" height="56" rx="6"/><text x="236" y="238" text-anchor="middle">identity</text></g>
-  <rect class="band" x="186" y="44" width="202" height="266" rx="10"/>
-  <text class="band-label" x="380" y="64" text-anchor="end">linear · origin fixed</text>
+  <g data-region="projective"><rect x="4" y="4" width="332" height="322" rx="14"/><text x="14" y="22">projective · straight lines</text></g>
+  <g data-region="affine"><rect x="16" y="32" width="308" height="286" rx="12"/><text x="26" y="50">affine · parallel lines</text></g>
+  <g data-region="similarity"><rect x="28" y="86" width="208" height="214" rx="10"/><text x="38" y="104">similarity · angles</text></g>
+  <g data-region="rigid"><rect x="40" y="114" width="184" height="156" rx="8"/><text x="50" y="132">rigid · lengths</text></g>
+  <g data-region="identity"><rect x="140" y="200" width="76" height="52" rx="6"/><text x="178" y="220" text-anchor="middle">identity</text></g>
+  <rect class="band" x="132" y="60" width="184" height="250" rx="10"/>
+  <rect class="band-chip" rx="3"/>
+  <text class="band-label" x="308" y="78" text-anchor="end">linear · origin fixed</text>
   <g class="marker-g" display="none"><circle class="marker" r="7"/><text class="marker-label" dx="11" dy="5">M</text></g>
 </svg>`;
 // Where the "M" marker goes: [kind][isLinear ? 1 : 0] -> x, y inside the right region.
 const SPOTS = {
-  identity: [[236, 252], [236, 252]],
-  rigid: [[120, 180], [236, 160]],
-  similarity: [[56, 200], [236, 292]],
-  linear: [[344, 180], [344, 180]],
-  affine: [[120, 310], [344, 180]],
-  projective: [[330, 20], [330, 20]],
+  identity: [[154, 238], [154, 238]],
+  rigid: [[70, 200], [170, 160]],
+  similarity: [[60, 285], [170, 285]],
+  linear: [[270, 200], [270, 200]],
+  affine: [[60, 72], [270, 200]],
+  projective: [[290, 18], [290, 18]],
 };
 const CHAIN = ['identity', 'rigid', 'similarity', 'affine', 'projective'];
+// The picture's text size in SVG units, and the least CSS px it may render at.
+const NESTED_FONT = 14, NESTED_MIN_PX = 12;
+
+// The SVD in words. Equal singular values leave its two rotations arbitrary (R(15°)·diag(1, 1)·R(15°) is
+// just R(30°)), so then it says what the map is: a turn (or a reflection) and a uniform scale, or none.
+function svdWords(d, c) {
+  const s = d.sigma1;
+  if (!(Math.abs(d.sigma1 - d.sigma2) <= 1e-9 * Math.max(1, Math.abs(s))) || !(s > 0)) {
+    return `R(${fmt(d.svdAlphaDeg)}°) · diag(${fmt(d.sigma1)}, ${fmt(d.sigma2)}) · R(${fmt(d.svdBetaDeg)}°)`;
+  }
+  const still = Math.abs(d.rotationDeg) < 1e-9;
+  const turn = c.reflection ? 'a reflection' : still ? 'no turn' : `a rotation by ${fmt(d.rotationDeg)}°`;
+  if (Math.abs(s - 1) < 1e-9) return still && !c.reflection ? 'the identity: no turn, no stretch' : `${turn}: no stretch (both singular values are 1)`;
+  return `${turn} and a uniform scale by ${fmt(s)}: no direction is stretched more than another`;
+}
 
 export function mount(container, { core, params = new URLSearchParams() } = {}) {
   const root = document.createElement('section');
@@ -94,6 +113,25 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   addPresetButtons(el('.presets'), PRESETS, editor);
   const plot = createPlot(el('.plot-slot'), core, { label: '', className: 'plot-classify' });
   const svg = el('svg.nested');
+  // the band label's white chip: the text's box plus a margin (measured once the SVG is laid out)
+  function fitChip() {
+    const t = svg.querySelector('.band-label'), chip = svg.querySelector('.band-chip');
+    let b;
+    try { b = t.getBBox(); } catch (e) { return; }
+    if (!b || !b.width) return;
+    chip.setAttribute('x', b.x - 4); chip.setAttribute('y', b.y - 2);
+    chip.setAttribute('width', b.width + 8); chip.setAttribute('height', b.height + 4);
+  }
+  // words at least NESTED_MIN_PX CSS px: text grows (in SVG units) when the picture is drawn smaller
+  function fitNestedText() {
+    const w = svg.getBoundingClientRect().width;
+    if (!w) return;
+    const units = Math.max(NESTED_FONT, (NESTED_MIN_PX * 340) / w);
+    svg.style.setProperty('--nested-font', `${units.toFixed(2)}px`);
+    fitChip();
+  }
+  const nestedObserver = new ResizeObserver(fitNestedText);
+  nestedObserver.observe(svg);
 
   function highlight(c) {
     const kind = c.kind;
@@ -157,7 +195,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     if (!d.ok) rows.push(['Decompositions', d.error]);  // e.g. entries too large: the core's message, never ∞
     else rows.push(
       ['Rotation · scale · shear', `R(${fmt(d.thetaDeg)}°) · [${fmt(d.scaleX)} ${fmt(d.shear)}; 0 ${fmt(d.scaleY)}]`],
-      ['SVD', `R(${fmt(d.svdAlphaDeg)}°) · diag(${fmt(d.sigma1)}, ${fmt(d.sigma2)}) · R(${fmt(d.svdBetaDeg)}°)`],
+      ['SVD', svdWords(d, c)],
       ['Polar', `rotation ${fmt(d.rotationDeg)}°${c.reflection ? ' with a reflection' : ''} × symmetric stretch`],
       ['Eigenvalues', d.eigenReal ? `${fmt(d.eigenvalues[0])}, ${fmt(d.eigenvalues[1])}` : 'complex (a turn: no real eigenvector)'],
     );
@@ -181,9 +219,9 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       for (const piece of LETTER_F) p.addPolygon(M, piece, BLUE, '', 0, false);
       p.addPolygon(M, circle, '', '#1b8f6a', 2, false);
       return [];
-    }, { view });
+    }, { view, fit: true });
   }
 
   update();
-  return { editor, unmount() { plot.destroy(); root.remove(); } };
+  return { editor, unmount() { nestedObserver.disconnect(); plot.destroy(); root.remove(); } };
 }

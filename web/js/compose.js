@@ -9,8 +9,8 @@
 // mount(container, { core, params }) -> { unmount(), editors: { first, then }, swap() }
 import { createMatrixEditor } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
-import { evalTransform, compose } from './core.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, mapPoint, mapPoints, fmt, fmtPoint, rotationOf, addStepArrow, arcSamples } from './plot.js';
+import { evalTransform, compose, classify } from './core.js';
 import { decodePoint, COMPOSE_DEFAULT_POINT } from './hash-params.js';
 
 const DEFAULT_FIRST = 'S(2,2)';
@@ -133,18 +133,20 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       p.addPolygon(prod, UNIT_SQUARE, `${panel.hue}4d`, panel.hue, 2.5, false);
       const labels = [{ x: px, y: py, text: `(${fmt(px)}, ${fmt(py)})`, className: 'lab-orig', anchor: 'nw' }];
       p.addPoint(px, py, '#3b4350', 4);
+      // each step as what its matrix does: a rotation as an arc about its centre, others straight
+      const rot1 = rotationOf(m1, classify(core, m1)), rot2 = rotationOf(m2, classify(core, m2));
       if (!p1.atInfinity) {
-        p.addArrow(px, py, p1.x, p1.y, `${panel.hue}99`, 1.5);
+        addStepArrow(panel.plot, p, rot1, [px, py], [p1.x, p1.y], `${panel.hue}99`, 1.5);
         p.addPoint(p1.x, p1.y, `${panel.hue}aa`, 4);
         labels.push({ x: p1.x, y: p1.y, text: `${n1}: (${fmt(p1.x)}, ${fmt(p1.y)})`, className: 'lab-mid', anchor: 'se' });
       }
       if (!p2.atInfinity) {
-        if (!p1.atInfinity) p.addArrow(p1.x, p1.y, p2.x, p2.y, panel.hue, 2);
+        if (!p1.atInfinity) addStepArrow(panel.plot, p, rot2, [p1.x, p1.y], [p2.x, p2.y], panel.hue, 2);
         p.addPoint(p2.x, p2.y, panel.hue, 5);
         labels.push({ x: p2.x, y: p2.y, text: `(${fmt(p2.x)}, ${fmt(p2.y)})`, className: 'lab-final', anchor: 'ne', color: panel.hue });
       }
       return labels.reverse();   // the final image is placed first (it wins the label position)
-    }, { view });
+    }, { view, fit: true });
     return prod;
   }
 
@@ -164,6 +166,13 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       ...mapPoints(core, A, UNIT_SQUARE), ...mapPoints(core, B, UNIT_SQUARE),
       ...mapPoints(core, ab.matrix, UNIT_SQUARE), ...mapPoints(core, ba.matrix, UNIT_SQUARE),
     ];
+    // the arcs of rotations too (they bulge beyond the squares), for both orders
+    const rotA = rotationOf(A, classify(core, A)), rotB = rotationOf(B, classify(core, B));
+    for (const [m1, r1, r2] of [[A, rotA, rotB], [B, rotB, rotA]]) {
+      const q = mapPoint(core, m1, point[0], point[1]);
+      pts.push(...arcSamples(r1, point));
+      if (!q.atInfinity) pts.push(...arcSamples(r2, [q.x, q.y]));
+    }
     const view = fitBounds(pts, { pad: 0.12, minSize: 4 });
     drawPanel(panels[0], A, a, B, b, view);
     drawPanel(panels[1], B, b, A, a, view);

@@ -63,13 +63,13 @@ export function formatPoint(p, digits = 2) {
 // A value in a worked solution (vectors of the point computation): 6 significant digits.
 export const formatValue = (x, significant = 6) => formatNumber(x, { significant });
 
-// A value written into a matrix cell for the student to read and edit: `exact` (the core's shortest
-// round-tripping spelling) when it is short, otherwise 5 significant digits.
-export function formatCell(x, exact = '', { maxLength = 8, significant = 5 } = {}) {
+// A value written into a matrix cell for the student to read and edit: the same spelling as the
+// matrices beside it (formatEntry: up to 4 decimals, exponent form when huge or tiny), so a cell and the
+// MathML matrix of the same value always read the same (the editor keeps the exact value until the cell
+// is edited; its tooltip shows all digits). `exact` (the core's shortest spelling) is no longer needed.
+export function formatCell(x, exact = '', { digits = 4 } = {}) {   // eslint-disable-line no-unused-vars
   if (typeof x !== 'number' || !Number.isFinite(x)) return formatNumber(x);
-  if (Object.is(x, -0)) x = 0;
-  const s = exact && !/^-0$/.test(exact) ? exact : String(x);
-  return s.length > maxLength ? formatNumber(x, { significant, snap: 0 }) : s;
+  return formatEntry(Object.is(x, -0) ? 0 : x, digits);
 }
 
 // ---- 4. Matrices --------------------------------------------------------------------------------------

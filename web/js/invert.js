@@ -9,6 +9,7 @@ import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
 import { evalTransform, invert, classify, det, compose } from './core.js';
+import { formatNumber } from './display.js';
 
 const DEFAULT_M = 'T(2,1) R(30) S(1.5,1)';
 const PRESETS = [
@@ -99,8 +100,11 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       const Minv = inv.matrix;
       el('.math-inv').innerHTML = matrixToMathML(Minv, { label: 'M⁻¹' });
       const I = compose(core, M, Minv).matrix;  // first M, then M⁻¹
+      // said in words: the product is I, or I up to rounding in the last digits of the entries
       const err = Math.max(...I.map((v, i) => Math.abs(v - IDENTITY[i])));
-      let note = `M⁻¹·M = I (largest error ${err < 1e-15 ? '0' : err.toExponential(1)})`;
+      let note = err < 1e-12
+        ? 'M⁻¹·M = I: mapping by M and then by M⁻¹ brings every point back'
+        : `M⁻¹·M = I up to rounding (its entries differ from I's by at most ${formatNumber(err, { significant: 2 })})`;
       if (cls.isRigid && cls.isLinear && !cls.reflection) note += ' · a rotation: M⁻¹ is its transpose Mᵀ';
       el('.check-line').textContent = note;
       singular.hidden = true;
@@ -129,7 +133,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         p.addPoint(1, 1, GREEN, 5);
         labels.push({ x: 1, y: 1, text: '(1, 1)', anchor: 'nw', color: GREEN });
         return labels;
-      }, { view });
+      }, { view, fit: true });
     } else {
       const r = cls.rank;  // the core's numerical rank (the same rule that refused the inverse)
       const what = r <= 1
@@ -166,7 +170,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         const labels = [];
         if (!corner.atInfinity) labels.push({ x: corner.x, y: corner.y, text: `(1, 1) ↦ ${fmtPoint(corner)}`, anchor: 'ne', color: RED });
         return labels;
-      }, { view });
+      }, { view, fit: true });
     }
     el('.deeplink').href = `#fig=invert&m=${encodeURIComponent(editor.getExpression() || literal(M))}`;
   }
@@ -192,7 +196,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         labels.push({ x: corner.x, y: corner.y, text: fmtPoint(corner), anchor: 'ne', color: BLUE });
       }
       return labels;
-    }, { view });
+    }, { view, fit: true });
   }
 
   update();

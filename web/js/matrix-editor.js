@@ -43,8 +43,8 @@ import { evalTransform, evalNumber } from './core.js';
 
 let editorCount = 0;
 
-// A value shown in a cell: short exact spellings as they are, long ones to 5 significant digits
-// (the exact value is kept until the cell is edited).
+// A value shown in a cell: display.js formatCell, the spelling of the MathML matrices (the exact value
+// is kept until the cell is edited).
 function cellText(core, v) {
   if (Object.is(v, -0)) v = 0;
   return formatCell(v, core && core.formatNumber && Number.isFinite(v) ? core.formatNumber(v) : '');

@@ -112,13 +112,27 @@ export function mount(container, { core, params = new URLSearchParams(), value =
     const pts = [...mapPoints(core, M, UNIT_SQUARE), [0, 0], [1, 1]];
     if (target) pts.push(...mapPoints(core, target, UNIT_SQUARE));
     if (mark) pts.push(mark);
-    const v = fitBounds(pts, { pad: 0.25, minSize: 4 });
-    // keep the same aspect as the canvas so that angles look right
-    const w = plot.canvas.clientWidth || 400, h = plot.canvas.clientHeight || 300;
-    const cx = (v[0] + v[1]) / 2, cy = (v[2] + v[3]) / 2;
-    let vw = v[1] - v[0], vh = v[3] - v[2];
-    if (vw / vh > w / h) vh = vw * h / w; else vw = vh * w / h;
-    return [cx - vw / 2, cx + vw / 2, cy - vh / 2, cy + vh / 2];
+    if (showDirections) pts.push(...directionImages().map(([, , ix, iy]) => [ix, iy]));
+    return fitBounds(pts, { pad: 0.25, minSize: 4 });   // the plot's height follows it (fit: true)
+  }
+
+  // The directions d = (1, 0, 0) and e = (0, 1, 0) and their images under M: [dx, dy, ix, iy, name].
+  // Only M's linear part acts on a direction, so it is drawn from the origin before and after: a
+  // direction has no position, and a translation leaves it exactly where it was.
+  function directionImages() {
+    return [[1, 0, 'd'], [0, 1, 'e']].map(([dx, dy, name]) => [dx, dy, M[0] * dx + M[1] * dy, M[3] * dx + M[4] * dy, name]);
+  }
+
+  // The shapes the labels must not cover: the square before and after M (and the target outline).
+  function shapes() {
+    const out = [[0, 0, 1, 0, 1, 1, 0, 1]];
+    const c = corners(core, M);
+    if (c.every(Boolean)) out.push([c[0], c[1], c[3], c[2]].flat());
+    if (target) {
+      const t = corners(core, target);
+      if (t.every(Boolean)) out.push([t[0], t[1], t[3], t[2]].flat());
+    }
+    return out;
   }
 
   function draw() {
@@ -133,28 +147,34 @@ export function mount(container, { core, params = new URLSearchParams(), value =
       drawShape(p, M, { fill: `${BLUE}33`, stroke: BLUE, width: 2, dashed: false, letter: `${BLUE}99` });
       const labels = [];
       if (showDirections) {
-        // a direction (w = 0) keeps its arrow: only the linear part acts on it
-        for (const [dx, dy, name] of [[1, 0, 'd = (1, 0, 0)'], [0, 1, 'e = (0, 1, 0)']]) {
-          const ix = M[0] * dx + M[1] * dy, iy = M[3] * dx + M[4] * dy;
-          p.addArrow(0, 0, dx, dy, GREY, 1.5);
-          if (c[0]) { p.addArrow(c[0][0], c[0][1], c[0][0] + ix, c[0][1] + iy, GREEN, 2.5); }
-          labels.push({ x: dx, y: dy, text: name, className: 'lab-orig', anchor: 'ne' });
+        // a direction (w = 0) keeps its arrow: only the linear part acts on it, and it is drawn from the
+        // origin both before (grey) and after (green, on top): under a translation the two coincide
+        for (const [dx, dy, ix, iy, name] of directionImages()) {
+          p.addArrow(0, 0, dx, dy, GREY, 4);
+          p.addArrow(0, 0, ix, iy, GREEN, 2);
+          const same = Math.abs(ix - dx) < 1e-9 && Math.abs(iy - dy) < 1e-9;
+          const d = `(${fmt(dx)}, ${fmt(dy)}, 0)`, img = `(${fmt(ix)}, ${fmt(iy)}, 0)`;
+          labels.push({ x: ix, y: iy, text: same ? `${name} = ${d} ↦ itself` : `${name} = ${d} ↦ ${img}`, anchor: dx ? 'se' : 'nw', color: GREEN });
         }
       }
       const names = ['(0,0)', '(1,0)', '(0,1)', '(1,1)'];
+      // each corner's label prefers the side away from the square's centre (so it sits off the square)
+      const seen = c.filter(Boolean);
+      const mid = seen.reduce((a, q) => [a[0] + q[0] / seen.length, a[1] + q[1] / seen.length], [0, 0]);
+      const away = (q) => `${q[1] >= mid[1] ? 'n' : 's'}${q[0] >= mid[0] ? 'e' : 'w'}`;
       c.forEach((q, k) => {
         if (!q) return;
         const handle = kind === 'manipulate' && k < 3;
         p.addPoint(q[0], q[1], handle ? BLUE : '#3b4350', handle ? 7 : 4);
         if (handle) p.addRing(q[0], q[1], '#ffffff', 7, 2);
-        labels.push({ x: q[0], y: q[1], text: `${names[k]} ↦ (${fmt(q[0])}, ${fmt(q[1])})`, anchor: k === 1 ? 'se' : 'ne', color: BLUE });
+        labels.push({ x: q[0], y: q[1], text: `${names[k]} ↦ (${fmt(q[0])}, ${fmt(q[1])})`, anchor: away(q), color: BLUE });
       });
       if (mark) {
         p.addRing(mark[0], mark[1], GREEN, 8, 2.5);
         labels.push({ x: mark[0], y: mark[1], text: `c = (${fmt(mark[0])}, ${fmt(mark[1])})`, anchor: 'sw', color: GREEN });
       }
       return labels;
-    }, { view });
+    }, { view, fit: true, avoid: shapes() });
     const words = c.slice(0, 3).map((q, k) => (q ? `${names3[k]} ↦ (${fmt(q[0])}, ${fmt(q[1])})` : `${names3[k]} ↦ ∞`));
     readout.textContent = words.join('; ') + '.';
   }
