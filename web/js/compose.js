@@ -146,7 +146,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         labels.push({ x: p2.x, y: p2.y, text: `(${fmt(p2.x)}, ${fmt(p2.y)})`, className: 'lab-final', anchor: 'ne', color: panel.hue });
       }
       return labels.reverse();   // the final image is placed first (it wins the label position)
-    }, { view, fit: true });
+    }, { view, fit: true, avoid: [m1, prod].map((m) => mapPoints(core, m, UNIT_SQUARE).flat()) });
     return prod;
   }
 
@@ -173,7 +173,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       pts.push(...arcSamples(r1, point));
       if (!q.atInfinity) pts.push(...arcSamples(r2, [q.x, q.y]));
     }
-    const view = fitBounds(pts, { pad: 0.12, minSize: 4 });
+    const view = fitBounds(pts, { pad: 0.16, minSize: 4 });   // room for a label above the top corner
     drawPanel(panels[0], A, a, B, b, view);
     drawPanel(panels[1], B, b, A, a, view);
     link.href = `#fig=compose&first=${encodeURIComponent(exprOrLiteral(first))}&then=${encodeURIComponent(exprOrLiteral(then))}`;

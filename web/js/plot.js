@@ -6,7 +6,9 @@
 //   const plot = createPlot(container, core, { label: 'accessible description', className });
 //   plot.draw((p) => {                       // p is the Plot2D: p.addGrid(M, …), p.addPolygon(M, pts, …) …
 //     …; return [{ x, y, text, className, anchor: 'ne' }]  // optional labels in world coordinates
-//   }, { view: [xmin, xmax, ymin, ymax] });  // or fitBounds(points)
+//   }, { view: [xmin, xmax, ymin, ymax] });  // or fitBounds(points); also fit: true (height follows the
+//                                            view), avoid: [flat world polygons labels must not cover],
+//                                            listUnplaced: true (labels with no free place listed below)
 //   plot.redraw()                            // repeat the last draw (e.g. after a size change: automatic)
 //   plot.worldToScreen(x, y) -> {x, y} CSS px relative to the canvas
 //   plot.canvas, plot.overlay, plot.element, plot.gl (the Plot2D), plot.destroy()
@@ -117,7 +119,7 @@ export function createPlot(container, core, { label = 'plot', className = '' } =
     const addAxes = gl.addAxes;
     gl.addAxes = (...args) => { axesDrawn = true; return addAxes.apply(gl, args); };
   }
-  // labels that find no free place beside their point (only with opts.avoid) are listed under the plot
+  // labels that find no free place beside their point (opts.listUnplaced) are listed under the plot
   const aside = document.createElement('ul');
   aside.className = 'plot-aside';
   aside.hidden = true;
@@ -141,7 +143,7 @@ export function createPlot(container, core, { label = 'plot', className = '' } =
     const w = canvas.clientWidth, h = canvas.clientHeight;
     const box = overlay.getBoundingClientRect();
     const obs = obstacles().map((pts) => pts.map(([x, y]) => [x + box.left, y + box.top]));
-    const strict = !!lastOpts.avoid;
+    const strict = !!lastOpts.listUnplaced;   // else a label with no free place takes its preferred one
     const placed = [];
     const fits = (r) => r.left >= box.left + 1 && r.right <= box.right - 1 && r.top >= box.top + 1 && r.bottom <= box.bottom - 1
       && placed.every((q) => !rectsMeet(r, q)) && obs.every((poly) => !rectHitsPolygon(r, poly));

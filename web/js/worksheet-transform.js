@@ -174,7 +174,7 @@ export function mount(container, { core, params = new URLSearchParams(), value =
         labels.push({ x: mark[0], y: mark[1], text: `c = (${fmt(mark[0])}, ${fmt(mark[1])})`, anchor: 'sw', color: GREEN });
       }
       return labels;
-    }, { view, fit: true, avoid: shapes() });
+    }, { view, fit: true, avoid: shapes(), listUnplaced: true });
     const words = c.slice(0, 3).map((q, k) => (q ? `${names3[k]} ↦ (${fmt(q[0])}, ${fmt(q[1])})` : `${names3[k]} ↦ ∞`));
     readout.textContent = words.join('; ') + '.';
   }
