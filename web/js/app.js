@@ -86,10 +86,11 @@ async function route() {
 }
 
 // A figure page: in embed mode its "Link to this figure" opens the full lab in a new tab; otherwise it
-// gets a "Copy embed code" button (the snippet shows the figure as its link is now).
+// gets a "Copy embed code" button (the snippet shows the figure as its link is now). embed.js is fetched
+// when it is needed — in an embed, or at the first click — not with every figure.
+const embedModule = () => import('./worksheet/embed.js');
 async function figureExtras(name) {
-  const m = await import('./worksheet/embed.js');
-  if (embed) { m.newTabLinks(view); return; }
+  if (embed) { (await embedModule()).newTabLinks(view); return; }
   const heading = view.querySelector('h1');
   const title = `transformlab figure: ${heading ? heading.textContent.trim() : name}`;
   const box = document.createElement('div');
@@ -103,7 +104,7 @@ async function figureExtras(name) {
     const link = view.querySelector('a.deeplink');
     return link ? link.href : location.href;
   };
-  button.addEventListener('click', () => m.embedCodeBox(box, { title, href, idPrefix: 'fig-embed' }));
+  button.addEventListener('click', async () => (await embedModule()).embedCodeBox(box, { title, href, idPrefix: 'fig-embed' }));
   const tools = document.createElement('div');
   tools.className = 'fig-embed-tools ws-noprint';
   tools.append(button, box);
