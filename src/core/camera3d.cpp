@@ -106,7 +106,9 @@ Mat4 OrbitCamera::projection(double aspect) const {
     // near/far bracket the scene around the target: generous in depth, never near ≤ 0
     const double n = std::max(distance_ * 0.01, 1e-4);
     const double f = distance_ * 10.0 + 10.0;
-    auto p = perspective(fovy_, aspect, n, f);
+    // a portrait canvas: the field of view across is fovy, so what frame() fits also fits sideways
+    const double fovy = aspect >= 1.0 ? fovy_ : 2.0 * std::atan(std::tan(fovy_ / 2) / aspect);
+    auto p = perspective(fovy, aspect, n, f);
     return p.ok() ? p.value() : Mat4(1.0);
 }
 

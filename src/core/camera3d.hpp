@@ -48,7 +48,10 @@ public:
 
     Vec3d eye() const;                                   // target + distance · (cos p sin y, sin p, cos p cos y)
     Mat4 view() const;                                   // look_at(eye, target, +y); always valid
-    Mat4 projection(double aspect) const;                // perspective with near/far around the target sphere
+    // perspective with near/far around the target sphere; fovy is the field of view of the shorter
+    // side: on a portrait canvas (aspect < 1) the vertical one widens to 2·atan(tan(fovy/2) / aspect),
+    // so the sphere frame() fits in the height also fits in the width.
+    Mat4 projection(double aspect) const;
     Mat4 view_projection(double aspect) const { return projection(aspect) * view(); }
 
     static constexpr double max_pitch = 89.0 * 3.14159265358979323846 / 180.0;

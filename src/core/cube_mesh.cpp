@@ -6,6 +6,7 @@
 //   3. Greedy merging of axis-aligned grid cells
 //   4. Emitting quads, grouped by direction and sorted by plane
 //   5. The invariant box and the visible ranges
+//   6. The pieces of a cube level
 #include "cube_mesh.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <queue>
 #include <tuple>
 
 namespace tl {
@@ -409,6 +411,61 @@ std::vector<IndexRange> visible_ranges(const CubeMesh& mesh, const glm::dvec3& e
         }
     }
     return out;
+}
+
+// ---- 6. The pieces of a cube level ---------------------------------------------------------------------------
+double piece_diameter(const IfsMap& f, const Bounds3& box) {
+    const glm::dvec3 s = box.hi - box.lo;
+    double best = 0;
+    for (int c = 0; c < 4; ++c) {                        // the four diagonals (±x, ±y, +z) of the box's image
+        const glm::dvec3 d(c == 1 ? -s.x : s.x, c == 2 ? -s.y : s.y, c == 3 ? -s.z : s.z);
+        glm::dvec3 img;
+        for (int r = 0; r < 3; ++r)
+            img[r] = f.m[size_t(3 * r)] * d.x + f.m[size_t(3 * r + 1)] * d.y + f.m[size_t(3 * r + 2)] * d.z;
+        const double len = glm::length(img);
+        if (!std::isfinite(len)) return 0;
+        best = std::max(best, len);
+    }
+    return best;
+}
+
+Result<std::vector<LevelPiece>> cube_level_pieces(const Ifs& ifs, const Bounds3& box, int level, size_t cap) {
+    auto n = piece_count(ifs.maps.size(), level, cap);
+    if (!n) return n.err();
+    const size_t m = ifs.maps.size();
+    if (m <= 1 || level == 0) return level_pieces(ifs, level, cap);
+    const size_t budget = n.value();
+    struct Node {
+        double size;
+        size_t piece;
+        bool operator<(const Node& o) const { return size < o.size || (size == o.size && piece > o.piece); }
+    };
+    std::vector<LevelPiece> pieces(1);                   // the identity: the box itself
+    std::vector<int> depth(1, 0);
+    pieces.reserve(budget);
+    depth.reserve(budget);
+    std::priority_queue<Node> largest;
+    largest.push({piece_diameter(pieces[0].map, box), 0});
+    while (!largest.empty() && pieces.size() + (m - 1) <= budget) {
+        const Node top = largest.top();
+        if (!(top.size > 0)) break;                      // the largest left has no extent: nothing to split
+        largest.pop();
+        const LevelPiece parent = pieces[top.piece];
+        const int d = depth[top.piece] + 1;
+        for (size_t j = 0; j < m; ++j) {
+            LevelPiece child;
+            child.map = compose(ifs.maps[j], parent.map);    // first f_j, then the parent's word
+            child.first = parent.first < 0 ? int(j) : parent.first;
+            const size_t at = j == 0 ? top.piece : pieces.size();
+            if (j == 0) { pieces[at] = child; depth[at] = d; }
+            else { pieces.push_back(child); depth.push_back(d); }
+            largest.push({piece_diameter(child.map, box), at});
+        }
+    }
+    // every piece at one depth (maps that shrink alike): the fixed level itself, in its order
+    if (std::all_of(depth.begin(), depth.end(), [&](int k) { return k == depth[0]; }))
+        return level_pieces(ifs, depth[0], cap);
+    return pieces;
 }
 
 }  // namespace tl

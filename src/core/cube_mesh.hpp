@@ -17,6 +17,7 @@
 //   2. Building it from level pieces
 //   3. The invariant box (the start shape whose level pieces touch exactly)
 //   4. What one eye can see
+//   5. The pieces of a cube level (the largest split first)
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -79,5 +80,20 @@ struct IndexRange {
 // faces the eye (plane strictly behind the eye along the axis), and every quad of the other groups.
 // Adjacent ranges are joined. The rest face away and would be back-face culled anyway.
 std::vector<IndexRange> visible_ranges(const CubeMesh& mesh, const glm::dvec3& eye);
+
+// ---- 5. The pieces of a cube level ------------------------------------------------------------------------
+// The m^k pieces the lab draws as "level k" cubes started from `box`. Where every map shrinks the box
+// alike (Menger sponge, tetrahedron) they are exactly level_pieces(ifs, k) (same order). Where the maps
+// shrink by different amounts, a fixed level leaves the slow map's piece huge: the 3D fern's frond
+// map (0.85) keeps f₁⁷(box), a third of the whole fern, as one slab at its tip while the leaflet
+// pieces are specks. So the pieces are made by splitting the largest one (the longest diagonal of its
+// image of the box) into its m children f_w ∘ f_j, largest first, while the count stays at most m^k:
+// the same number of pieces, a complete set of words (they still cover the attractor), each about
+// the same size. Pieces whose image has no extent are not split. Errors as level_pieces() (cap, k < 0,
+// no maps). A one-map IFS gives level_pieces().
+Result<std::vector<LevelPiece>> cube_level_pieces(const Ifs& ifs, const Bounds3& box, int level,
+                                                  size_t cap = kDefaultPieceCap);
+// The longest diagonal of the piece's image of `box` (0 when not finite): the size cube_level_pieces splits by.
+double piece_diameter(const IfsMap& map, const Bounds3& box);
 
 }  // namespace tl

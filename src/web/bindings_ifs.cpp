@@ -449,15 +449,16 @@ tl::Result<tl::Bounds3> box_3d(const tl::Ifs& ifs) {
 }
 // Level k as meshes[0]; above kCoarseAbove pieces also level k-1 as meshes[1] (coarse_level, else -1).
 tl::Result<int> build_meshes(const tl::Ifs& ifs, const tl::Bounds3& box, int level, tl::CubeMesh (&meshes)[2]) {
-    auto pieces = tl::level_pieces(ifs, level, kMaxCubes);
-    if (!pieces.ok()) return pieces.err();
     // started from the exact invariant box where it confirms the estimate, so that neighbouring
-    // pieces share whole faces (Menger); otherwise from the estimated box (3D fern)
+    // pieces share whole faces (Menger); otherwise from the estimated box (3D fern). The pieces: the
+    // fixed level where the maps shrink alike, else m^k pieces made by splitting the largest first.
     const tl::Bounds3 start = tl::cube_start_box(ifs, box);
+    auto pieces = tl::cube_level_pieces(ifs, start, level, kMaxCubes);
+    if (!pieces.ok()) return pieces.err();
     meshes[0] = tl::build_cube_mesh(pieces.value(), start);
     meshes[1] = tl::CubeMesh{};
     if (pieces.value().size() > kCoarseAbove && level > 0) {
-        auto coarser = tl::level_pieces(ifs, level - 1, kMaxCubes);
+        auto coarser = tl::cube_level_pieces(ifs, start, level - 1, kMaxCubes);
         if (coarser.ok()) { meshes[1] = tl::build_cube_mesh(coarser.value(), start); return level - 1; }
     }
     return -1;
@@ -614,12 +615,24 @@ public:
         camera_.frame((box_.lo + box_.hi) * 0.5, glm::length(box_.hi - box_.lo) * 0.5);
     }
     std::string camera() const { return json_text(tl::camera_json(camera_)); }
+    // Where the last drawn frame put the world point (x, y, z): { x, y } as fractions of the canvas
+    // from its top-left corner, w > 0 when it is in front of the eye (for the tests and the framing).
+    std::string project(double x, double y, double z) const {
+        const glm::dvec4 c = camera_.view_projection(aspect_) * glm::dvec4(x, y, z, 1.0);
+        if (!(c.w > 0)) return json_text(json{{"x", nullptr}, {"y", nullptr}, {"w", c.w}});
+        return json_text(json{{"x", 0.5 * (c.x / c.w + 1.0)}, {"y", 0.5 * (1.0 - c.y / c.w)}, {"w", c.w}});
+    }
     // Fit the canvas and draw with the camera's view and perspective matrices (from camera3d).
     void draw() {
         int w = 1, h = 1;
         renderer_.fit(w, h);
         const glm::mat4 view(camera_.view());
         const glm::mat4 proj(camera_.projection(double(w) / double(h)));
+        aspect_ = double(w) / double(h);
+        // the points darken across the eye distances the attractor's bounding sphere spans
+        const double radius = glm::length(box_.hi - box_.lo) * 0.5;
+        const double dist = glm::length(camera_.eye() - (box_.lo + box_.hi) * 0.5);
+        renderer_.set_depth_range(float(std::max(dist - radius, 0.0)), float(dist + radius));
         auto ranges = tl::visible_ranges(mesh_[renderer_.active_mesh()], camera_.eye());  // faces turned away: not sent
         sent_ = 0;
         for (const auto& r : ranges) sent_ += r.count;
@@ -643,6 +656,7 @@ private:
     tl::CubeMesh mesh_[2];                   // the chosen level and one coarser (for the per-frame visible ranges)
     int coarse_level_ = -1;
     size_t sent_ = 0;
+    double aspect_ = 1.0;                    // of the last frame drawn
     bool has_ifs_ = false;
     tl::OrbitCamera camera_;
 };
@@ -729,5 +743,6 @@ EMSCRIPTEN_BINDINGS(tl_ifs) {
         .function("setAngles", &IfsLab3D::setAngles)
         .function("resetCamera", &IfsLab3D::resetCamera)
         .function("camera", &IfsLab3D::camera)
+        .function("project", &IfsLab3D::project)
         .function("draw", &IfsLab3D::draw);
 }

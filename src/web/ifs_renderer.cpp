@@ -120,6 +120,7 @@ void Ifs3dRenderer::init_gl() {
     u_pts_vp_ = glGetUniformLocation(points_program_, "u_view_proj");
     u_pts_size_ = glGetUniformLocation(points_program_, "u_point_size");
     u_pts_maps_ = glGetUniformLocation(points_program_, "u_map_count");
+    u_pts_depth_ = glGetUniformLocation(points_program_, "u_depth_range");
     u_cub_view_ = glGetUniformLocation(cubes_program_, "u_view");
     u_cub_proj_ = glGetUniformLocation(cubes_program_, "u_proj");
 
@@ -232,6 +233,7 @@ void Ifs3dRenderer::draw(const float* view, const float* proj) {
         glUniformMatrix4fv(u_pts_vp_, 1, GL_FALSE, vp);
         glUniform1f(u_pts_size_, point_size_);
         glUniform1f(u_pts_maps_, static_cast<float>(map_count_));
+        glUniform2f(u_pts_depth_, depth_near_, std::max(depth_far_, depth_near_ + 1e-6f));
         glBindVertexArray(points_vao_);
         glDrawArrays(GL_POINTS, 0, point_count_);
     } else {

@@ -3,7 +3,8 @@
 //   IfsImageRenderer  2D: the tone-mapped density image (computed by the core on the CPU) is
 //                     uploaded as ONE texture and drawn as ONE quad. SwiftShader has no GPU, so we
 //                     never draw millions of GL points per frame.
-//   Ifs3dRenderer     3D: chaos-game points (one GL_POINTS draw of a static buffer) or deterministic
+//   Ifs3dRenderer     3D: chaos-game points (one GL_POINTS draw of a static buffer, depth-tested and
+//                     darkened with depth) or deterministic
 //                     level-k cubes as ONE indexed draw of their visible surface (core cube_mesh:
 //                     shared faces removed, grid cells merged; flat lighting from screen-space
 //                     derivatives), seen by an orbit camera. Not an instanced draw of whole cubes:
@@ -72,6 +73,9 @@ public:
     void set_visible(std::vector<tl::IndexRange> ranges) { ranges_ = std::move(ranges); ranges_set_ = true; }
     void show_points(bool points) { show_points_ = points; }
     void set_point_size(float s) { point_size_ = s; }
+    // The eye distances the attractor spans (its bounding sphere): points are darkened from the near
+    // end (full colour) to the far end (ifs_points3d_vs.glsl), so depth reads and tunnels look deep.
+    void set_depth_range(float near_d, float far_d) { depth_near_ = near_d; depth_far_ = far_d; }
     // Draw with column-major float matrices (GLM layout).
     void draw(const float* view, const float* proj);
     int point_count() const { return point_count_; }
@@ -97,12 +101,13 @@ private:
     };
     MeshSlot mesh_[2];
     int active_ = 0;
-    GLint u_pts_vp_ = -1, u_pts_size_ = -1, u_pts_maps_ = -1, u_cub_view_ = -1, u_cub_proj_ = -1;
+    GLint u_pts_vp_ = -1, u_pts_size_ = -1, u_pts_maps_ = -1, u_pts_depth_ = -1, u_cub_view_ = -1, u_cub_proj_ = -1;
     int point_count_ = 0, map_count_ = 1, fb_w_ = 1, fb_h_ = 1;
     bool show_points_ = true;
     std::vector<tl::IndexRange> ranges_;
     bool ranges_set_ = false;
     float point_size_ = 1.0f;
+    float depth_near_ = 0.0f, depth_far_ = 1.0f;
     std::string error_;
 };
 

@@ -124,14 +124,25 @@ TEST(Camera3d, OrbitClampsPitchAndDistanceAndIgnoresGarbage) {
 TEST(Camera3d, FrameFitsTheSphereInTheFieldOfView) {
     tl::OrbitCamera cam;
     cam.frame(Vec3d(0.5, 0.5, 0.5), std::sqrt(3.0) / 2);
-    const Mat4 vp = cam.view_projection(1.0);
-    // the 8 corners of the unit cube (inside the sphere) all land inside the clip volume
-    for (int i = 0; i < 8; ++i) {
-        Vec3d c(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-        Vec3d ndc = apply(vp, c);
-        EXPECT_LE(std::abs(ndc.x), 1.0);
-        EXPECT_LE(std::abs(ndc.y), 1.0);
-        EXPECT_LE(std::abs(ndc.z), 1.0);
+    // the 8 corners of the unit cube (inside the sphere) all land inside the clip volume, also on a
+    // portrait canvas (a phone: 390 × 844 CSS px), where the field of view across is the 45° one
+    for (const double aspect : {1.0, 16.0 / 9.0, 390.0 / 844.0, 0.2}) {
+        const Mat4 vp = cam.view_projection(aspect);
+        double widest = 0;
+        for (int i = 0; i < 8; ++i) {
+            Vec3d c(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+            Vec3d ndc = apply(vp, c);
+            EXPECT_LE(std::abs(ndc.x), 1.0) << "aspect " << aspect;
+            EXPECT_LE(std::abs(ndc.y), 1.0) << "aspect " << aspect;
+            EXPECT_LE(std::abs(ndc.z), 1.0);
+            widest = std::max(widest, std::abs(ndc.x));
+        }
+        EXPECT_GT(widest, 0.5) << "aspect " << aspect;      // fitted, not shrunk to a speck
     }
     EXPECT_GT(cam.distance(), std::sqrt(3.0) / 2);
+    // landscape keeps the vertical field of view of gluPerspective; portrait widens it
+    const double n = std::max(cam.distance() * 0.01, 1e-4), f = cam.distance() * 10.0 + 10.0;
+    expect_mat_near(cam.projection(16.0 / 9.0), tl::perspective(cam.fovy(), 16.0 / 9.0, n, f).value());
+    const double a = 0.5;
+    expect_mat_near(cam.projection(a), tl::perspective(2 * std::atan(std::tan(cam.fovy() / 2) / a), a, n, f).value());
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "chaos.hpp"
 #include "cube_mesh.hpp"
@@ -248,4 +249,93 @@ TEST(CubeMesh, LevelsOfAHugeMapStayFiniteAndTheBoxIterationEnds) {
     const Bounds3 b = invariant_box(f, kUnit);
     EXPECT_EQ(b.lo, kUnit.lo);                           // not settled: the start box back
     EXPECT_EQ(b.hi, kUnit.hi);
+}
+
+// The 3D fern's "level 7" once drew its frond tip as one slab: f₁⁷(box) with f₁ the frond map (0.85)
+// is a third of the fern. The cube level splits the largest piece first: the same 4^7 pieces, none
+// of them more than a fraction of that slab.
+TEST(CubeMesh, FernCubeLevelHasNoGiantSlab) {
+    const Ifs fern = library3d("fern3d");
+    auto est = attractor_bounds3(fern, 100000, 5);
+    ASSERT_TRUE(est.ok());
+    const Bounds3 box = cube_start_box(fern, est.value());
+    const double diag = glm::length(box.hi - box.lo);
+    auto largest = [&](const std::vector<LevelPiece>& ps) {
+        double d = 0;
+        for (const auto& p : ps) d = std::max(d, piece_diameter(p.map, box));
+        return d;
+    };
+    auto fixed = level_pieces(fern, 7);
+    ASSERT_TRUE(fixed.ok());
+    EXPECT_GT(largest(fixed.value()), 0.25 * diag);       // the slab: 0.85^7 ≈ 0.32 of the fern
+    auto balanced = cube_level_pieces(fern, box, 7);
+    ASSERT_TRUE(balanced.ok());
+    EXPECT_EQ(balanced.value().size(), 16384u);           // 4^7, like the fixed level
+    EXPECT_LT(largest(balanced.value()), 0.06 * diag);
+    // every map still colours its part: all four first maps occur
+    std::set<int> firsts;
+    for (const auto& p : balanced.value()) firsts.insert(p.first);
+    EXPECT_EQ(firsts, (std::set<int>{0, 1, 2, 3}));
+    // the pieces still cover the attractor: chaos-game points lie in some piece's image of the box
+    ChaosOptions opt;
+    opt.seed = 7;
+    auto engine = ChaosEngine::create(fern, opt);
+    ASSERT_TRUE(engine.ok());
+    const std::vector<float> xyz = engine.value().sample(2000);
+    ASSERT_EQ(xyz.size(), 6000u);
+    size_t covered = 0;
+    for (size_t i = 0; i < 2000; ++i) {
+        const glm::dvec3 q(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+        for (const auto& p : balanced.value()) {
+                        const auto& M = p.map.m;
+            const glm::dmat3 A(M[0], M[3], M[6], M[1], M[4], M[7], M[2], M[5], M[8]);
+            const glm::dvec3 t(p.map.t[0], p.map.t[1], p.map.t[2]);
+            const glm::dvec3 tol = (box.hi - box.lo) * 1e-4;
+            bool in = false;
+            if (std::fabs(glm::determinant(A)) > 1e-12) {
+                const glm::dvec3 b = glm::inverse(A) * (q - t);
+                in = glm::all(glm::greaterThanEqual(b, box.lo - tol)) && glm::all(glm::lessThanEqual(b, box.hi + tol));
+            } else {                                      // a flat piece (the stem map): its image's bounding box
+                glm::dvec3 lo(1e300), hi(-1e300);
+                for (int c = 0; c < 8; ++c) {
+                    const glm::dvec3 v = A * glm::dvec3((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y,
+                                                        (c & 4) ? box.hi.z : box.lo.z) + t;
+                    lo = glm::min(lo, v);
+                    hi = glm::max(hi, v);
+                }
+                in = glm::all(glm::greaterThanEqual(q, lo - tol)) && glm::all(glm::lessThanEqual(q, hi + tol));
+            }
+            if (in) { ++covered; break; }
+        }
+    }
+    EXPECT_GT(double(covered), 0.95 * 2000.0);  // points of the flat stem map are not counted
+}
+
+// Maps that shrink alike: the cube level is exactly the fixed level, in its order (mesh counts unchanged).
+TEST(CubeMesh, CubeLevelOfEqualRatiosIsTheFixedLevel) {
+    for (const char* name : {"menger", "tetrahedron"}) {
+        const Ifs f = library3d(name);
+        for (int k = 0; k <= 3; ++k) {
+            auto a = level_pieces(f, k);
+            auto b = cube_level_pieces(f, kUnit, k);
+            ASSERT_TRUE(a.ok() && b.ok());
+            ASSERT_EQ(a.value().size(), b.value().size()) << name << " level " << k;
+            for (size_t i = 0; i < a.value().size(); ++i) {
+                EXPECT_EQ(a.value()[i].map.m, b.value()[i].map.m);
+                EXPECT_EQ(a.value()[i].map.t, b.value()[i].map.t);
+                EXPECT_EQ(a.value()[i].first, b.value()[i].first);
+            }
+        }
+    }
+    auto capped = cube_level_pieces(library3d("menger"), kUnit, 5, 400000);   // 3.2 M > the cap
+    ASSERT_FALSE(capped.ok());
+    EXPECT_EQ(capped.err().code, Errc::Budget);
+    // a map that collapses the box to a point is never split (no endless loop); one map: the fixed level
+    Ifs dot;
+    IfsMap zero;
+    zero.m = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    dot.maps = {zero, zero};
+    auto d = cube_level_pieces(dot, kUnit, 6);
+    ASSERT_TRUE(d.ok());
+    EXPECT_EQ(d.value().size(), 2u);                     // the box split once; its two images are points
 }

@@ -164,11 +164,11 @@ labTest('Menger level 4 is built behind a busy bar: Cancel keeps level 3, withou
   await page.waitForTimeout(300);
   const l3 = await canvasPixels(page, '#ifs3d-canvas');
   const level = page.getByLabel('Level k', { exact: true });
-  await armClick(page, '#ifs3d-psize');
+  await armClick(page, '#ifs3d-title');                  // (the points controls are disabled in cubes mode)
   await level.focus();
   await page.evaluate(() => { window.__since = performance.now(); });
   await page.keyboard.press('ArrowRight');
-  await page.getByLabel('Point size').click();
+  await page.locator('#ifs3d-title').click();
   const delay = await clickDelay(page);
   assert.ok(delay > 0 && delay < 1500, `the page answered a click ${delay} ms into the level-4 build`);
   await page.waitForFunction(() => window.ifsBusy.shown, null, { timeout: 10000 });

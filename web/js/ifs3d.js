@@ -13,6 +13,12 @@ import { createBusy } from './ifs/busy.js';
 import { fmtBytes } from './ifs/format.js';
 
 const POINT_CHOICES = [10000, 50000, 200000, 500000, 1000000, 2000000];
+// How a library entry opens: the view "Reset view" returns to (yaw, pitch in radians), the point count
+// and point size. Others: the core's 0.6, 0.45 and 200,000 points of size 1. The Menger sponge is seen
+// nearly along its z axis (11°, 9° off it: the central tunnel, 18° wide, is seen through, the narrower
+// ones show their walls, darker with depth), with enough 2-pixel points to cover its solid faces.
+const OPENING = { menger: { yaw: 0.2, pitch: 0.16, points: 1000000, size: 2 } };
+const DEFAULT_POINTS = 200000;
 const PROBE_BUDGET_MS = 8000;      // an imported entry's box estimate on the worker is stopped after this
 const fmtInt = (n) => Math.round(n).toLocaleString('en-US');
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
@@ -23,7 +29,9 @@ export async function mount(container, { core, params }) {
     <h1 id="ifs3d-title">IFS lab — iterated function systems in 3D</h1>
     <p class="ifs-caption">A 3D IFS is a set of contracting affine maps of space. As <strong>points</strong>: the chaos game
       (pick a map at random, apply it, plot, repeat). As <strong>cubes</strong>: the deterministic algorithm — start from the
-      attractor's bounding box and apply every map k times; level k has n<sup>k</sup> boxes, coloured by their first map.</p>
+      attractor's bounding box and apply every map k times; level k has n<sup>k</sup> boxes, coloured by their first map.
+      Where the maps shrink by different amounts (the 3D fern), the largest box is split first instead, so the
+      n<sup>k</sup> boxes come out about the same size.</p>
     <div id="ifs3d-message" class="ifs-message" role="alert" hidden></div>
     <div class="ifs-grid">
       <div class="ifs-stage-col">
@@ -46,7 +54,7 @@ export async function mount(container, { core, params }) {
             <label><input type="radio" name="ifs3d-show" value="points" checked> Points (chaos game)</label>
             <label><input type="radio" name="ifs3d-show" value="cubes"> Cubes (deterministic level k)</label>
           </div>
-          <label>Points <select id="ifs3d-points">${POINT_CHOICES.map((n) => `<option value="${n}" ${n === 200000 ? 'selected' : ''}>${fmtInt(n)}</option>`).join('')}</select></label>
+          <label>Points <select id="ifs3d-points">${POINT_CHOICES.map((n) => `<option value="${n}" ${n === DEFAULT_POINTS ? 'selected' : ''}>${fmtInt(n)}</option>`).join('')}</select></label>
           <label>Point size <input type="range" id="ifs3d-psize" min="1" max="4" step="1" value="1"></label>
           <label>Level k <input type="range" id="ifs3d-level" min="0" max="4" step="1" value="3"></label>
           <output id="ifs3d-level-out" for="ifs3d-level"></output>
@@ -62,7 +70,7 @@ export async function mount(container, { core, params }) {
             <button type="button" id="ifs3d-out" aria-label="Zoom out">−</button>
             <button type="button" id="ifs3d-reset">Reset view</button>
           </div>
-          <p class="ifs-hint">Camera: eye = target + d·(cos φ sin θ, sin φ, cos φ cos θ); V = lookAt(eye, target, up), P = perspective(45°, aspect, near, far).</p>
+          <p class="ifs-hint">Camera: eye = target + d·(cos φ sin θ, sin φ, cos φ cos θ); V = lookAt(eye, target, up), P = perspective(45°, aspect, near, far) (45° across the shorter side: on a portrait screen the vertical angle widens so the object fits).</p>
         </fieldset>
       </div>
     </div>
@@ -91,14 +99,18 @@ export async function mount(container, { core, params }) {
   let triangles = 0;
   const fps = { frames: 0, since: performance.now(), value: 0, coarseFrames: 0 };
   window.ifs3dStats = { fps: 0, lastDrawMs: 0 };
+  // for the browser tests: where the last frame put a world point ({ x, y } fractions of the canvas)
+  window.ifs3dProject = (x, y, z) => fromCore(lab.project(x, y, z));
 
   // ---- drawing ----------------------------------------------------------------------------------------
   let queued = false;
   function requestDraw() {
     if (queued) return;
     queued = true;
-    requestAnimationFrame(() => {
-      queued = false;
+    requestAnimationFrame(() => { queued = false; drawNow(); });
+  }
+  function drawNow() {
+    {
       const t0 = performance.now();
       lab.draw();
       const now = performance.now();
@@ -108,7 +120,7 @@ export async function mount(container, { core, params }) {
       window.ifs3dStats = { fps: fps.value, lastDrawMs: now - t0, coarseFrames: fps.coarseFrames,
         sentTriangles: show === 'cubes' ? lab.sentTriangles() : 0 };
       updateStatus();
-    });
+    }
   }
 
   function updateStatus() {
@@ -182,6 +194,21 @@ export async function mount(container, { core, params }) {
     });
     const r = await task.run({ type: 'mesh', rows: Array.from(entry.rows), mode: 'given', level });
     if (seq !== meshSeq) return;                          // superseded by a newer choice
+    if (r.ok && !r.cancelled) {
+      // handing the mesh to WebGL and its first frame take the page thread for a while (Menger level 4:
+      // ~1 s on SwiftShader): the bar stays up and says so, painted before that starts
+      const text = container.querySelector('#ifs3d-busy-text');
+      if (text) text.textContent = `Showing level ${level}: handing ${fmtInt(r.info.triangles)} triangles to WebGL…`;
+      window.ifsBusy = { ...window.ifsBusy, text: text ? text.textContent : '' };
+      await new Promise((res) => requestAnimationFrame(() => setTimeout(res, 0)));
+      if (seq !== meshSeq) return;
+      for (const slot of [0, 1]) lab.setMesh(slot, ...r.parts[slot]);
+      const info = fromCore(lab.useMeshes(r.info.coarse_level, r.info.build_ms));
+      showCubes(info, level);
+      drawNow();
+      busy.hide();
+      return;
+    }
     busy.hide();
     if (r.cancelled) {
       const back = shownLevel;
@@ -190,13 +217,15 @@ export async function mount(container, { core, params }) {
       updateStatus();
       return;
     }
-    if (!r.ok) { showMessage(`${r.error}. Still showing the previous picture.`); return; }
-    for (const slot of [0, 1]) lab.setMesh(slot, ...r.parts[slot]);
-    const info = fromCore(lab.useMeshes(r.info.coarse_level, r.info.build_ms));
-    showCubes(info, level);
-    requestDraw();
+    showMessage(`${r.error}. Still showing the previous picture.`);
   }
 
+  const opening = (e) => (e && e.source === 'library' && OPENING[e.name]) || {};
+  function resetView() {
+    lab.resetCamera();
+    const v = opening(entry);
+    if (v.yaw !== undefined) lab.setAngles(v.yaw, v.pitch);
+  }
   function loadEntry(e) {
     const info = fromCore(lab.setIfs(e.rows, 'given'));
     if (!info.ok || (info.errors && info.errors.length)) {
@@ -206,6 +235,10 @@ export async function mount(container, { core, params }) {
     }
     entry = e;
     ui.entry.value = e.source + '|' + e.name;
+    resetView();
+    ui.points.value = String(opening(e).points || DEFAULT_POINTS);
+    ui.psize.value = String(opening(e).size || 1);
+    lab.setPointSize(Number(ui.psize.value));
     const dim = info.fractal_dimension;
     ui.info.textContent = `${e.rows.length / 13} maps. ` + (dim === null || dim === undefined
       ? 'Similarity dimension: not defined (not every map is a similarity).'
@@ -259,10 +292,17 @@ export async function mount(container, { core, params }) {
     const e = allEntries(3).find((x) => x.source === src && x.name === name);
     if (e) pickEntry(e);
   });
+  // only the chosen mode's controls are live: points and point size for points, the level for cubes
+  function syncModeControls() {
+    ui.points.disabled = ui.psize.disabled = show !== 'points';
+    ui.level.disabled = show !== 'cubes';
+  }
   container.querySelectorAll('input[name="ifs3d-show"]').forEach((r) => r.addEventListener('change', () => {
     show = container.querySelector('input[name="ifs3d-show"]:checked').value;
+    syncModeControls();
     rebuild();
   }));
+  syncModeControls();
   ui.points.addEventListener('change', () => { if (show === 'points') rebuild(); });
   ui.psize.addEventListener('input', () => { lab.setPointSize(Number(ui.psize.value)); requestDraw(); });
   ui.level.addEventListener('input', () => { updateLevelOut(); if (show === 'cubes') rebuild(); });
@@ -305,7 +345,7 @@ export async function mount(container, { core, params }) {
   const actions = {
     'ifs3d-left': () => lab.rotate(-ROT * 2, 0), 'ifs3d-right': () => lab.rotate(ROT * 2, 0),
     'ifs3d-up': () => lab.rotate(0, ROT * 2), 'ifs3d-down': () => lab.rotate(0, -ROT * 2),
-    'ifs3d-in': () => lab.zoom(1 / 1.15), 'ifs3d-out': () => lab.zoom(1.15), 'ifs3d-reset': () => lab.resetCamera(),
+    'ifs3d-in': () => lab.zoom(1 / 1.15), 'ifs3d-out': () => lab.zoom(1.15), 'ifs3d-reset': () => resetView(),
   };
   for (const [id, fn] of Object.entries(actions)) $(id).addEventListener('click', () => { fn(); requestDraw(); });
   // only camera input counts as moving (not the level slider, whose keys also reach the page)
@@ -319,7 +359,7 @@ export async function mount(container, { core, params }) {
     else if (k === 'ArrowDown') lab.rotate(0, -step);
     else if (k === '+' || k === '=') lab.zoom(1 / 1.1);
     else if (k === '-' || k === '_') lab.zoom(1.1);
-    else if (k === 'Home' || k === '0') lab.resetCamera();
+    else if (k === 'Home' || k === '0') resetView();
     else return;
     ev.preventDefault();
     moving();
@@ -374,6 +414,6 @@ export async function mount(container, { core, params }) {
   ro.observe(ui.canvas);
 
   return {
-    unmount() { clearTimeout(settleTimer); ro.disconnect(); meshSeq += 1; importSeq += 1; task.terminate(); busy.dispose(); lab.delete(); },
+    unmount() { window.ifs3dProject = null; clearTimeout(settleTimer); ro.disconnect(); meshSeq += 1; importSeq += 1; task.terminate(); busy.dispose(); lab.delete(); },
   };
 }
