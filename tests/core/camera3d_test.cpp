@@ -2,6 +2,7 @@
 // matrices, the geometric properties the lecture states, and the bad inputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -135,9 +136,9 @@ TEST(Camera3d, FrameFitsTheSphereInTheFieldOfView) {
             EXPECT_LE(std::abs(ndc.x), 1.0) << "aspect " << aspect;
             EXPECT_LE(std::abs(ndc.y), 1.0) << "aspect " << aspect;
             EXPECT_LE(std::abs(ndc.z), 1.0);
-            widest = std::max(widest, std::abs(ndc.x));
+            widest = std::max({widest, std::abs(ndc.x), std::abs(ndc.y)});
         }
-        EXPECT_GT(widest, 0.5) << "aspect " << aspect;      // fitted, not shrunk to a speck
+        EXPECT_GT(widest, 0.5) << "aspect " << aspect;      // fitted (across or up), not shrunk to a speck
     }
     EXPECT_GT(cam.distance(), std::sqrt(3.0) / 2);
     // landscape keeps the vertical field of view of gluPerspective; portrait widens it

@@ -141,3 +141,25 @@ labTest('Menger level 4: while the mesh goes to WebGL (the page thread is busy) 
   assert.ok(!(await page.evaluate(() => window.ifsBusy.shown)), 'the bar is gone once level 4 is drawn');
   lab.expectNoErrors();
 });
+
+labTest('3D fern as cubes: the frond tip is a narrow tip, not one slab a third of the fern tall', '#fig=ifs3d&entry=fern3d', async ({ page, lab }) => {
+  await ready(page);
+  await page.getByLabel('Cubes (deterministic level k)').check();
+  await page.waitForFunction(() => /level 7: 16,384 cubes/.test(document.getElementById('ifs3d-status').textContent));
+  await page.waitForTimeout(400);
+  const img = await canvasPixels(page, '#ifs3d-canvas');
+  const bg = img.data.slice(0, 3);
+  // per row: the width of what is drawn (leftmost to rightmost non-background pixel)
+  const widths = [];
+  for (let y = 0; y < img.height; y++) {
+    let lo = -1, hi = -1;
+    for (let x = 0; x < img.width; x++) if (!isBg(px(img, x, y), bg)) { if (lo < 0) lo = x; hi = x; }
+    widths.push(lo < 0 ? 0 : hi - lo + 1);
+  }
+  const top = widths.findIndex((w) => w > 0), bottom = widths.length - 1 - [...widths].reverse().findIndex((w) => w > 0);
+  const widest = Math.max(...widths);
+  const tip = Math.max(...widths.slice(top, top + Math.round(0.15 * (bottom - top))));
+  // the opening view has the frond's tip at the top; the old level 7 drew f₁⁷(box) there, ~⅓ of the fern wide
+  assert.ok(tip < 0.2 * widest, `the top 15 % of the fern is ${tip} px wide, the fern ${widest} px`);
+  lab.expectNoErrors();
+});
