@@ -135,9 +135,9 @@ labTest('Menger level 4: while the mesh goes to WebGL (the page thread is busy) 
   const log = await page.evaluate(() => window.__log);
   const handing = log.texts.find((x) => /Showing level 4: handing 382,656 triangles to WebGL/.test(x.text));
   assert.ok(handing, `a frame showed the bar saying the mesh goes to WebGL: ${JSON.stringify(log.texts)}`);
-  // the long stall of the upload and first frame comes after that frame
-  const stalls = log.gaps.filter((g) => g.start >= handing.t - 1);
-  assert.ok(stalls.length > 0, `the upload stalls the page thread after that frame: ${JSON.stringify(log.gaps)}`);
+  // the page thread's stall of the upload and first frame comes while the bar says that
+  const stalls = log.gaps.filter((g) => /handing 382,656 triangles to WebGL/.test(g.shownBefore || ''));
+  assert.ok(stalls.length > 0, `the upload stalls the page thread with the bar saying so: ${JSON.stringify(log.gaps)}`);
   assert.ok(!(await page.evaluate(() => window.ifsBusy.shown)), 'the bar is gone once level 4 is drawn');
   lab.expectNoErrors();
 });
