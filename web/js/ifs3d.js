@@ -5,7 +5,9 @@
 // Camera: drag to rotate, wheel or pinch to zoom; with the view focused, arrows rotate and + / − zoom.
 // Heavy work runs off the page thread (IfsTask): reading an import, and building a cube level of more
 // than coarse_above cubes (Menger level 4: ~0.7 s) — with the busy bar and Cancel over the picture; the
-// previous picture, level and status stay until the new mesh is there (Cancel: they stay for good).
+// previous picture, level and status stay until the new mesh is there (Cancel: they stay for good); the
+// bar stays up, saying so, while that mesh goes to WebGL and its first frame is drawn on the page thread.
+// Points are darkened with depth; an entry opens with its OPENING view, point count and size.
 import { loadLibrary, addImported, allEntries, findEntry, displayName, ifsLimits, importSizeError, parseImport } from './ifs-library.js';
 import { fromCore } from './core-json.js';
 import { IfsTask } from './ifs-pool.js';
