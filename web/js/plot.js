@@ -180,7 +180,9 @@ export function createPlot(container, core, { label = 'plot', className = '' } =
     for (const l of listed) {
       const li = document.createElement('li');
       li.textContent = l.text;
-      if (l.color) li.style.color = l.color;
+      // the label's colour as a swatch; the text stays in the page's ink (the plot colours are too light
+      // for text on the page background)
+      if (l.color) li.style.setProperty('--swatch', l.color);
       aside.appendChild(li);
     }
     aside.hidden = listed.length === 0;
