@@ -69,14 +69,14 @@ labTest('dragging a corner handle shears the map; the rotate knob rotates it', '
   await waitDone(page);
   const a0 = Number(await editorValue(page, 2, 'a'));
   const c0 = Number(await editorValue(page, 2, 'c'));
-  const handle = page.locator('.ifs-map-handles').nth(1).locator('circle.ifs-handle:not(.ifs-handle-rotate)').first();  // f(1,0)
+  const handle = page.locator('.ifs-map-handles[data-i="1"] .ifs-hit[data-handle="c10"]');  // f(1,0); the focused map's handles are drawn last, so by data-i
   const hb = await handle.boundingBox();
   await page.mouse.move(hb.x + hb.width / 2, hb.y + hb.height / 2);
   await page.mouse.down();
   await page.mouse.move(hb.x + hb.width / 2 + 10, hb.y + hb.height / 2 - 30, { steps: 8 });
   await page.mouse.up();
   assert.ok(Number(await editorValue(page, 2, 'c')) > c0 + 0.02, 'dragging f(1,0) upward gives the first column a y component');
-  const knob = page.locator('.ifs-map-handles').nth(0).locator('.ifs-handle-rotate');
+  const knob = page.locator('.ifs-map-handles[data-i="0"] .ifs-handle-rotate');
   const kb = await knob.boundingBox();
   const b0 = Number(await editorValue(page, 1, 'b'));
   await page.mouse.move(kb.x + kb.width / 2, kb.y + kb.height / 2);

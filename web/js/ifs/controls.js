@@ -1,14 +1,15 @@
 // controls.js — the 2D lab's controls beside the picture: probabilities mode, undo/redo (buttons and
 // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y outside text fields), add a map, re-frame, show handles, the algorithm
 // (chaos game, level k, adaptive), the number of points (slider of round steps or any typed number,
-// capped at MAX_POINTS), level k (capped so that m^k stays under MAX_LEVEL_PIECES), tone mapping.
+// capped at MAX_POINTS), level k (capped so that m^k stays under MAX_LEVEL_PIECES), tone mapping; every
+// slider shows its value beside its label; the frames' reference box (unit square, attractor's box, automatic).
 //
 //   const c = createControls(ctx)   ctx: { container, lab, ui, model, state, render, showMessage,
 //                                    clearMessage, afterModelChange, undo, redo, endEdit }
 //   c.updateLevelRange()            the level slider's range and text for the current number of maps
 //   c.dispose()                     remove the page-wide keyboard listener
 import { POINT_STEPS, MAX_POINTS, MAX_LEVEL_PIECES } from './constants.js';
-import { fmtInt } from './format.js';
+import { fmtInt, fmtTenths } from './format.js';
 import { FRAME_BUDGET_MS } from './io.js';
 
 export function createControls(ctx) {
@@ -33,6 +34,7 @@ export function createControls(ctx) {
       ui.pointsSlider.value = String(k);
     }
     ui.points.value = fmtInt(state.targetPoints);
+    ui.pointsOut.textContent = fmtInt(state.targetPoints);
     ui.pointsSlider.setAttribute('aria-valuetext', `${fmtInt(state.targetPoints)} points`);
     ctx.render.restart();
   }
@@ -45,6 +47,12 @@ export function createControls(ctx) {
     const k = Number(ui.level.value);
     ui.levelOut.textContent = `level ${k}: ${m}^${k} = ${fmtInt(m ** k)} pieces (at most ${kmax} levels here)`;
     ui.level.setAttribute('aria-valuetext', `level ${k}, ${fmtInt(m ** k)} pieces`);
+  }
+
+  // the tone sliders' values beside them (the points slider's is written by setPoints)
+  function showSliderValues() {
+    ui.gammaOut.textContent = fmtTenths(Number(ui.gamma.value));
+    ui.brightnessOut.textContent = fmtTenths(Number(ui.brightness.value));
   }
 
   const restart = () => ctx.render.restart();
@@ -60,10 +68,12 @@ export function createControls(ctx) {
   });
   // Re-frame: the attractor's bounds estimated on the worker (with Cancel; an IFS whose points run away
   // can make the estimate endless), then drawn in the new view.
+  // It also estimates the attractor's bounding box afresh (the frames' reference box, when it is used).
   ui.frame.addEventListener('click', async () => {
     const good = model.good();
     if (!good) return;
-    if (!ctx.task.available) { lab.frame(true); restart(); return; }
+    model.bbox = ctx.estimateBox(good.maps);
+    if (!ctx.task.available) { lab.frame(true); ctx.fitFrames(); restart(); return; }
     ctx.busy.show('Re-framing the view: estimating the attractor\'s bounds…', () => ctx.task.cancel());
     const watchdog = setTimeout(() => ctx.task.cancel(), FRAME_BUDGET_MS);
     const r = await ctx.task.run({ type: 'frame', rows: model.rows(good.maps), mode: good.mode, width: lab.width(), height: lab.height() });
@@ -75,9 +85,11 @@ export function createControls(ctx) {
       return;
     }
     lab.setView(r.view.xmin, r.view.xmax, r.view.ymin, r.view.ymax);
+    ctx.fitFrames();
     restart();
   });
   ui.handles.addEventListener('change', () => ctx.render.updateOverlay());
+  ui.frames.addEventListener('change', () => { if (ctx.fitFrames()) restart(); else ctx.render.updateOverlay(); });
   container.querySelectorAll('input[name="ifs-algo"]').forEach((r) => r.addEventListener('change', () => {
     state.algo = container.querySelector('input[name="ifs-algo"]:checked').value;
     ui.chaosControls.hidden = state.algo !== 'chaos';
@@ -92,7 +104,11 @@ export function createControls(ctx) {
   ui.level.addEventListener('input', () => { updateLevelRange(); restart(); });
   ui.start.addEventListener('change', restart);
   ui.piece.addEventListener('change', restart);
-  const toneChanged = () => { lab.setTone(ui.tone.value, Number(ui.gamma.value), Number(ui.brightness.value)); ctx.render.requestRender(); };
+  const toneChanged = () => {
+    lab.setTone(ui.tone.value, Number(ui.gamma.value), Number(ui.brightness.value));
+    showSliderValues();
+    ctx.render.requestRender();
+  };
   ui.tone.addEventListener('change', toneChanged);
   ui.gamma.addEventListener('input', toneChanged);
   ui.brightness.addEventListener('input', toneChanged);
@@ -104,5 +120,5 @@ export function createControls(ctx) {
   };
   document.addEventListener('keydown', onKey);
 
-  return { updateLevelRange, dispose() { document.removeEventListener('keydown', onKey); } };
+  return { updateLevelRange, showSliderValues, dispose() { document.removeEventListener('keydown', onKey); } };
 }

@@ -1,7 +1,8 @@
 // editor.js — the two ways of editing the maps of the 2D lab: the numeric table (one row per map: the
 // coefficients a … f and p as typed text, the probability the core uses, the contraction factor, a
-// Remove button) and the SVG overlay (drag a map's parallelogram, its corners or its knob; keyboard
-// on a focused parallelogram). Every edit is one undoable step of the model and one preview frame.
+// Remove button; a narrow container stacks each row into a card, ifs.css) and the SVG overlay (drag a
+// map's parallelogram, its corners or its knob; keyboard on a focused parallelogram).
+// Every edit is one undoable step of the model and one preview frame.
 //
 //   const ed = createEditor(ctx)    ctx: { core, ui, model, state, render, showMessage, afterModelChange }
 //   ed.build()            rebuild the table (the number of maps changed, or undo/redo/load)
@@ -32,9 +33,10 @@ export function createEditor(ctx) {
       <th scope="col">used p</th><th scope="col">contraction r</th><th scope="col"><span class="sr-only">remove</span></th></tr></thead>`;
     const body = model.maps.map((m, i) => `<tr data-i="${i}">
       <th scope="row"><span class="ifs-swatch" style="background:${colours[i % colours.length]}"></span> f<sub>${i + 1}</sub></th>
-      ${COEFFS.map((k) => `<td><input type="text" inputmode="decimal" size="7" data-k="${k}" aria-label="map ${i + 1} ${k}" value="${esc(fmtNum(m[k]))}"></td>`).join('')}
-      <td class="ifs-used-p"></td><td class="ifs-contraction"></td>
-      <td><button type="button" class="ifs-remove" aria-label="Remove map ${i + 1}" ${model.maps.length <= 1 ? 'disabled' : ''}>Remove</button></td>
+      ${COEFFS.map((k) => `<td><span class="ifs-cell-name" aria-hidden="true">${k}</span><input type="text" inputmode="decimal" size="7" data-k="${k}" aria-label="map ${i + 1} ${k}" value="${esc(fmtNum(m[k]))}"></td>`).join('')}
+      <td class="ifs-info-cell"><span class="ifs-cell-name" aria-hidden="true">used p</span> <span class="ifs-used-p"></span></td>
+      <td class="ifs-info-cell"><span class="ifs-cell-name" aria-hidden="true">contraction r</span> <span class="ifs-contraction"></span></td>
+      <td class="ifs-remove-cell"><button type="button" class="ifs-remove" aria-label="Remove map ${i + 1}" ${model.maps.length <= 1 ? 'disabled' : ''}>Remove</button></td>
     </tr>`).join('');
     ui.editor.innerHTML = head + `<tbody>${body}</tbody>`;
     refreshInfo();

@@ -19,7 +19,8 @@ import { ChaosPool, IfsTask } from '../ifs-pool.js';
 import { createBusy } from './busy.js';
 import { loadLibrary, allEntries, findEntry } from '../ifs-library.js';
 import { fromCore } from '../core-json.js';
-import { DEFAULT_POINTS, POINT_STEPS } from './constants.js';
+import { DEFAULT_POINTS, POINT_STEPS, BOX_POINTS, BOX_MIN_P } from './constants.js';
+import { attractorBox, chooseBox, corners, fixedPoint } from './frames.js';
 import { fmtInt } from './format.js';
 import { renderMarkup } from './markup.js';
 import { IfsModel } from './model.js';
@@ -58,7 +59,7 @@ export async function mount(container, { core, params }) {
     model: new IfsModel(),
     // algo: 'chaos' | 'det' | 'adaptive'; lastInfo: the core's info on the drawn IFS; dead: unmounted
     state: { algo: 'chaos', targetPoints: DEFAULT_POINTS, dragging: false, dead: false, lastInfo: null },
-    showMessage, clearMessage, applyModel, afterModelChange, endEdit, undo, redo,
+    showMessage, clearMessage, applyModel, afterModelChange, endEdit, undo, redo, estimateBox, referenceBox, fitFrames,
   };
   const { model, state } = ctx;
 
@@ -94,13 +95,47 @@ export async function mount(container, { core, params }) {
     ctx.editor.refreshInfo();
   }
 
-  function afterModelChange({ rebuildEditor = false, reframe = false } = {}) {
+  // The attractor's bounding box (the overlay's reference box when the unit square is small in the
+  // picture): the core's seeded chaos-game points with the given probabilities (they reach the fern's tip),
+  // each at least BOX_MIN_P of their sum so that no map is left out (a p of 0 draws the same attractor).
+  function estimateBox(maps) {
+    if (!maps.length) return null;
+    const ps = maps.map((m) => (Number.isFinite(m.p) && m.p > 0 ? m.p : 0));
+    const sum = ps.reduce((x, y) => x + y, 0) || 1;
+    const rows = maps.flatMap((m, i) => [m.a, m.b, m.c, m.d, m.e, m.f, Math.max(ps[i], BOX_MIN_P * sum)]);
+    const r = fromCore(core.ifsChaosPoints(rows, 2, 1, BOX_POINTS, 20));
+    if (!r.ok) return null;
+    const fixed = maps.map(fixedPoint).filter(Boolean).flat();
+    return attractorBox([...r.points, ...fixed]);
+  }
+  // The box each map's frame is the image of ({ box, kind }), as the Frames choice and the model say.
+  function referenceBox() { return chooseBox(ui.frames.value, model.bbox); }
+  // Grow the view (never shrink it) so that every frame and the reference box are in the picture.
+  function fitFrames() {
+    const ref = referenceBox();
+    if (ref.kind === 'unit' || !model.hasGood) return false;
+    const v = fromCore(lab.view());
+    const b = ref.box;
+    let x0 = v.xmin, x1 = v.xmax, y0 = v.ymin, y1 = v.ymax;
+    const pts = [[b.xmin, b.ymin], [b.xmax, b.ymax], ...model.maps.flatMap((m) => corners(m, b))];
+    for (const [x, y] of pts) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    }
+    if (x0 === v.xmin && x1 === v.xmax && y0 === v.ymin && y1 === v.ymax) return false;
+    const f = fromCore(core.ifsFrameView(x0, x1, y0, y1, lab.width(), lab.height(), 0.03));
+    lab.setView(f.xmin, f.xmax, f.ymin, f.ymax);
+    return true;
+  }
+
+  function afterModelChange({ rebuildEditor = false, reframe = false, fit = false } = {}) {
     const ok = applyModel();
     ui.mode.value = model.mode;
     if (rebuildEditor) ctx.editor.build(); else ctx.editor.refreshValues();
     ctx.controls.updateLevelRange();
     updateUndoButtons();
     if (ok && reframe) lab.frame(true);
+    if (ok && fit) fitFrames();
     ctx.io.syncEntrySelect();
     ctx.render.restart();
   }
@@ -126,6 +161,8 @@ export async function mount(container, { core, params }) {
   ctx.io.fillEntrySelect();
   lab.setTone(ui.tone.value, Number(ui.gamma.value), Number(ui.brightness.value));
   ui.points.value = fmtInt(state.targetPoints);
+  ui.pointsOut.textContent = fmtInt(state.targetPoints);
+  ctx.controls.showSliderValues();
   ui.pointsSlider.value = String(POINT_STEPS.indexOf(DEFAULT_POINTS));
   const wanted = params.get('entry');
   let first = wanted ? findEntry(wanted, 2) : null;

@@ -95,10 +95,11 @@ export function createIo(ctx) {
     }
     if (undoable) model.beginEdit();
     model.load(entry.name, Array.from(entry.rows), entry.source);
+    model.bbox = ctx.estimateBox(model.maps);
     if (undoable) ctx.endEdit();
     lab.setIfs(entry.rows, model.mode);
     if (view) lab.setView(view.xmin, view.xmax, view.ymin, view.ymax);
-    ctx.afterModelChange({ rebuildEditor: true, reframe: !view });
+    ctx.afterModelChange({ rebuildEditor: true, reframe: !view, fit: true });
     const h = new URLSearchParams(location.hash.replace(/^#/, ''));
     if (h.get('fig') === 'ifs' && entry.source === 'library') {
       h.set('entry', entry.name);

@@ -7,7 +7,8 @@ export function renderMarkup(container) {
   container.innerHTML = `
   <section class="ifs-lab" aria-labelledby="ifs-title">
     <h1 id="ifs-title">IFS lab — iterated function systems in 2D</h1>
-    <p class="ifs-caption">Each coloured parallelogram is one map f<sub>i</sub> applied to the unit square (dashed);
+    <p class="ifs-caption">Each coloured parallelogram is one map f<sub>i</sub> applied to the dashed reference box: the
+      unit square, or the attractor's bounding box when the unit square is small in the picture (as for the fern);
       the attractor A = f<sub>1</sub>(A) ∪ … ∪ f<sub>n</sub>(A) is the picture behind them. Drag a parallelogram to move
       its map, a round corner to scale or shear it, the square corner to scale, the knob to rotate.</p>
     <div id="ifs-message" class="ifs-message" role="alert" hidden></div>
@@ -38,6 +39,13 @@ export function renderMarkup(container) {
             <button type="button" id="ifs-frame">Re-frame view</button>
           </div>
           <label class="ifs-check"><input type="checkbox" id="ifs-handles" checked> Show maps and handles</label>
+          <label>Each map drawn as the image of
+            <select id="ifs-frames">
+              <option value="auto">automatic (unit square unless it is small)</option>
+              <option value="unit">the unit square</option>
+              <option value="attractor">the attractor's bounding box</option>
+            </select></label>
+          <p class="ifs-hint" id="ifs-frames-note" aria-live="polite"></p>
         </fieldset>
         <fieldset>
           <legend>Iterations</legend>
@@ -47,7 +55,9 @@ export function renderMarkup(container) {
             <label><input type="radio" name="ifs-algo" value="adaptive"> Deterministic until every piece is pixel-sized (adaptive)</label>
           </div>
           <div id="ifs-chaos-controls">
-            <label>Number of points <input type="range" id="ifs-points-slider" min="0" max="${POINT_STEPS.length - 1}" step="1"></label>
+            <div class="ifs-slider"><label for="ifs-points-slider">Number of points</label>
+              <output id="ifs-points-out" for="ifs-points-slider"></output>
+              <input type="range" id="ifs-points-slider" min="0" max="${POINT_STEPS.length - 1}" step="1"></div>
             <label>Points (type any number) <input type="text" inputmode="numeric" id="ifs-points" size="12"></label>
           </div>
           <div id="ifs-det-controls" hidden>
@@ -69,8 +79,10 @@ export function renderMarkup(container) {
               <option value="density">log density, white on dark</option>
               <option value="ink">ink on paper</option>
             </select></label>
-          <label>Gamma <input type="range" id="ifs-gamma" min="0.5" max="5" step="0.1" value="2.2"></label>
-          <label>Brightness <input type="range" id="ifs-brightness" min="0.2" max="4" step="0.1" value="1"></label>
+          <div class="ifs-slider"><label for="ifs-gamma">Gamma</label><output id="ifs-gamma-out" for="ifs-gamma"></output>
+            <input type="range" id="ifs-gamma" min="0.5" max="5" step="0.1" value="2.2"></div>
+          <div class="ifs-slider"><label for="ifs-brightness">Brightness</label><output id="ifs-brightness-out" for="ifs-brightness"></output>
+            <input type="range" id="ifs-brightness" min="0.2" max="4" step="0.1" value="1"></div>
         </fieldset>
         <fieldset>
           <legend>Import and export</legend>
@@ -93,12 +105,13 @@ export function renderMarkup(container) {
   const ui = {
     message: $('ifs-message'), stage: $('ifs-stage'), canvas: $('ifs-canvas'), overlay: $('ifs-overlay'),
     status: $('ifs-status'), info: $('ifs-info'), entry: $('ifs-entry'), mode: $('ifs-mode'), undo: $('ifs-undo'),
-    redo: $('ifs-redo'), add: $('ifs-add'), frame: $('ifs-frame'), handles: $('ifs-handles'),
-    pointsSlider: $('ifs-points-slider'), points: $('ifs-points'), level: $('ifs-level'), levelOut: $('ifs-level-out'),
+    redo: $('ifs-redo'), add: $('ifs-add'), frame: $('ifs-frame'), handles: $('ifs-handles'), frames: $('ifs-frames'), framesNote: $('ifs-frames-note'),
+    pointsSlider: $('ifs-points-slider'), pointsOut: $('ifs-points-out'), points: $('ifs-points'), level: $('ifs-level'), levelOut: $('ifs-level-out'),
     start: $('ifs-start'), chaosControls: $('ifs-chaos-controls'), detControls: $('ifs-det-controls'),
     levelControls: $('ifs-level-controls'), pieceLabel: $('ifs-piece-label'), piece: $('ifs-piece'),
     startLabel: $('ifs-start-label'),
-    tone: $('ifs-tone'), gamma: $('ifs-gamma'), brightness: $('ifs-brightness'), file: $('ifs-file'),
+    tone: $('ifs-tone'), gamma: $('ifs-gamma'), gammaOut: $('ifs-gamma-out'), brightness: $('ifs-brightness'),
+    brightnessOut: $('ifs-brightness-out'), file: $('ifs-file'),
     paste: $('ifs-paste'), pasteLoad: $('ifs-paste-load'), exportIfs: $('ifs-export-ifs'), pngSize: $('ifs-png-size'),
     exportPng: $('ifs-export-png'), editor: $('ifs-editor'), dropHint: container.querySelector('.ifs-drop-hint'),
   };

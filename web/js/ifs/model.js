@@ -5,6 +5,8 @@
 //   const m = new IfsModel();
 //   m.name, m.source, m.mode ('given' | 'equal' | 'det'), m.maps   the model being edited (mutable);
 //                                  source: 'library' or the file it was imported from
+//   m.bbox                         the attractor's bounding box {xmin, xmax, ymin, ymax} estimated when the
+//                                  IFS was loaded or re-framed (the overlay's reference box), or null
 //   m.rows(maps?)                  flat rows, 7 numbers per map (a b c d e f p)
 //   m.load(name, rows, source)     replace the maps from flat rows
 //   m.accept() / m.good()          remember the model the core accepted / that model ({name, mode, maps}) or null
@@ -21,20 +23,22 @@ export class IfsModel {
     this.source = '';
     this.mode = 'given';
     this.maps = [];
+    this.bbox = null;
     this._good = null;                 // snapshot of the last model the core accepted (what is drawn)
     this._undo = [];
     this._redo = [];
     this._pending = null;              // snapshot before an edit in progress
   }
 
-  snapshot() { return JSON.stringify({ name: this.name, source: this.source, mode: this.mode, maps: this.maps }); }
-  restore(s) { const o = JSON.parse(s); this.name = o.name; this.source = o.source || ''; this.mode = o.mode; this.maps = o.maps; }
+  snapshot() { return JSON.stringify({ name: this.name, source: this.source, mode: this.mode, maps: this.maps, bbox: this.bbox }); }
+  restore(s) { const o = JSON.parse(s); this.name = o.name; this.source = o.source || ''; this.mode = o.mode; this.maps = o.maps; this.bbox = o.bbox || null; }
   rows(maps = this.maps) { return maps.flatMap((m) => COEFFS.map((k) => m[k])); }
 
   load(name, rows, source = '') {
     this.name = name;
     this.source = source;
     this.maps = [];
+    this.bbox = null;
     for (let i = 0; i < rows.length; i += COEFFS.length) {
       const m = {};
       COEFFS.forEach((k, j) => { m[k] = rows[i + j]; });

@@ -1,78 +1,48 @@
-// ifs/overlay.js — the SVG layer above the 2D IFS canvas: every map fᵢ drawn as the image of the unit
-// square (a numbered, coloured parallelogram) with handles, plus the unit square itself (dashed).
+// ifs/overlay.js — the SVG layer above the 2D IFS canvas: every map fᵢ drawn as the image of the
+// reference box B (dashed: the unit square, or the attractor's bounding box when the unit square is small
+// in the picture — frames.js chooses and does the geometry), a numbered, coloured parallelogram with handles.
 //   drag inside          translate (e, f)
-//   drag corner f(1,0)   sets the first column (a, c) of the linear part: scale / shear along that edge
-//   drag corner f(0,1)   sets the second column (b, d)
-//   drag corner f(1,1)   uniform scale about f(0,0)
-//   drag the round knob  rotate about the parallelogram's centre
+//   drag corner f(x1,y0) the first edge of the frame: the first column (a, c), scale / shear along it
+//   drag corner f(x0,y1) the second edge: the second column (b, d)
+//   drag corner f(x1,y1) (square) uniform scale about f(x0,y0)
+//   drag the round knob  rotate about the frame's centre
 // Keyboard (a map's parallelogram has focus): arrows move, + / − scale, [ / ] rotate, Shift = finer.
+// Handles are HANDLE_PX across with a HANDLE_HIT_PX hit area; layoutHandles keeps the hit areas of
+// different handles apart (a handle pushed off its corner gets a thin line to it) and off the numbers;
+// the focused map's handles are drawn on top and stay on their corners.
 //
 //   const ov = createOverlay(svg, { onBegin(i), onChange(i, map), onEnd(i, changed) });
-//   ov.update(maps, view, colours)     maps = [{a,b,c,d,e,f,p}], view = {xmin,xmax,ymin,ymax}
+//   ov.update(maps, view, colours, ref)   maps = [{a,b,c,d,e,f,p}], view = {xmin,xmax,ymin,ymax},
+//                                         ref = { box, kind: 'unit' | 'attractor' } (chooseBox)
+//   ov.layout()                           the last layout (screen px, for tests): per map {c10, c01, c11, rot, label}
+import { dragMap, rotateMap, scaleMap, corners, layoutHandles, UNIT_BOX } from './frames.js';
+import { HANDLE_PX, HANDLE_HIT_PX, HANDLES_ALL_MAPS } from './constants.js';
+
+export { dragMap, rotateMap, scaleMap };
+
 const NS = 'http://www.w3.org/2000/svg';
 const el = (tag, attrs = {}) => {
   const e = document.createElementNS(NS, tag);
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
   return e;
 };
-const apply = (m, x, y) => [m.a * x + m.b * y + m.e, m.c * x + m.d * y + m.f];
-
-// The map after a drag of `kind` from world point p0 to p1, starting from map m0 (pure function).
-export function dragMap(kind, m0, p0, p1) {
-  const m = { ...m0 };
-  const dx = p1[0] - p0[0], dy = p1[1] - p0[1];
-  if (kind === 'move') { m.e = m0.e + dx; m.f = m0.f + dy; return m; }
-  if (kind === 'c10') { const q = apply(m0, 1, 0); m.a = q[0] + dx - m0.e; m.c = q[1] + dy - m0.f; return m; }
-  if (kind === 'c01') { const q = apply(m0, 0, 1); m.b = q[0] + dx - m0.e; m.d = q[1] + dy - m0.f; return m; }
-  if (kind === 'c11') {
-    const q = apply(m0, 1, 1);
-    const ux = q[0] - m0.e, uy = q[1] - m0.f;
-    const len2 = ux * ux + uy * uy;
-    if (len2 < 1e-18) return m;
-    let s = ((q[0] + dx - m0.e) * ux + (q[1] + dy - m0.f) * uy) / len2;
-    s = Math.max(0.02, Math.min(50, s));
-    m.a = m0.a * s; m.b = m0.b * s; m.c = m0.c * s; m.d = m0.d * s;
-    return m;
-  }
-  if (kind === 'rotate') {
-    const c = apply(m0, 0.5, 0.5);
-    const t = Math.atan2(p1[1] - c[1], p1[0] - c[0]) - Math.atan2(p0[1] - c[1], p0[0] - c[0]);
-    return rotateMap(m0, t);
-  }
-  return m;
-}
-
-// Rotate a map's parallelogram by t radians about its centre f(½, ½).
-export function rotateMap(m0, t) {
-  const c = apply(m0, 0.5, 0.5);
-  const cs = Math.cos(t), sn = Math.sin(t);
-  const m = { ...m0 };
-  m.a = cs * m0.a - sn * m0.c; m.c = sn * m0.a + cs * m0.c;
-  m.b = cs * m0.b - sn * m0.d; m.d = sn * m0.b + cs * m0.d;
-  const h = [m.a * 0.5 + m.b * 0.5, m.c * 0.5 + m.d * 0.5];
-  m.e = c[0] - h[0]; m.f = c[1] - h[1];
-  return m;
-}
-
-// Scale a map's parallelogram by s about its centre.
-export function scaleMap(m0, s) {
-  const c = apply(m0, 0.5, 0.5);
-  const m = { ...m0, a: m0.a * s, b: m0.b * s, c: m0.c * s, d: m0.d * s };
-  m.e = c[0] - (m.a + m.b) * 0.5; m.f = c[1] - (m.c + m.d) * 0.5;
-  return m;
-}
+const KINDS = ['c10', 'c01', 'c11', 'rot'];
+const DRAG_KIND = { c10: 'c10', c01: 'c01', c11: 'c11', rot: 'rotate' };
 
 export function createOverlay(svg, { onBegin, onChange, onEnd }) {
-  const unit = el('polygon', { class: 'ifs-unit-square' });
-  const unitLabel = el('text', { class: 'ifs-unit-label' });
-  unitLabel.textContent = 'unit square';
+  const unit = el('polygon', { class: 'ifs-ref-box' });
+  const unitLabel = el('text', { class: 'ifs-ref-label' });
   // two layers: every body below every handle, so a handle is never hidden under another map's body
   const bodies = el('g', { class: 'ifs-bodies' });
+  const labels = el('g', { class: 'ifs-labels' });
   const handles = el('g', { class: 'ifs-handles' });
-  svg.append(unit, unitLabel, bodies, handles);
+  svg.append(unit, unitLabel, bodies, labels, handles);
   const groups = [];
-  let maps = [], view = { xmin: 0, xmax: 1, ymin: 0, ymax: 1 }, W = 1, H = 1;
+  let maps = [], view = { xmin: 0, xmax: 1, ymin: 0, ymax: 1 }, W = 1, H = 1, colours = ['#888'];
+  let ref = { box: UNIT_BOX, kind: 'unit' };
   let drag = null;
+  let focus = -1;                 // the map whose parallelogram has focus (or is dragged): its handles on top
+  let lastLayout = [];
 
   const sx = (x) => ((x - view.xmin) / (view.xmax - view.xmin)) * W;
   const sy = (y) => ((view.ymax - y) / (view.ymax - view.ymin)) * H;
@@ -81,30 +51,45 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
     const px = clientX - r.left, py = clientY - r.top;
     return [view.xmin + (px / W) * (view.xmax - view.xmin), view.ymax - (py / H) * (view.ymax - view.ymin)];
   };
-  const pt = (m, x, y) => { const q = apply(m, x, y); return [sx(q[0]), sy(q[1])]; };
+  const screen = (q) => [sx(q[0]), sy(q[1])];
 
   function makeGroup(i) {
     const g = el('g', { class: 'ifs-map' });
     const hg = el('g', { class: 'ifs-map-handles' });
     const poly = el('polygon', { class: 'ifs-map-body', tabindex: '0', role: 'button', 'data-kind': 'move' });
     const label = el('text', { class: 'ifs-map-label', 'aria-hidden': 'true' });
-    const stem = el('line', { class: 'ifs-rotate-stem', 'aria-hidden': 'true' });
-    const c10 = el('circle', { class: 'ifs-handle', r: 6, 'data-kind': 'c10' });
-    const c01 = el('circle', { class: 'ifs-handle', r: 6, 'data-kind': 'c01' });
-    const c11 = el('rect', { class: 'ifs-handle ifs-handle-scale', width: 11, height: 11, 'data-kind': 'c11' });
-    const rot = el('circle', { class: 'ifs-handle ifs-handle-rotate', r: 7, 'data-kind': 'rotate' });
-    for (const h of [c10, c01, c11, rot]) {
+    const r = HANDLE_PX / 2;
+    const vis = {
+      c10: el('circle', { class: 'ifs-handle', r }),
+      c01: el('circle', { class: 'ifs-handle', r }),
+      c11: el('rect', { class: 'ifs-handle ifs-handle-scale', width: HANDLE_PX, height: HANDLE_PX, rx: 3 }),
+      rot: el('circle', { class: 'ifs-handle ifs-handle-rotate', r }),
+    };
+    const hit = {}, lead = {};
+    const tips = { c10: 'drag: first edge of the frame (a, c) — scale/shear', c01: 'drag: second edge of the frame (b, d) — scale/shear',
+      c11: 'drag: scale', rot: 'drag: rotate' };
+    for (const k of KINDS) {
+      vis[k].dataset.kind = DRAG_KIND[k];
+      lead[k] = el('line', { class: 'ifs-handle-lead', 'aria-hidden': 'true' });
+      hit[k] = el('circle', { class: 'ifs-hit', r: HANDLE_HIT_PX / 2, 'data-kind': DRAG_KIND[k], 'data-handle': k });
       const t = el('title');
-      t.textContent = { c10: 'drag: first column (a, c) — scale/shear', c01: 'drag: second column (b, d) — scale/shear',
-        c11: 'drag: scale', rotate: 'drag: rotate' }[h.dataset.kind];
-      h.append(t);
+      t.textContent = tips[k];
+      hit[k].append(t);
     }
-    g.append(poly, label);
-    hg.append(stem, c10, c01, c11, rot);
+    g.append(poly);
+    hg.append(...KINDS.map((k) => lead[k]), ...KINDS.map((k) => vis[k]), ...KINDS.map((k) => hit[k]));
     g.dataset.i = String(i);
     hg.dataset.i = String(i);
     poly.addEventListener('keydown', (ev) => keyEdit(Number(g.dataset.i), ev));
-    return { g, hg, poly, label, stem, c10, c01, c11, rot };
+    poly.addEventListener('focus', () => setFocus(Number(g.dataset.i)));
+    poly.addEventListener('blur', () => { if (!drag) setFocus(-1); });
+    return { g, hg, poly, label, vis, hit, lead };
+  }
+
+  function setFocus(i) {
+    if (i === focus) return;
+    focus = i;
+    draw();
   }
 
   function keyEdit(i, ev) {
@@ -118,10 +103,10 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
       case 'ArrowRight': m = { ...m0, e: m0.e + step }; break;
       case 'ArrowUp': m = { ...m0, f: m0.f + step }; break;
       case 'ArrowDown': m = { ...m0, f: m0.f - step }; break;
-      case '+': case '=': m = scaleMap(m0, 1 + 0.05 * fine); break;
-      case '-': case '_': m = scaleMap(m0, 1 / (1 + 0.05 * fine)); break;
-      case '[': m = rotateMap(m0, (5 * fine * Math.PI) / 180); break;
-      case ']': m = rotateMap(m0, (-5 * fine * Math.PI) / 180); break;
+      case '+': case '=': m = scaleMap(m0, 1 + 0.05 * fine, ref.box); break;
+      case '-': case '_': m = scaleMap(m0, 1 / (1 + 0.05 * fine), ref.box); break;
+      case '[': m = rotateMap(m0, (5 * fine * Math.PI) / 180, ref.box); break;
+      case ']': m = rotateMap(m0, (-5 * fine * Math.PI) / 180, ref.box); break;
       default: return;
     }
     ev.preventDefault();
@@ -138,12 +123,13 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
     svg.setPointerCapture(ev.pointerId);
     svg.classList.add('dragging');
     if (groups[i]) groups[i].poly.focus({ preventScroll: true });   // keys (arrows, Ctrl+Z) act on this map next
+    setFocus(i);
     ev.preventDefault();
     onBegin(i);
   });
   svg.addEventListener('pointermove', (ev) => {
     if (!drag || ev.pointerId !== drag.id) return;
-    const m = dragMap(drag.kind, drag.m0, drag.p0, toWorld(ev.clientX, ev.clientY));
+    const m = dragMap(drag.kind, drag.m0, drag.p0, toWorld(ev.clientX, ev.clientY), ref.box);
     drag.changed = true;
     onChange(drag.i, m);
   });
@@ -157,52 +143,74 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
   svg.addEventListener('pointerup', finish);
   svg.addEventListener('pointercancel', finish);
 
-  function update(newMaps, newView, colours) {
+  function update(newMaps, newView, newColours, newRef = { box: UNIT_BOX, kind: 'unit' }) {
     maps = newMaps;
     view = newView;
+    colours = newColours;
+    ref = newRef;
     const r = svg.getBoundingClientRect();
     W = Math.max(1, r.width); H = Math.max(1, r.height);
     svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
-    const sq = [[0, 0], [1, 0], [1, 1], [0, 1]].map(([x, y]) => `${sx(x)},${sy(y)}`).join(' ');
-    unit.setAttribute('points', sq);
-    unitLabel.setAttribute('x', sx(0) + 4);
-    unitLabel.setAttribute('y', sy(0) - 4);
-    while (groups.length < maps.length) { const gr = makeGroup(groups.length); groups.push(gr); bodies.append(gr.g); handles.append(gr.hg); }
-    while (groups.length > maps.length) { const gr = groups.pop(); gr.g.remove(); gr.hg.remove(); }
+    draw();
+  }
+
+  const setXY = (e, p, ax = 'cx', ay = 'cy') => { e.setAttribute(ax, p[0]); e.setAttribute(ay, p[1]); };
+
+  function draw() {
+    const b = ref.box;
+    const B = [[b.xmin, b.ymin], [b.xmax, b.ymin], [b.xmax, b.ymax], [b.xmin, b.ymax]].map(screen);
+    unit.setAttribute('points', B.map((p) => p.join(',')).join(' '));
+    unitLabel.textContent = ref.kind === 'unit' ? 'unit square' : "attractor's box";
+    unitLabel.setAttribute('x', Math.max(4, B[0][0] + 4));
+    unitLabel.setAttribute('y', Math.min(H - 4, B[0][1] - 4));
+    while (groups.length < maps.length) { const gr = makeGroup(groups.length); groups.push(gr); bodies.append(gr.g); labels.append(gr.label); handles.append(gr.hg); }
+    while (groups.length > maps.length) { const gr = groups.pop(); gr.g.remove(); gr.label.remove(); gr.hg.remove(); }
+    if (focus >= maps.length) focus = -1;
+    const P = maps.map((m) => corners(m, b).map(screen));
+    const few = maps.length <= HANDLES_ALL_MAPS;
+    // every map's handles while there are few maps; past HANDLES_ALL_MAPS only the focused map's
+    if (few) lastLayout = layoutHandles(P.map((q) => ({ P: q })), { width: W, height: H, focus });
+    else {
+      const one = focus >= 0 ? layoutHandles([{ P: P[focus] }], { width: W, height: H, focus: 0 })[0] : null;
+      lastLayout = P.map((q, i) => (i === focus ? one : { ...layoutHandles([{ P: q }], { width: W, height: H })[0] }));
+    }
     maps.forEach((m, i) => {
       const gr = groups[i];
       const colour = colours[i % colours.length];
-      const P = [pt(m, 0, 0), pt(m, 1, 0), pt(m, 1, 1), pt(m, 0, 1)];
-      gr.poly.setAttribute('points', P.map((p) => p.join(',')).join(' '));
+      const L = lastLayout[i];
+      gr.poly.setAttribute('points', P[i].map((p) => p.join(',')).join(' '));
       gr.g.style.setProperty('--map-colour', colour);
       gr.hg.style.setProperty('--map-colour', colour);
-      gr.poly.setAttribute('aria-label', `Map ${i + 1}, the image of the unit square: drag to move, or arrow keys move, + and − scale, [ and ] rotate`);
-      const c = pt(m, 0.5, 0.5);
-      gr.label.setAttribute('x', c[0]); gr.label.setAttribute('y', c[1]);
+      gr.poly.setAttribute('aria-label', `Map ${i + 1}, the image of the ${ref.kind === 'unit' ? 'unit square' : "attractor's bounding box"}: drag to move, or arrow keys move, + and − scale, [ and ] rotate`);
+      setXY(gr.label, L.label, 'x', 'y');
       gr.label.textContent = String(i + 1);
-      gr.c10.setAttribute('cx', P[1][0]); gr.c10.setAttribute('cy', P[1][1]);
-      gr.c01.setAttribute('cx', P[3][0]); gr.c01.setAttribute('cy', P[3][1]);
-      gr.c11.setAttribute('x', P[2][0] - 5.5); gr.c11.setAttribute('y', P[2][1] - 5.5);
-      // the rotate knob: beyond the middle of the top edge f(0,1)–f(1,1), 22 px out from the centre
-      const top = [(P[2][0] + P[3][0]) / 2, (P[2][1] + P[3][1]) / 2];
-      let dx = top[0] - c[0], dy = top[1] - c[1];
-      let len = Math.hypot(dx, dy);
-      if (len < 1e-6) { dx = 0; dy = -1; len = 1; }
-      const k = [top[0] + (dx / len) * 22, top[1] + (dy / len) * 22];
-      gr.rot.setAttribute('cx', k[0]); gr.rot.setAttribute('cy', k[1]);
-      gr.stem.setAttribute('x1', top[0]); gr.stem.setAttribute('y1', top[1]);
-      gr.stem.setAttribute('x2', k[0]); gr.stem.setAttribute('y2', k[1]);
+      const show = few || i === focus;
+      gr.hg.classList.toggle('ifs-handles-hidden', !show);
+      gr.hg.classList.toggle('ifs-focused', i === focus);
+      const at = { c10: P[i][1], c01: P[i][3], c11: P[i][2], rot: L.knobFrom };
+      for (const k of KINDS) {
+        const p = L[k];
+        if (k === 'c11') { gr.vis[k].setAttribute('x', p[0] - HANDLE_PX / 2); gr.vis[k].setAttribute('y', p[1] - HANDLE_PX / 2); } else setXY(gr.vis[k], p);
+        setXY(gr.hit[k], p);
+        // a thin line from the corner (or the edge, for the knob) to a handle that sits off it
+        const off = Math.hypot(p[0] - at[k][0], p[1] - at[k][1]) > HANDLE_PX / 2;
+        gr.lead[k].style.display = off || k === 'rot' ? '' : 'none';
+        setXY(gr.lead[k], at[k], 'x1', 'y1'); setXY(gr.lead[k], p, 'x2', 'y2');
+      }
     });
+    // the focused map's handles last: on top of every other map's
+    if (focus >= 0 && groups[focus] && handles.lastChild !== groups[focus].hg) handles.append(groups[focus].hg);
   }
 
-  // Screen position (client coordinates) of a map's handle, for tests and keyboard hints.
+  // Screen position (client coordinates) of a map's handle, for tests and keyboard hints: where its
+  // handle is drawn ('move': the frame's centre).
   function handlePosition(i, kind) {
-    const m = maps[i];
     const r = svg.getBoundingClientRect();
-    const at = { move: [0.5, 0.5], c10: [1, 0], c01: [0, 1], c11: [1, 1] }[kind] || [0.5, 0.5];
-    const p = pt(m, at[0], at[1]);
+    const L = lastLayout[i];
+    const k = { c10: 'c10', c01: 'c01', c11: 'c11', rotate: 'rot', rot: 'rot' }[kind];
+    const p = k ? L[k] : L.centre;
     return { x: r.left + p[0], y: r.top + p[1] };
   }
 
-  return { update, handlePosition, get dragging() { return drag !== null; } };
+  return { update, handlePosition, layout: () => lastLayout, get reference() { return ref; }, get dragging() { return drag !== null; } };
 }

@@ -14,7 +14,7 @@
 // window.ifsLabStats = { fps, lastFrameMs, previewPoints } (read by the browser tests and bench.html).
 import { fromCore } from '../core-json.js';
 import { PREVIEW_POINTS } from './constants.js';
-import { fmtInt } from './format.js';
+import { fmtInt, fmtNum } from './format.js';
 
 export function createRenderLoop(ctx) {
   const { core, lab, pool, ui, model, state } = ctx;
@@ -136,7 +136,12 @@ export function createRenderLoop(ctx) {
     const good = model.good();
     const maps = good ? good.maps : [];
     ui.overlay.dataset.maps = String(model.maps.length);
-    ctx.overlay.update(model.maps.length ? model.maps : maps, fromCore(lab.view()), fromCore(core.ifsMapColours(Math.max(1, model.maps.length))));
+    const ref = ctx.referenceBox();
+    ctx.overlay.update(model.maps.length ? model.maps : maps, fromCore(lab.view()), fromCore(core.ifsMapColours(Math.max(1, model.maps.length))), ref);
+    const b = ref.box;
+    const note = ref.kind === 'unit' ? 'Now: the unit square [0, 1] × [0, 1].'
+      : `Now: the attractor's bounding box [${fmtNum(b.xmin)}, ${fmtNum(b.xmax)}] × [${fmtNum(b.ymin)}, ${fmtNum(b.ymax)}] (estimated when the IFS was loaded or re-framed).`;
+    if (ui.framesNote.textContent !== note) ui.framesNote.textContent = note;
   }
 
   // one preview frame (coalesced per animation frame) while dragging or typing
