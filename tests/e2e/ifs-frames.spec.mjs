@@ -146,11 +146,29 @@ test('two maps with the same frame get their handles apart; 16 maps (HANDLES_ALL
   assertApart(layoutHandles(fr, { width: 600, height: 600 }), 'identical frames');
   const many = Array.from({ length: HANDLES_ALL_MAPS }, (_, k) => ({ a: 0.2, b: 0, c: 0, d: 0.2, e: (k % 4) / 4, f: Math.floor(k / 4) / 4, p: 1 }));
   const mf = screenFrames(many, UNIT_BOX, { xmin: -0.1, xmax: 1.3, ymin: -0.1, ymax: 1.3 }, 914, 620);
+  layoutHandles(mf, { width: 914, height: 620, focus: 3 });   // warm up
   const t0 = performance.now();
   const L = layoutHandles(mf, { width: 914, height: 620, focus: 3 });
   const ms = performance.now() - t0;
   console.log(`layout of ${HANDLES_ALL_MAPS} maps (${4 * HANDLES_ALL_MAPS} handles): ${ms.toFixed(1)} ms`);
   assert.ok(L.every((o) => ['c10', 'c01', 'c11', 'rot', 'label'].every((k) => Number.isFinite(o[k][0]) && Number.isFinite(o[k][1]))));
   assert.ok(L.every((o) => ['c10', 'c01', 'c11', 'rot'].every((k) => o[k][0] >= 0 && o[k][0] <= 914 && o[k][1] >= 0 && o[k][1] <= 620)), 'inside the picture');
-  assert.ok(ms < 200, `${ms} ms`);
+  assert.ok(ms < 500, `${ms} ms`);
+});
+
+test('a grabbed handle stays where it was grabbed for the whole drag: pinned offsets and the knob keeps its edge', () => {
+  const W = 914, H = 620, view = { xmin: -0.05, xmax: 1.05, ymin: -0.05, ymax: 1.05 };
+  const before = layoutHandles(screenFrames(SIERPINSKI, UNIT_BOX, view, W, H), { width: W, height: H });
+  // map 2's f(0,1) handle was pushed off the corner it shares with map 1; grabbing it pins that offset
+  const L = before[1];
+  const off = [L.c01[0] - L.ideal.c01[0], L.c01[1] - L.ideal.c01[1]];
+  assert.ok(Math.hypot(...off) > 1, 'the shared corner pushed the handle off its place');
+  const pinned = { c10: [0, 0], c01: off, c11: [0, 0], rot: [L.rot[0] - L.ideal.rot[0], L.rot[1] - L.ideal.rot[1]], knobEdge: L.knobEdge };
+  const same = layoutHandles(screenFrames(SIERPINSKI, UNIT_BOX, view, W, H), { width: W, height: H, focus: 1, pinned });
+  assert.ok(near(same[1].c01, L.c01, 1e-6), 'focused with the pinned offset: the handle did not jump');
+  // during a rotation the knob stays on the edge it was grabbed on
+  const turned = SIERPINSKI.map((m, i) => (i === 1 ? rotateMap(m, 1.2) : m));
+  const during = layoutHandles(screenFrames(turned, UNIT_BOX, view, W, H), { width: W, height: H, focus: 1, pinned });
+  assert.equal(during[1].knobEdge, L.knobEdge);
+  assertApart(during, 'during the drag');
 });

@@ -85,6 +85,10 @@ labTest('dragging a frame corner of the fern edits the map: the corner follows t
   await page.mouse.move(x, y);
   await page.mouse.down();
   await page.mouse.move(x + 30, y - 24, { steps: 6 });
+  await page.waitForTimeout(100);
+  const held = await page.locator('.ifs-map-handles[data-i="2"] .ifs-hit[data-handle="c10"]').boundingBox();
+  const slip = Math.hypot(held.x + held.width / 2 - x - 30, held.y + held.height / 2 - y + 24);
+  assert.ok(slip < 3, `the grabbed handle stayed under the pointer (${slip.toFixed(1)} px off)`);
   await page.mouse.up();
   await page.waitForFunction(() => !document.getElementById('ifs-overlay').classList.contains('dragging'));
   const after = await corners();

@@ -129,13 +129,16 @@ export function chooseBox(choice, bbox) {
 }
 
 // Where the handles go, in screen pixels. frames[i] = { P: [p00, p10, p11, p01] } (the frame's corners on
-// screen). opts = { width, height, focus (index or -1), labelAt(i) }. Returns, per map,
-//   { c10, c01, c11, rot, label, knobFrom }   each [x, y]; knobFrom: the edge middle the knob hangs from.
+// screen). opts = { width, height, focus (index or -1), pinned }. Returns, per map,
+//   { c10, c01, c11, rot, label, knobFrom, knobEdge, ideal }   each [x, y]; knobFrom: the edge middle the
+//   knob hangs from (knobEdge: 0 top, 1 right, 2 bottom, 3 left); ideal: the handles before they were pushed apart.
+// pinned = { c10: [dx, dy], …, knobEdge }: the focused map's handles that far from their ideal places and its
+// knob on that edge (a handle grabbed by the pointer stays under it for the whole drag).
 // Each corner handle starts just inside its own frame (so the handles of two frames that share a corner
 // start apart), the rotate knob beyond the edge whose outside is farthest from every other frame, then
 // handles closer than HANDLE_HIT_PX + HANDLE_GAP_PX are pushed apart (and off every map's number) for
 // LAYOUT_ROUNDS rounds at most. The focused map's handles do not move: they stay on their corners.
-export function layoutHandles(frames, { width, height, focus = -1 }) {
+export function layoutHandles(frames, { width, height, focus = -1, pinned = null }) {
   const R = HANDLE_HIT_PX / 2;
   const sep = HANDLE_HIT_PX + HANDLE_GAP_PX;
   const clampX = (x) => Math.max(R, Math.min(width - R, x));
@@ -176,11 +179,17 @@ export function layoutHandles(frames, { width, height, focus = -1 }) {
         for (const [s0, s1] of edges(g.P)) clear = Math.min(clear, segDist(p, s0, s1));
         for (const q of [out[j].c10, out[j].c01, out[j].c11]) clear = Math.min(clear, Math.hypot(p[0] - q[0], p[1] - q[1]) - R);
       });
-      const score = clear + (k === 0 ? 4 : 0);  // the top edge when it is about as clear
-      if (!best || score > best.score) best = { score, p, mid };
+      let score = clear + (k === 0 ? 4 : 0);  // the top edge when it is about as clear
+      if (i === focus && pinned && pinned.knobEdge === k) score = Infinity;   // the knob being dragged keeps its edge
+      if (!best || score > best.score) best = { score, p, mid, k };
     });
     out[i].rot = best.p;
     out[i].knobFrom = best.mid;
+    out[i].knobEdge = best.k;
+  });
+  out.forEach((o, i) => {
+    o.ideal = { c10: [...o.c10], c01: [...o.c01], c11: [...o.c11], rot: [...o.rot] };
+    if (i === focus && pinned) for (const k of Object.keys(o.ideal)) if (pinned[k]) o[k] = add(o[k], pinned[k]);
   });
   // push apart: every handle from every other handle, and from every map's number (a number moves a little
   // too, and all the way off a handle of the focused map, which does not move)

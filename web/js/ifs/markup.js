@@ -41,7 +41,7 @@ export function renderMarkup(container) {
           <label class="ifs-check"><input type="checkbox" id="ifs-handles" checked> Show maps and handles</label>
           <label>Each map drawn as the image of
             <select id="ifs-frames">
-              <option value="auto">automatic (unit square unless it is small)</option>
+              <option value="auto">automatic</option>
               <option value="unit">the unit square</option>
               <option value="attractor">the attractor's bounding box</option>
             </select></label>

@@ -9,7 +9,7 @@
 // Keyboard (a map's parallelogram has focus): arrows move, + / − scale, [ / ] rotate, Shift = finer.
 // Handles are HANDLE_PX across with a HANDLE_HIT_PX hit area; layoutHandles keeps the hit areas of
 // different handles apart (a handle pushed off its corner gets a thin line to it) and off the numbers;
-// the focused map's handles are drawn on top and stay on their corners.
+// the focused map's handles are drawn on top and stay on their corners (while dragged, where they were grabbed).
 //
 //   const ov = createOverlay(svg, { onBegin(i), onChange(i, map), onEnd(i, changed) });
 //   ov.update(maps, view, colours, ref)   maps = [{a,b,c,d,e,f,p}], view = {xmin,xmax,ymin,ymax},
@@ -43,6 +43,7 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
   let drag = null;
   let focus = -1;                 // the map whose parallelogram has focus (or is dragged): its handles on top
   let lastLayout = [];
+  let pinned = null;              // during a drag: the dragged map's handles stay where they were grabbed
 
   const sx = (x) => ((x - view.xmin) / (view.xmax - view.xmin)) * W;
   const sy = (y) => ((view.ymax - y) / (view.ymax - view.ymin)) * H;
@@ -120,6 +121,8 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
     if (!target || ev.button !== 0) return;
     const i = Number(target.closest('g[data-i]').dataset.i);
     drag = { i, kind: target.dataset.kind, m0: { ...maps[i] }, p0: toWorld(ev.clientX, ev.clientY), id: ev.pointerId, changed: false };
+    const L = lastLayout[i];
+    pinned = L && L.ideal ? { ...Object.fromEntries(KINDS.map((k) => [k, [L[k][0] - L.ideal[k][0], L[k][1] - L.ideal[k][1]]])), knobEdge: L.knobEdge } : null;
     svg.setPointerCapture(ev.pointerId);
     svg.classList.add('dragging');
     if (groups[i]) groups[i].poly.focus({ preventScroll: true });   // keys (arrows, Ctrl+Z) act on this map next
@@ -137,6 +140,7 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
     if (!drag || ev.pointerId !== drag.id) return;
     const d = drag;
     drag = null;
+    pinned = null;
     svg.classList.remove('dragging');
     onEnd(d.i, d.changed);
   };
@@ -169,9 +173,9 @@ export function createOverlay(svg, { onBegin, onChange, onEnd }) {
     const P = maps.map((m) => corners(m, b).map(screen));
     const few = maps.length <= HANDLES_ALL_MAPS;
     // every map's handles while there are few maps; past HANDLES_ALL_MAPS only the focused map's
-    if (few) lastLayout = layoutHandles(P.map((q) => ({ P: q })), { width: W, height: H, focus });
+    if (few) lastLayout = layoutHandles(P.map((q) => ({ P: q })), { width: W, height: H, focus, pinned });
     else {
-      const one = focus >= 0 ? layoutHandles([{ P: P[focus] }], { width: W, height: H, focus: 0 })[0] : null;
+      const one = focus >= 0 ? layoutHandles([{ P: P[focus] }], { width: W, height: H, focus: 0, pinned })[0] : null;
       lastLayout = P.map((q, i) => (i === focus ? one : { ...layoutHandles([{ P: q }], { width: W, height: H })[0] }));
     }
     maps.forEach((m, i) => {

@@ -139,8 +139,9 @@ export function createRenderLoop(ctx) {
     const ref = ctx.referenceBox();
     ctx.overlay.update(model.maps.length ? model.maps : maps, fromCore(lab.view()), fromCore(core.ifsMapColours(Math.max(1, model.maps.length))), ref);
     const b = ref.box;
-    const note = ref.kind === 'unit' ? 'Now: the unit square [0, 1] × [0, 1].'
-      : `Now: the attractor's bounding box [${fmtNum(b.xmin)}, ${fmtNum(b.xmax)}] × [${fmtNum(b.ymin)}, ${fmtNum(b.ymax)}] (estimated when the IFS was loaded or re-framed).`;
+    const auto = ui.frames.value === 'auto';
+    const note = ref.kind === 'unit' ? `Now: the unit square [0, 1] × [0, 1]${auto ? ' (a fair frame of this attractor)' : ''}.`
+      : `Now: ${auto ? 'the unit square is small in this picture, so ' : ''}the attractor's bounding box [${fmtNum(b.xmin)}, ${fmtNum(b.xmax)}] × [${fmtNum(b.ymin)}, ${fmtNum(b.ymax)}] (estimated when the IFS was loaded or re-framed).`;
     if (ui.framesNote.textContent !== note) ui.framesNote.textContent = note;
   }
 
