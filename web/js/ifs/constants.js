@@ -18,3 +18,4 @@ export const AUTO_BOX_MIN_SHARE = 0.25;     // 'auto' frames: unit square while 
 export const BOX_POINTS = 20000;            // chaos-game points that estimate the attractor's box
 
 export const BOX_MIN_P = 0.01;             // …each map chosen with at least this share of the probabilities
+export const BOX_MAX_COORD = 1e6;          // …points beyond this ran away; under 9 in 10 usable: no box (unit square)

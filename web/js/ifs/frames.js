@@ -13,7 +13,7 @@
 //   chooseBox(choice, bbox)              { box, kind: 'unit' | 'attractor' } for 'auto' | 'unit' | 'attractor'
 //   layoutHandles(frames, opts)          screen positions of every map's handles and label (see below)
 import { HANDLE_HIT_PX, HANDLE_GAP_PX, HANDLE_INSET_PX, KNOB_OUT_PX, LABEL_CLEAR_PX, LAYOUT_ROUNDS,
-  AUTO_BOX_MIN_SHARE } from './constants.js';
+  AUTO_BOX_MIN_SHARE, BOX_MAX_COORD } from './constants.js';
 
 export const UNIT_BOX = Object.freeze({ xmin: 0, xmax: 1, ymin: 0, ymax: 1 });
 const add = (p, q) => [p[0] + q[0], p[1] + q[1]];
@@ -81,15 +81,15 @@ export function scaleMap(m0, s, box = UNIT_BOX) {
   return mapOf({ o: sub(c, mul(add(u, v), 0.5)), u, v }, box, m0);
 }
 
-// The bounding box of flat points (non-finite ones and ones beyond 1e6 are left out: a point that runs
-// away), or null when fewer than nine in ten are usable (there is no bounded attractor to frame). A box
+// The bounding box of flat points (non-finite ones and ones beyond BOX_MAX_COORD are left out: a point
+// that runs away), or null when fewer than nine in ten are usable (no bounded attractor to frame). A box
 // with no width or height (a line) is widened to a twentieth of its other side, so that it has an area;
 // the box is rounded outwards to round numbers (within a thousandth of the rounding step).
 export function attractorBox(points) {
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity, n = 0;
   for (let i = 0; i + 1 < points.length; i += 2) {
     const x = points[i], y = points[i + 1];
-    if (!Number.isFinite(x) || !Number.isFinite(y) || Math.abs(x) > 1e6 || Math.abs(y) > 1e6) continue;
+    if (!Number.isFinite(x) || !Number.isFinite(y) || Math.abs(x) > BOX_MAX_COORD || Math.abs(y) > BOX_MAX_COORD) continue;
     x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
     n += 1;
   }

@@ -11,7 +11,8 @@
 //   editor.js     the numeric table and the drag overlay (ctx.editor, ctx.overlay)
 //   io.js         library entries, .ifs import, .ifs and PNG export
 //   controls.js   algorithm, points, level, tone, undo/redo buttons and keys
-//   overlay.js    the SVG parallelograms and their handles (drag geometry)
+//   overlay.js    the SVG parallelograms and their handles
+//   frames.js     their geometry: maps as images of a reference box, drags, the handle layout (no DOM)
 //   busy.js       the busy bar with Cancel over the picture while heavy work runs on the worker (ctx.task)
 //   format.js     the lab's number formatting (one place); constants.js its fixed numbers
 // Here: the messages, handing the model to the core (applyModel), start-up and unmount.
