@@ -21,7 +21,7 @@ import { PREVIEW_POINTS } from './constants.js';
 // (kMax2dPieces in bindings_ifs.cpp): a level above it is refused at once, on the page.
 const SYNC_PIECES = 20000;
 const MAX_LEVEL_PIECES = 300000;
-import { fmtInt } from './format.js';
+import { fmtInt, fmtNum } from './format.js';
 
 export function createRenderLoop(ctx) {
   const { core, lab, pool, ui, model, state } = ctx;
@@ -236,7 +236,13 @@ export function createRenderLoop(ctx) {
     const good = model.good();
     const maps = good ? good.maps : [];
     ui.overlay.dataset.maps = String(model.maps.length);
-    ctx.overlay.update(model.maps.length ? model.maps : maps, fromCore(lab.view()), fromCore(core.ifsMapColours(Math.max(1, model.maps.length))));
+    const ref = ctx.referenceBox();
+    ctx.overlay.update(model.maps.length ? model.maps : maps, fromCore(lab.view()), fromCore(core.ifsMapColours(Math.max(1, model.maps.length))), ref);
+    const b = ref.box;
+    const auto = ui.frames.value === 'auto';
+    const note = ref.kind === 'unit' ? `Now: the unit square [0, 1] × [0, 1]${auto ? ' (a fair frame of this attractor)' : ''}.`
+      : `Now: ${auto ? 'the unit square is small in this picture, so ' : ''}the attractor's bounding box [${fmtNum(b.xmin)}, ${fmtNum(b.xmax)}] × [${fmtNum(b.ymin)}, ${fmtNum(b.ymax)}] (estimated when the IFS was loaded or re-framed).`;
+    if (ui.framesNote.textContent !== note) ui.framesNote.textContent = note;
   }
 
   // one preview frame (coalesced per animation frame) while dragging or typing
