@@ -1,4 +1,5 @@
-// views-a11y.spec.mjs — EVERY view of the lab, and representative states, at a phone width (390×844):
+// views-a11y.spec.mjs — EVERY view of the lab, and representative states, at a phone width (390×844),
+// and every view again at a laptop size (1300×1000), each saved as a screenshot (ARTIFACTS/views/):
 // no page is wider than its viewport (document.documentElement.scrollWidth <= innerWidth), and axe-core
 // (tests/e2e/node_modules/axe-core, pinned in package.json + package-lock.json) finds no violation.
 //   views:  home, every #fig= of the router, #ws=index, every step of every worksheet in
@@ -21,6 +22,7 @@ const require = createRequire(import.meta.url);
 const AXE_SOURCE = fs.readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
 const AXE_PATH = '__test-axe.min.js';
 const PHONE = { width: 390, height: 844 };
+const LAPTOP = { width: 1300, height: 1000 };
 
 const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d'];
 const worksheets = JSON.parse(fs.readFileSync(path.join(SITE, 'worksheets', 'index.json'), 'utf8'));
@@ -110,19 +112,23 @@ test('the checks can fail: a planted image without alt text and a too-wide box a
   assert.ok(problems.some((p) => p.startsWith('wider than the viewport')), problems.join('\n'));
 });
 
-test('every view at 390 px: no horizontal overflow, no axe-core violation', async () => {
-  await open('');
-  await checkView('home');
-  for (const f of FIGURES) { await open(`#fig=${f}`); await checkView(`#fig=${f}`); }
-  await open('#ws=index');
-  await checkView('#ws=index');
-  for (const w of wsList) {
-    for (let s = 1; s <= w.steps; s++) {
-      const hash = `#ws=${w.id}&step=${s}`;
-      await open(hash);
-      await checkView(hash);
-    }
+// Every view once: home, the figures, the worksheet list, every step of every worksheet. Each is checked
+// and saved as a screenshot (ARTIFACTS/views/<size>-<view>.png: the record of what a student sees at
+// both sizes, to look at after a run).
+async function everyView(size) {
+  const views = ['', '#ws=index', ...FIGURES.map((f) => `#fig=${f}`)];
+  for (const w of wsList) for (let s = 1; s <= w.steps; s++) views.push(`#ws=${w.id}&step=${s}`);
+  fs.mkdirSync(path.join(ARTIFACTS, 'views'), { recursive: true });
+  for (const hash of views) {
+    await open(hash);
+    await checkView(`${size}: ${hash || 'home'}`);
+    const name = `${size}-${(hash || 'home').replace(/[^a-z0-9]+/gi, '_').replace(/^_/, '')}.png`;
+    await page.screenshot({ path: path.join(ARTIFACTS, 'views', name), fullPage: true });
   }
+}
+
+test('every view at 390 px: no horizontal overflow, no axe-core violation', async () => {
+  await everyView('phone');
   // embed mode: no site chrome
   await open('#ws=composition&step=1', '?embed=1');
   await checkView('?embed=1#ws=composition&step=1');
@@ -176,6 +182,13 @@ test('representative states at 390 px: wrong answer, hints and solution, solved,
   await checkView('#ws=composition&step=99 (message)');
   await open('#ws=no-such-sheet');
   await checkView('#ws=no-such-sheet');
+  assert.deepEqual(errors, [], 'no console or page errors');
+});
+
+test('every view at 1300×1000: no horizontal overflow, no axe-core violation', async () => {
+  await page.setViewportSize(LAPTOP);
+  await everyView('laptop');
+  await page.setViewportSize(PHONE);
   assert.deepEqual(errors, [], 'no console or page errors');
 });
 

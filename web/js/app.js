@@ -53,8 +53,26 @@ function showMessage(text) {
   message.hidden = !text;
 }
 
+// One view is mounted at a time: a link followed while a view is still mounting (its files, its
+// worksheet still loading) waits for that mount to end, then the newest hash is mounted — two mounts
+// never write into the view at once, and what is shown is what the address says.
+let routing = false, routeAgain = false;
 async function route() {
   window.transformlabReady = false;
+  if (routing) { routeAgain = true; return; }
+  routing = true;
+  try {
+    do {
+      routeAgain = false;
+      await mountHash();
+    } while (routeAgain);
+  } finally {
+    routing = false;
+  }
+  window.transformlabReady = true;
+}
+
+async function mountHash() {
   const routedHash = location.hash;  // views may rewrite the hash (replaceState) once mounted
   // hash-params.js decodes the link: bad values are left out (the view uses its default) and each
   // problem is said here, naming the parameter and what is used instead
@@ -82,7 +100,6 @@ async function route() {
     showMessage(`This view could not be shown: ${err && err.message ? err.message : err}`);
   }
   window.transformlabRoutedHash = routedHash;  // which hash the mounted view was mounted for
-  window.transformlabReady = true;
 }
 
 // A figure page: in embed mode its "Link to this figure" opens the full lab in a new tab; otherwise it
