@@ -14,13 +14,13 @@
 // window.ifsLabStats = { fps, lastFrameMs, previewPoints, pictureThread ('page' | 'worker': where the last
 // deterministic picture was drawn) } (read by the browser tests and bench.html).
 import { fromCore } from '../core-json.js';
+import { ifsLimits } from '../ifs-library.js';
 import { PREVIEW_POINTS } from './constants.js';
 
 // A level of at most this many pieces is drawn on the page thread (a few milliseconds); a larger one, and
-// every adaptive picture, on the worker with the busy bar. MAX_LEVEL_PIECES is the core's cap
-// (kMax2dPieces in bindings_ifs.cpp): a level above it is refused at once, on the page.
+// every adaptive picture, on the worker with the busy bar. A level above the core's cap (ifsLimits'
+// max_2d_pieces) is refused at once, on the page.
 const SYNC_PIECES = 20000;
-const MAX_LEVEL_PIECES = 300000;
 import { fmtInt, fmtNum } from './format.js';
 
 export function createRenderLoop(ctx) {
@@ -82,7 +82,7 @@ export function createRenderLoop(ctx) {
   // more than SYNC_PIECES pieces (a level over the core's cap is refused at once, on the page).
   function offThread(req) {
     if (!ctx.rasterTask || !ctx.rasterTask.available) return false;
-    return req.algo === 'adaptive' || (req.pieces > SYNC_PIECES && req.pieces <= MAX_LEVEL_PIECES);
+    return req.algo === 'adaptive' || (req.pieces > SYNC_PIECES && req.pieces <= ifsLimits(core).max_2d_pieces);
   }
   // The core's answer (picture_json or a failure) becomes the status and the messages; on a failure the
   // previous picture stays.
