@@ -14,6 +14,8 @@ const FIGURES = {
   classify: './classify.js',
   ifs: './ifs/index.js',
   ifs3d: './ifs3d.js',
+  frame: './frame.js',
+  interpret: './interpret.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

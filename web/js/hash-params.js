@@ -38,6 +38,8 @@ export const FIGURE_PARAMS = Object.freeze({
   classify: ['m'],
   ifs: ['entry'],
   ifs3d: ['entry'],
+  frame: ['m', 'mark', 'hide'],
+  interpret: ['seq', 'at', 'reading', 'blind'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

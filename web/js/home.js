@@ -9,6 +9,8 @@ export function mount(container) {
         <li><a href="#fig=compose"><strong>Compose</strong> — why T·S ≠ S·T</a></li>
         <li><a href="#fig=invert"><strong>Invert</strong> — M and M⁻¹, and what collapses when det = 0</a></li>
         <li><a href="#fig=classify"><strong>Classify</strong> — rigid ⊂ similarity ⊂ affine ⊂ projective</a></li>
+        <li><a href="#fig=frame"><strong>Frame</strong> — the columns of a matrix as a frame's axes and origin</a></li>
+        <li><a href="#fig=interpret"><strong>Two readings</strong> — transform the object, or transform the frame</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>
         <li><a href="#ws=index"><strong>Worksheets</strong> — checked exercises that name your mistake</a></li>

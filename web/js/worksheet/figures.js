@@ -11,4 +11,6 @@ export const STEP_FIGURES = {
   ifs: at('../ifs.js'),
   'ifs-target': at('../ifs.js'),
   ifs3d: at('../ifs3d.js'),
+  frame: at('../frame.js'),
+  interpret: at('../interpret.js'),
 };
