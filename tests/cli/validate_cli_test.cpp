@@ -27,7 +27,7 @@ TEST(ValidateCli, ShippedWorksheetsPassByDefault) {
     auto r = run_cli({"validate"}, kSrc);  // default: worksheets/ from the repository root
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_NE(r.out.find("8 worksheet file(s) valid"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("9 worksheet file(s) valid"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("ok  worksheets/composition.json"), std::string::npos) << r.out;
 }
 

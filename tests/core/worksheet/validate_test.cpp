@@ -22,7 +22,7 @@ using namespace tl::ws::test;
 
 TEST(Worksheet, ShippedWorksheetsAreValid) {
     auto files = shipped();
-    EXPECT_EQ(files.size(), 8u);
+    EXPECT_EQ(files.size(), 9u);
     std::set<std::string> ids;
     std::set<std::string> kinds;
     for (const auto& f : files) {
@@ -50,7 +50,7 @@ TEST(Worksheet, ShippedWorksheetsAreValid) {
         }
     }
     for (const char* id : {"what-is-a-transformation", "classes", "homogeneous", "composition", "four-points", "inverses",
-                           "rotate-about-point", "ifs"})
+                           "rotate-about-point", "ifs", "frames"})
         EXPECT_TRUE(ids.count(id)) << id;
     for (const char* k : {"explore", "matrix", "expression", "point", "choice", "manipulate", "ifs"})
         EXPECT_TRUE(kinds.count(k)) << "no shipped step of kind " << k;
