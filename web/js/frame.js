@@ -301,7 +301,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         { x: world.x, y: world.y, text: `(${fmt(a)}, ${fmt(b)}) in the frame = ${formatPoint(world)}`, color: HUE.p, anchor: 'ne' },
         { x: ox, y: oy, text: `o ${formatPoint({ x: ox, y: oy })}`, color: HUE.o, anchor: 'sw' },
       ];
-    }, { view, fit: true });
+    }, { view, fit: true, listUnplaced: true });
     placeHandles();
   }
 

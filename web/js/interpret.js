@@ -183,7 +183,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       }
       drawLetter(p, P, { fill: `${hue}30`, stroke: hue, width: 2, dashed: false, letter: `${hue}cc` });
       return labels;
-    }, { view, fit: true });
+    }, { view, fit: true, avoid: [mapPoints(core, P, UNIT_SQUARE).flat()] });
   }
   const fmtCol = (P, c) => `${formatPoint({ x: P[c], y: P[3 + c] }).slice(1, -1)}`;
 
