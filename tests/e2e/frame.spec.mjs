@@ -146,7 +146,7 @@ labTest('worksheet frames: writing u, v, o as rows is named; the columns are cor
   lab.expectNoErrors();
 });
 
-labTest('worksheet frames: the world-to-frame step refuses inv(…)', '#ws=frames&step=4&seed=1', async ({ page, lab }) => {
+labTest('worksheet frames: the world-to-frame step refuses inv(…), names F itself, takes F⁻¹', '#ws=frames&step=4&seed=1', async ({ page, lab }) => {
   await page.getByRole('heading', { name: /From world back to frame/ }).waitFor();
   await page.getByLabel('a transform expression', { exact: true }).check();
   const expr = page.getByLabel('Your answer as a transform expression');
@@ -154,5 +154,13 @@ labTest('worksheet frames: the world-to-frame step refuses inv(…)', '#ws=frame
   await press(page, 'button', 'Check');
   const text = await waitText(feedback(page), /inv/);
   assert.doesNotMatch(text, /Correct/);
+  // F itself is named as not inverted; F⁻¹ = [√2 0 −√2; 0.5 −0.5 0; 0 0 1] (A⁻¹ and −A⁻¹·o) is right
+  await page.getByLabel('the matrix (cells)', { exact: true }).check();
+  await typeMatrix(page, [['sqrt(2)/2', 0, 1], ['sqrt(2)/2', -2, 1], [0, 0, 1]]);
+  await press(page, 'button', 'Check');
+  assert.match(await waitText(feedback(page), /Not yet/), /invers/i);
+  await typeMatrix(page, [['sqrt(2)', 0, '-sqrt(2)'], [0.5, -0.5, 0], [0, 0, 1]]);
+  await press(page, 'button', 'Check');
+  await waitText(feedback(page), /Correct/);
   lab.expectNoErrors();
 });
