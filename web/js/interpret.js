@@ -211,7 +211,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     line(`M⁻¹ undoes M's factors in reverse order: M⁻¹ = ${show(SEQUENCES.inverse.text.join(' '))}, and M⁻¹·M ${says(MinvM)}: M⁻¹·M = `, MinvM, 'rel-minv');
     line(`The lecture's second line N = ${show(SEQUENCES.second.text.join(' '))} undoes each factor of M in the same order. As a product it is not M⁻¹: N·M ${says(NM)}, N·M = `, NM, 'rel-nm');
     line(`N undoes M's factors done as steps in the order they are written (T(−1,−1) first), which is the product W = ${show(WRITTEN_ORDER)}: N·W ${says(NW)}, N·W = `, NW, 'rel-nw');
-    box.append(el('p', 'interpret-rel-note', 'So the lecture\'s two lines pair up as: the object moved by T(−1,−1), then S(0.5), R(45), T(1,1) on fixed axes (the written order) — and the frame moved by N read left to right: at every step that frame is the inverse of the object\'s motion so far, so the object\'s coordinates in the moved frame are the moved object\'s coordinates.'));
+    box.append(el('p', 'interpret-rel-note', 'So the lecture\'s two lines pair up as: the object moved by T(−1,−1), then S(0.5), R(45), T(1,1) on fixed axes (the written order) — and the frame moved by N read left to right while the object stays where it is in the world: at every step that frame is the inverse of the object\'s motion so far, so the object\'s coordinates in the moved frame are the moved object\'s coordinates.'));
   }
 
   const slider = $('.interpret-slider');
