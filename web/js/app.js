@@ -14,6 +14,9 @@ const FIGURES = {
   classify: './classify.js',
   ifs: './ifs/index.js',
   ifs3d: './ifs3d.js',
+  linearity: './linearity.js',
+  reflect: './reflect.js',
+  vectors: './vectors.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

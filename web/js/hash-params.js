@@ -38,6 +38,9 @@ export const FIGURE_PARAMS = Object.freeze({
   classify: ['m'],
   ifs: ['entry'],
   ifs3d: ['entry'],
+  linearity: ['m', 'p', 'q', 'a', 'mode'],
+  reflect: ['across', 'angle', 'p'],
+  vectors: ['a', 'at', 'b', 'bt', 'op', 'k'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

@@ -8,6 +8,9 @@ export function mount(container) {
       <ul class="home-cards">
         <li><a href="#fig=compose"><strong>Compose</strong> — why T·S ≠ S·T</a></li>
         <li><a href="#fig=invert"><strong>Invert</strong> — M and M⁻¹, and what collapses when det = 0</a></li>
+        <li><a href="#fig=linearity"><strong>Linearity</strong> — L(p + q) = L(p) + L(q), and why translation fails</a></li>
+        <li><a href="#fig=reflect"><strong>Reflect</strong> — mirrors across the axes and a line: det &lt; 0</a></li>
+        <li><a href="#fig=vectors"><strong>Points and vectors</strong> — w = 1 and w = 0, and what a sum is</a></li>
         <li><a href="#fig=classify"><strong>Classify</strong> — rigid ⊂ similarity ⊂ affine ⊂ projective</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>

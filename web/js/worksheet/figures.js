@@ -11,4 +11,7 @@ export const STEP_FIGURES = {
   ifs: at('../ifs.js'),
   'ifs-target': at('../ifs.js'),
   ifs3d: at('../ifs3d.js'),
+  linearity: at('../linearity.js'),
+  reflect: at('../reflect.js'),
+  vectors: at('../vectors.js'),
 };
