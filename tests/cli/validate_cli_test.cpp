@@ -27,7 +27,12 @@ TEST(ValidateCli, ShippedWorksheetsPassByDefault) {
     auto r = run_cli({"validate"}, kSrc);  // default: worksheets/ from the repository root
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_NE(r.out.find("8 worksheet file(s) valid"), std::string::npos) << r.out;
+    // every worksheet file of the folder (index.json is the list, not a worksheet) is counted as valid
+    std::size_t sheets = 0;
+    for (const auto& e : fs::directory_iterator(kSrc + "/worksheets"))
+        if (e.path().extension() == ".json" && e.path().filename() != "index.json") ++sheets;
+    EXPECT_GE(sheets, 11u);
+    EXPECT_NE(r.out.find(std::to_string(sheets) + " worksheet file(s) valid"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("ok  worksheets/composition.json"), std::string::npos) << r.out;
 }
 
