@@ -10,7 +10,9 @@
 //   const pts = createDragPoints(plot, core, fieldsBox, [{ id, name, value: [x, y], color }], onChange)
 //   pts.get(id) -> [x, y]      pts.set(id, [x, y])  (no onChange)      pts.place()  (after each draw)
 //   pts.destroy()
-// onChange(id, [x, y]) is called after every move; the figure redraws and calls pts.place().
+// onChange(id, [x, y]) is called after every move; the figure redraws and calls pts.place(). While a
+// drag lasts, pts.dragging() is true: the figure keeps its view (a view refitted under the pointer would
+// run away from it) and refits when the drag ends (onChange is called once more then).
 import { evalNumber } from './core.js';
 import { formatCoordinate } from './display.js';
 
@@ -30,6 +32,7 @@ export function createDragPoints(plot, core, fieldsBox, specs, onChange) {
   layer.className = 'dp-layer';
   plot.element.append(layer);
   const state = new Map();
+  let active = 0;   // handles being dragged
 
   for (const s of specs) {
     const handle = document.createElement('button');
@@ -89,6 +92,7 @@ export function createDragPoints(plot, core, fieldsBox, specs, onChange) {
     handle.addEventListener('pointerdown', (e) => {
       if (!plot.gl) return;
       dragging = true;
+      active += 1;
       handle.setPointerCapture(e.pointerId);
       handle.focus();
       e.preventDefault();
@@ -101,7 +105,12 @@ export function createDragPoints(plot, core, fieldsBox, specs, onChange) {
       const snap = (v) => (e.shiftKey ? v : Math.round(v / DRAG_LIMITS.SNAP) * DRAG_LIMITS.SNAP);
       move([snap(w.x), snap(w.y)]);
     });
-    const end = () => { dragging = false; };
+    const end = () => {
+      if (!dragging) return;
+      dragging = false;
+      active -= 1;
+      onChange(s.id, st.value.slice());   // the figure refits its view
+    };
     handle.addEventListener('pointerup', end);
     handle.addEventListener('pointercancel', end);
 
@@ -146,6 +155,7 @@ export function createDragPoints(plot, core, fieldsBox, specs, onChange) {
     get: (id) => state.get(id).value.slice(),
     set(id, v) { const st = state.get(id); st.value = v.map((c) => clean(clamp(c))); st.describe(); },
     place,
+    dragging: () => active > 0,
     handles: () => [...state.values()].map((st) => st.handle),
     destroy() { layer.remove(); for (const st of state.values()) st.input.parentElement.remove(); },
   };

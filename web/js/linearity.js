@@ -149,6 +149,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   });
 
   let last = null;
+  let view1 = null, view2 = null;   // view1 is kept while a point is dragged
   function legend(box, items) {
     box.replaceChildren();
     for (const [color, text, ring] of items) {
@@ -181,7 +182,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     $('.lin-after-title').textContent = `Their images under L = ${expr}`;
     $('.deeplink').href = `#fig=linearity&m=${encodeURIComponent(expr)}&p=${p.join(',')}&q=${q.join(',')}&a=${encodeURIComponent(formatNumber(a))}`;
 
-    const view1 = fitBounds([p, q, sum, ap], { pad: 0.18, minSize: 3 });
+    if (!pts.dragging() || !view1) view1 = fitBounds([p, q, sum, ap], { pad: 0.18, minSize: 3 });
     before.canvas.setAttribute('aria-label', `p = ${pt(p)}, q = ${pt(q)}, p + q = ${pt(sum)}, a·p = ${pt(ap)} as arrows from the origin`);
     before.draw((g) => {
       g.setBackground('#ffffff');
@@ -205,7 +206,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     const shown = [Lp, Lq, Lsum, sumL, Lap, aLp, [0, 0]].filter(Boolean);
     const o = img(core, M, [0, 0]);
     if (o) shown.push(o);
-    const view2 = fitBounds(shown, { pad: 0.18, minSize: 3 });
+    view2 = fitBounds(shown, { pad: 0.18, minSize: 3 });   // (the images refit while p, q are dragged)
     after.canvas.setAttribute('aria-label', `Under L: L(p + q) = ${pt(Lsum)} and L(p) + L(q) = ${pt(sumL)} (${okSum ? 'the same point' : 'two different points'}); L(a·p) = ${pt(Lap)}, a·L(p) = ${pt(aLp)}`);
     after.draw((g) => {
       g.setBackground('#ffffff');

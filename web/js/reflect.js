@@ -113,6 +113,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   });
 
   let last = null;
+  let view = null;   // kept while p is dragged
   function update() {
     const expr = ACROSS[across].expr(angle);
     const M = evalTransform(core, expr).matrix;
@@ -140,7 +141,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       arc.push(ARC.cx + ARC.r * Math.cos(t), ARC.cy + ARC.r * Math.sin(t));
     }
     const mappedArc = mapPoints(core, M, arc);
-    const view = fitBounds([...mapPoints(core, M, UNIT_SQUARE), [1, 1], [-1, -1], p, pq], { pad: 0.2, minSize: 4 });
+    if (!pts.dragging() || !view) view = fitBounds([...mapPoints(core, M, UNIT_SQUARE), [1, 1], [-1, -1], p, pq], { pad: 0.2, minSize: 4 });
     plot.canvas.setAttribute('aria-label', `The letter F and its mirror image across ${ACROSS[across].words}; p = ${pt(p)} and p′ = ${pt(pq)}; det = ${formatNumber(cls.det)}`);
     plot.draw((g) => {
       g.setBackground('#ffffff');

@@ -132,6 +132,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   });
 
   let last = null;
+  let view = null;   // kept while a point is dragged
   function update() {
     const [ax, ay] = pts.get('a'), [bx, by] = pts.get('b');
     const aw = W_OF[types.a], bw = W_OF[types.b];
@@ -165,7 +166,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     last = { a: A, b: B, op, result: r, kind };
     $('.deeplink').href = `#fig=vectors&a=${ax},${ay}&at=${types.a}&b=${bx},${by}&bt=${types.b}&op=${op}&k=${encodeURIComponent(formatNumber(k))}`;
 
-    const view = fitBounds([[ax, ay], [bx, by], [ax + bx, ay + by], [ax - bx, ay - by]].filter(([x, y]) => Math.abs(x) < 1e9 && Math.abs(y) < 1e9), { pad: 0.18, minSize: 4 });
+    if (!pts.dragging() || !view) view = fitBounds([[ax, ay], [bx, by], [ax + bx, ay + by], [ax - bx, ay - by]].filter(([x, y]) => Math.abs(x) < 1e9 && Math.abs(y) < 1e9), { pad: 0.18, minSize: 4 });
     plot.canvas.setAttribute('aria-label', `a = ${h3(A)} and b = ${h3(B)}; a ${sign} b = ${h3(r)}, ${kind === 'undefined' ? 'not a valid operation' : `a ${kind}`}`);
     plot.draw((g) => {
       g.setBackground('#ffffff');
