@@ -127,7 +127,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     last = { expr, det: cls.det, reflection: cls.reflection, p, image: pq, matrix: M };
     root.dataset.det = formatNumber(cls.det);
     $('.ref-title').textContent = `Across ${across === 'line' ? `the line at θ = ${formatNumber(angle)}°` : ACROSS[across].words}: ${expr}`;
-    $('.ref-math').innerHTML = matrixToMathML(M, { label: expr.replace(/\(.*/, '') === 'Rl' ? 'M' : expr });
+    $('.ref-math').innerHTML = matrixToMathML(M, { label: 'M' });   // (a label 'Ry' would read as R·y)
     $('.ref-det').textContent = `det = ${formatNumber(cls.det)}${cls.det < 0 ? ' < 0' : ''}`;
     $('.ref-orient').textContent = cls.reflection
       ? 'Orientation is reversed: the counter-clockwise turn arrow comes out clockwise, F reads backwards.'
