@@ -156,3 +156,19 @@ figTest('worksheet: T(p) + T(q) — the image of the sum is diagnosed as such', 
   await waitText(feedback(page), /Correct/);
   lab.expectNoErrors();
 });
+
+figTest('in a worksheet step the handles keep their look and sit on their points; arrow keys work there', '#ws=linearity&step=1', async ({ page, lab }) => {
+  const handle = page.getByRole('button', { name: /^p at \(1, 0\.5\)/ });
+  await handle.waitFor();
+  const look = await handle.evaluate((b) => { const s = getComputedStyle(b); return { r: s.borderTopLeftRadius, w: s.width, bg: s.backgroundColor }; });
+  assert.equal(look.r, '50%');
+  assert.equal(look.w, '22px');
+  assert.notEqual(look.bg, 'rgb(255, 255, 255)');
+  const box = await handle.boundingBox();
+  const at = await worldToPage(page, '.ws-figure .lin-before canvas', 1, 0.5);
+  assert.ok(Math.abs(box.x + box.width / 2 - at.x) < 2 && Math.abs(box.y + box.height / 2 - at.y) < 2, 'the handle is centred on p');
+  await handle.focus();
+  await page.keyboard.press('ArrowLeft');
+  await waitText(page.locator('.ws-figure .lin-sum'), /L\(p \+ q\) = L\(1\.25, 2\)/);
+  lab.expectNoErrors();
+});
