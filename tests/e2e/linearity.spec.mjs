@@ -172,3 +172,14 @@ figTest('in a worksheet step the handles keep their look and sit on their points
   await waitText(page.locator('.ws-figure .lin-sum'), /L\(p \+ q\) = L\(1\.25, 2\)/);
   lab.expectNoErrors();
 });
+
+figTest('after the window is resized the handles are back on their points', '#fig=linearity', async ({ page, lab }) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(400);
+  for (const [name, x, y] of [['p', 1, 0.5], ['q', 0.5, 1.5]]) {
+    const box = await page.getByRole('button', { name: new RegExp(`^${name} at`) }).boundingBox();
+    const at = await worldToPage(page, BEFORE, x, y);
+    assert.ok(Math.abs(box.x + box.width / 2 - at.x) < 2 && Math.abs(box.y + box.height / 2 - at.y) < 2, `${name} is on its point`);
+  }
+  lab.expectNoErrors();
+});

@@ -239,7 +239,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     legend($('.lin-legend-after'), [[C.p, 'L(p)'], [C.q, 'L(q)'], [C.sum, 'L(p + q) (dot)'], [C.gap, 'L(p) + L(q) (ring)', true], [C.ap, 'L(a·p) (dot), a·L(p) (ring)']]);
   }
 
-  const ro = new ResizeObserver(() => pts.place());
+  // after the plot has redrawn for the new size (its own observer, made first, redraws in the same frame)
+  const ro = new ResizeObserver(() => requestAnimationFrame(() => pts.place()));
   ro.observe(before.canvas);
   update();
   return {

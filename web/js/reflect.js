@@ -169,7 +169,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }, { view, fit: true });
     pts.place();
   }
-  const ro = new ResizeObserver(() => pts.place());
+  // after the plot has redrawn for the new size (its own observer, made first, redraws in the same frame)
+  const ro = new ResizeObserver(() => requestAnimationFrame(() => pts.place()));
   ro.observe(plot.canvas);
   update();
   return {
