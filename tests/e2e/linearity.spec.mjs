@@ -183,3 +183,12 @@ figTest('after the window is resized the handles are back on their points', '#fi
   }
   lab.expectNoErrors();
 });
+
+figTest('a projective L that sends p + q to infinity says so, without NaN or undefined', '#fig=linearity&m=' + encodeURIComponent('[1 0 0; 0 1 0; 1 0 -1.5]'), async ({ page, lab }) => {
+  // p + q = (1.5, 2): w′ = 1.5 − 1.5 = 0
+  const sum = await page.locator('.lin-sum').innerText();
+  assert.match(sum, /L\(p \+ q\) = L\(1\.5, 2\) = a point at infinity/);
+  assert.match(await page.locator('.lin-verdict').innerText(), /not linear/);
+  assert.doesNotMatch(await page.locator('.figure-linearity').innerText(), /NaN|Infinity|undefined/);
+  lab.expectNoErrors();
+});

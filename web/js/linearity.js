@@ -45,7 +45,8 @@ function comb(core, u, v, s, t) {
   return r.ok ? [r.x, r.y] : null;
 }
 const img = (core, M, [x, y]) => { const r = applyPoint(core, M, x, y); return r.ok && !r.atInfinity ? [r.x, r.y] : null; };
-const pt = (v) => (v ? `(${fmt(v[0])}, ${fmt(v[1])})` : 'undefined');
+// (a projective L can send a point to infinity: img() is then null)
+const pt = (v) => (v ? `(${fmt(v[0])}, ${fmt(v[1])})` : 'a point at infinity');
 const same = (a, b) => a && b && Math.abs(a[0] - b[0]) < 1e-6 * (1 + Math.abs(a[0])) && Math.abs(a[1] - b[1]) < 1e-6 * (1 + Math.abs(a[1]));
 
 export function mount(container, { core, params = new URLSearchParams() } = {}) {
