@@ -16,6 +16,9 @@ const FIGURES = {
   ifs3d: './ifs3d.js',
   frame: './frame.js',
   interpret: './interpret.js',
+  linearity: './linearity.js',
+  reflect: './reflect.js',
+  vectors: './vectors.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

@@ -40,6 +40,9 @@ export const FIGURE_PARAMS = Object.freeze({
   ifs3d: ['entry'],
   frame: ['m', 'mark', 'hide'],
   interpret: ['seq', 'at', 'reading', 'blind'],
+  linearity: ['m', 'p', 'q', 'a', 'mode'],
+  reflect: ['across', 'angle', 'p'],
+  vectors: ['a', 'at', 'b', 'bt', 'op', 'k'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

@@ -13,4 +13,7 @@ export const STEP_FIGURES = {
   ifs3d: at('../ifs3d.js'),
   frame: at('../frame.js'),
   interpret: at('../interpret.js'),
+  linearity: at('../linearity.js'),
+  reflect: at('../reflect.js'),
+  vectors: at('../vectors.js'),
 };
