@@ -235,7 +235,7 @@ for (const viewport of [PHONE, LAPTOP]) {
 }
 
 const svd = (page) => page.locator('.decomp dt', { hasText: 'SVD' }).locator('xpath=following-sibling::dd[1]').innerText();
-figTest('Classify: the SVD of a pure rotation says "a rotation: no stretch"; a uniform scale and a general map as before', '#fig=classify&m=R(30)',
+figTest('Classify: the SVD of a pure rotation says "a rotation: no stretch"; a uniform scale and a general map as before', '#fig=classify&m=R(30)&decomp=svd',
   async ({ page }) => {
     assert.equal(await svd(page), 'a rotation by 30°: no stretch (both singular values are 1)');
     const expr = page.getByLabel('M from an expression');

@@ -4,11 +4,12 @@
 //
 // Deep link / mount params (URLSearchParams):
 //   #fig=classify&m=R(30) S(2)       the expression for M (default R(30) S(2,1))
+//   decomp=svd|polar|eigen            open the decompositions figure (decompose-figure.js) in that mode
 // mount(container, { core, params }) -> { unmount(), editor }
 import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
 import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, circlePoints, mapPoints, fmt } from './plot.js';
-import { evalTransform, classify, decompose } from './core.js';
+import { evalTransform, classify } from './core.js';
 
 const DEFAULT_M = 'R(30) S(2,1)';
 const PRESETS = [
@@ -51,20 +52,7 @@ const CHAIN = ['identity', 'rigid', 'similarity', 'affine', 'projective'];
 // The picture's text size in SVG units, and the least CSS px it may render at.
 const NESTED_FONT = 14, NESTED_MIN_PX = 12;
 
-// The SVD in words. Equal singular values leave its two rotations arbitrary (R(15°)·diag(1, 1)·R(15°) is
-// just R(30°)), so then it says what the map is: a turn (or a reflection) and a uniform scale, or none.
-function svdWords(d, c) {
-  const s = d.sigma1;
-  if (!(Math.abs(d.sigma1 - d.sigma2) <= 1e-9 * Math.max(1, Math.abs(s))) || !(s > 0)) {
-    return `R(${fmt(d.svdAlphaDeg)}°) · diag(${fmt(d.sigma1)}, ${fmt(d.sigma2)}) · R(${fmt(d.svdBetaDeg)}°)`;
-  }
-  const still = Math.abs(d.rotationDeg) < 1e-9;
-  const turn = c.reflection ? 'a reflection' : still ? 'no turn' : `a rotation by ${fmt(d.rotationDeg)}°`;
-  if (Math.abs(s - 1) < 1e-9) return still && !c.reflection ? 'the identity: no turn, no stretch' : `${turn}: no stretch (both singular values are 1)`;
-  return `${turn} and a uniform scale by ${fmt(s)}: no direction is stretched more than another`;
-}
-
-export function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { core, params = new URLSearchParams() } = {}) {
   const root = document.createElement('section');
   root.className = 'figure figure-classify';
   root.setAttribute('aria-labelledby', 'classify-title');
@@ -99,12 +87,14 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
             <figcaption><h2>Where M falls</h2></figcaption>
             ${SVG}
           </figure>
-          <section class="readout"><h2>Decomposition of the linear part</h2><dl class="decomp"></dl></section>
+          <section class="readout decomp-panel"><h2>Decomposition of the linear part</h2>
+            <button type="button" class="decomp-open" aria-expanded="false">Show the decompositions step by step</button></section>
         </div>
       </div>
     </div>`;
   container.appendChild(root);
   const el = (s) => root.querySelector(s);
+  let decomp = null;   // the decompositions figure, once opened
 
   const editor = createMatrixEditor(el('.slot-m'), {
     core, name: 'M', title: 'M', value: evalTransform(core, DEFAULT_M).matrix, onChange: update,
@@ -186,24 +176,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }
     highlight(c);
 
-    const d = decompose(core, M);
-    const dl = el('.decomp');
-    dl.replaceChildren();
-    const rows = c.kind === 'projective'
-      ? [['Note', 'the bottom row is not (0 0 1): the decomposition below is of the upper-left 2×2 only.']]
-      : [];
-    if (!d.ok) rows.push(['Decompositions', d.error]);  // e.g. entries too large: the core's message, never ∞
-    else rows.push(
-      ['Rotation · scale · shear', `R(${fmt(d.thetaDeg)}°) · [${fmt(d.scaleX)} ${fmt(d.shear)}; 0 ${fmt(d.scaleY)}]`],
-      ['SVD', svdWords(d, c)],
-      ['Polar', `rotation ${fmt(d.rotationDeg)}°${c.reflection ? ' with a reflection' : ''} × symmetric stretch`],
-      ['Eigenvalues', d.eigenReal ? `${fmt(d.eigenvalues[0])}, ${fmt(d.eigenvalues[1])}` : 'complex (a turn: no real eigenvector)'],
-    );
-    for (const [k, v] of rows) {
-      const dt = document.createElement('dt'); dt.textContent = k;
-      const dd = document.createElement('dd'); dd.textContent = v;
-      dl.append(dt, dd);
-    }
+    if (decomp) decomp.update(M, c);
 
     const circle = circlePoints(0.5, 0.5, 0.5, 72);
     const view = fitBounds([...mapPoints(core, IDENTITY, UNIT_SQUARE), ...mapPoints(core, M, UNIT_SQUARE),
@@ -222,6 +195,17 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }, { view, fit: true });
   }
 
+  // the decompositions (SVD, polar, eigen) are a figure of their own, fetched when asked for
+  const open = el('.decomp-open');
+  async function openDecomp(mode) {
+    open.hidden = true;
+    open.setAttribute('aria-expanded', 'true');
+    const m = await import('./decompose-figure.js');
+    decomp = m.mountDecomposition(el('.decomp-panel'), { core, mode });
+    update();
+  }
+  open.addEventListener('click', () => openDecomp());
   update();
-  return { editor, unmount() { nestedObserver.disconnect(); plot.destroy(); root.remove(); } };
+  if (params.has('decomp')) await openDecomp(params.get('decomp'));
+  return { editor, unmount() { nestedObserver.disconnect(); plot.destroy(); if (decomp) decomp.destroy(); root.remove(); } };
 }

@@ -6,6 +6,7 @@
 //   #fig=compose&first=S(2,2)&then=T(3,1)     expressions for the two editors (defaults: the lecture's S and T)
 //   point=x,y                                  the marked point (default 1,1: the square's corner; each
 //                                              coordinate within ±HASH_LIMITS.POINT_MAX_ABS, hash-params.js)
+//   chain=R(45);T(1,0);S(2)                    open the chain editor (compose-chain.js) with these factors
 // mount(container, { core, params }) -> { unmount(), editors: { first, then }, swap() }
 import { createMatrixEditor } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
@@ -37,7 +38,7 @@ function panelHtml(k) {
         </figure>`;
 }
 
-export function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { core, params = new URLSearchParams() } = {}) {
   // a bad point= is said by the router (hash-params.js decodes the link) and left out: the default is used
   const decoded = params.has('point') ? decodePoint(params.get('point')) : null;
   const point = decoded && decoded.ok ? decoded.value : [...COMPOSE_DEFAULT_POINT];
@@ -56,6 +57,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         <div class="swap-row">
           <button type="button" class="swap-button">⇅ Swap order</button>
           <p class="order-words" aria-live="polite"></p>
+          <button type="button" class="order-preset">R(45)·T(1,0) vs T(1,0)·R(45)</button>
+          <button type="button" class="chain-open">Add a third factor…</button>
         </div>
         <div class="slot slot-then"></div>
         <p class="hint">Cells take numbers or arithmetic: <code>1/2</code>, <code>sqrt(2)/2</code>, <code>cos(45)</code>
@@ -195,10 +198,22 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   }
   root.querySelector('.swap-button').addEventListener('click', swap);
 
+  // CS184's order example, R(45)·T(1,0) beside T(1,0)·R(45); more than two factors: the chain editor
+  // (compose-chain.js), fetched when asked for
+  root.querySelector('.order-preset').onclick = () => { first.setExpression('T(1,0)', { silent: true }); then.setExpression('R(45)'); };
+  let chain = null;
+  const openChain = async (text) => {
+    chain = (await import('./compose-chain.js')).mountChain(root, { core, text, point, link,
+      factors: ['R(90)', exprOrLiteral(then), exprOrLiteral(first)], onClose: () => { chain = null; update(); } });
+  };
+  root.querySelector('.chain-open').onclick = () => openChain();
+
   update();
+  if (params.has('chain')) await openChain(params.get('chain'));
   return {
     editors: { first, then },
     swap,
-    unmount() { panels.forEach((p) => p.plot.destroy()); root.remove(); },
+    chain: () => chain,
+    unmount() { if (chain) chain.destroy(); panels.forEach((p) => p.plot.destroy()); root.remove(); },
   };
 }

@@ -19,6 +19,7 @@ export const HASH_LIMITS = Object.freeze({
   MAX_VALUE_CHARS: 1000,    // a longer parameter value is left out (the view's default is used)
   MAX_SHOWN_CHARS: 40,      // a value is quoted in a message up to this many characters
   POINT_MAX_ABS: 1000,      // compose's point=x,y: each coordinate within ±this
+  CHAIN_MAX_FACTORS: 8,     // compose's chain=: at most this many factors (more: the link's chain is left out)
 });
 
 export const HASH_ERR = Object.freeze({
@@ -33,14 +34,15 @@ export const HASH_ERR = Object.freeze({
 
 // The figures and the parameters each reads (besides `fig`). A worksheet reads ws, step, seed.
 export const FIGURE_PARAMS = Object.freeze({
-  compose: ['first', 'then', 'point'],
+  compose: ['first', 'then', 'point', 'chain'],
   invert: ['m'],
-  classify: ['m'],
+  classify: ['m', 'decomp'],
   ifs: ['entry'],
   ifs3d: ['entry'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
+export const DECOMP_MODES = Object.freeze(['svd', 'polar', 'eigen']);
 
 export function shown(v) {
   const s = String(v);
@@ -59,6 +61,22 @@ export function decodePoint(text) {
     return { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: `is outside the plane the figure shows: each coordinate must be between −${lim} and ${lim}` } };
   }
   return { ok: true, value: p.map((x) => (x === 0 ? 0 : x)) };  // no -0
+}
+
+// chain=F1;F2;…: the factors as written (leftmost first), split at semicolons outside brackets (a matrix
+// literal is one factor); each factor is checked by the core when shown -> { ok, value } | { ok, error }.
+export function decodeChain(text) {
+  const out = [''];
+  let depth = 0;
+  for (const ch of String(text)) {
+    depth += (ch === '(' || ch === '[') - (ch === ')' || ch === ']');
+    if (depth < 0) break;
+    if (ch === ';' && !depth) out.push(''); else out[out.length - 1] += ch;
+  }
+  const n = out.length, max = HASH_LIMITS.CHAIN_MAX_FACTORS, empty = out.findIndex((f) => !f.trim()) + 1;
+  const message = depth ? 'has unbalanced brackets' : empty ? `has no factor at position ${empty} (write R(45);T(1,0))`
+    : n > max ? `has ${n} factors, more than ${max}` : '';
+  return message ? { ok: false, error: { code: HASH_ERR.BAD_VALUE, message } } : { ok: true, value: out.map((f) => f.trim()) };
 }
 
 function splitPairs(raw) {
@@ -129,6 +147,12 @@ export function decodeHash(hash) {
             message: `The link's point=${shown(v)} ${p.error.message}; the point ${formatPoint({ x: COMPOSE_DEFAULT_POINT[0], y: COMPOSE_DEFAULT_POINT[1] })} is used instead.` });
           continue;
         }
+      }
+      const check = k === 'chain' ? decodeChain(v).error
+        : k === 'decomp' && !DECOMP_MODES.includes(v) && { code: HASH_ERR.BAD_VALUE, message: `is not one of ${DECOMP_MODES}` };
+      if (check) {
+        problems.push({ code: check.code, param: k, value: shown(v), message: `The link's ${k}=${shown(v)} ${check.message}; it was ignored.` });
+        continue;
       }
       params.push([k, v]);
     }

@@ -4,6 +4,7 @@
 //
 // Deep link / mount params (URLSearchParams):
 //   #fig=invert&m=R(30)          the expression for M (default T(2,1) R(30) S(1.5,1))
+// A singular M is shown by invert-singular.js, fetched the first time it is needed.
 // mount(container, { core, params }) -> { unmount(), editor }
 import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
@@ -21,7 +22,7 @@ const PRESETS = [
   ['S(0)', 'scale by 0 (singular)'],
   ['[1 0 0; 0 1 0; 0.3 0.2 1]', 'projective'],
 ];
-const BLUE = '#2457c5', GREEN = '#1b7f3b', RED = '#b3261e';
+const BLUE = '#2457c5', GREEN = '#1b7f3b';
 
 // The unit square (fill, outline) with the letter F inside it (filled with `letter`), all mapped by M.
 function drawShape(p, M, { fill, stroke, width, dashed, letter }) {
@@ -29,7 +30,7 @@ function drawShape(p, M, { fill, stroke, width, dashed, letter }) {
   for (const piece of LETTER_F) p.addPolygon(M, piece, letter, '', 0, false);
 }
 
-export function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { core, params = new URLSearchParams() } = {}) {
   const root = document.createElement('section');
   root.className = 'figure figure-invert';
   root.setAttribute('aria-labelledby', 'invert-title');
@@ -78,6 +79,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
   const fwd = createPlot(root.querySelector('.panel-forward .plot-slot'), core, { label: '', className: 'plot-invert' });
   const back = createPlot(root.querySelector('.panel-back .plot-slot'), core, { label: '', className: 'plot-invert' });
   const el = (s) => root.querySelector(s);
+  let singularView = null;
+  const loadSingular = () => import('./invert-singular.js').then((m) => { singularView = m; });
   const backMsg = document.createElement('div');
   backMsg.className = 'plot-message';
   backMsg.hidden = true;
@@ -134,43 +137,10 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         labels.push({ x: 1, y: 1, text: '(1, 1)', anchor: 'nw', color: GREEN });
         return labels;
       }, { view, fit: true });
-    } else {
-      const r = cls.rank;  // the core's numerical rank (the same rule that refused the inverse)
-      const what = r <= 1
-        ? 'M sends the whole plane to a single point: the square collapses to a point.'
-        : 'M squashes the whole plane onto a line: the square collapses to a segment.';
-      el('.math-inv').innerHTML = '<p><strong>M⁻¹ does not exist.</strong></p>';
-      el('.check-line').textContent = '';
-      singular.hidden = false;
-      singular.innerHTML = '';
-      const s1 = document.createElement('p');
-      s1.className = 'sentence';   // the core's message as it is; CSS capitalizes its first letter
-      const strong = document.createElement('strong');
-      strong.textContent = inv.error;
-      s1.append(strong);
-      const s2 = document.createElement('p');
-      s2.textContent = `${what} Different points land on the same image, so no matrix can send each one back.`;
-      singular.append(s1, s2);
-      el('.back-title').textContent = 'M⁻¹ does not exist';
-      el('.map-back').textContent = 'What collapses:';
-      el('.back-caption').innerHTML = `<span class="swatch sw-orig"></span> the original <span class="swatch" style="border-color:${RED};background:${RED}33"></span> everything it collapses to (drawn thick)`;
-      backMsg.hidden = false;
-      backMsg.textContent = `det M = 0: ${what}`;
-      const view = fitBounds(fwdPts, { minSize: 3 });
-      drawForward(M, corner, view);
-      back.canvas.setAttribute('aria-label', `M is singular. ${what}`);
-      back.draw((p) => {
-        p.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
-        p.addAxes('#3b4350', 1.25);
-        drawShape(p, IDENTITY, { fill: '#5c667522', stroke: '#5c6675', width: 1.5, dashed: true, letter: '#5c667566' });
-        // the collapsed image: the four corners' images joined (a segment), or one point
-        const pts = mapPoints(core, M, UNIT_SQUARE);
-        if (pts.length >= 2) p.addPolyline(IDENTITY, pts.flat(), RED, 4, false, true);
-        for (const [x, y] of pts) p.addPoint(x, y, RED, 5);
-        const labels = [];
-        if (!corner.atInfinity) labels.push({ x: corner.x, y: corner.y, text: `(1, 1) ↦ ${fmtPoint(corner)}`, anchor: 'ne', color: RED });
-        return labels;
-      }, { view, fit: true });
+    } else if (singularView) {
+      singularView.show({ core, el, M, inv, cls, corner, view: fitBounds(fwdPts, { minSize: 3 }), back, backMsg, drawForward, drawShape });
+    } else {   // the singular case's words and picture are fetched the first time they are needed
+      loadSingular().then(update);
     }
     el('.deeplink').href = `#fig=invert&m=${encodeURIComponent(editor.getExpression() || literal(M))}`;
   }
@@ -199,6 +169,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }, { view, fit: true });
   }
 
+  if (!invert(core, editor.getMatrix()).ok) await loadSingular();
   update();
   return { editor, unmount() { fwd.destroy(); back.destroy(); root.remove(); } };
 }
