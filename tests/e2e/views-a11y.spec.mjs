@@ -25,6 +25,8 @@ const PHONE = { width: 390, height: 844 };
 const LAPTOP = { width: 1300, height: 1000 };
 
 const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d'];
+// figure states with parts of their own: the chain of factors, the decompositions, a singular M
+const FIGURE_STATES = ['#fig=compose&chain=R(45);T(1,0);S(2,1)', '#fig=classify&m=R(45)%20S(1,2)%20R(-45)&decomp=svd', '#fig=invert&m=S(0,1)'];
 const worksheets = JSON.parse(fs.readFileSync(path.join(SITE, 'worksheets', 'index.json'), 'utf8'));
 const wsList = (Array.isArray(worksheets) ? worksheets : worksheets.worksheets).map((w) => {
   const doc = JSON.parse(fs.readFileSync(path.join(SITE, 'worksheets', w.file), 'utf8'));
@@ -116,7 +118,7 @@ test('the checks can fail: a planted image without alt text and a too-wide box a
 // and saved as a screenshot (ARTIFACTS/views/<size>-<view>.png: the record of what a student sees at
 // both sizes, to look at after a run).
 async function everyView(size) {
-  const views = ['', '#ws=index', ...FIGURES.map((f) => `#fig=${f}`)];
+  const views = ['', '#ws=index', ...FIGURES.map((f) => `#fig=${f}`), ...FIGURE_STATES];
   for (const w of wsList) for (let s = 1; s <= w.steps; s++) views.push(`#ws=${w.id}&step=${s}`);
   fs.mkdirSync(path.join(ARTIFACTS, 'views'), { recursive: true });
   for (const hash of views) {

@@ -148,6 +148,7 @@ export function mountChain(composeRoot, { core, text, factors = [], point = [1, 
       li.style.setProperty('--hue', HUES[k % HUES.length]);
       const label = names.slice(0, k + 1).reverse().join('·');
       li.innerHTML = matrixToMathML(Pk, { label: `P${k + 1} = ${label}` });
+      li.tabIndex = 0;   // a wide product scrolls sideways on a phone: the keyboard can scroll it too
       const t = document.createElement('p');
       t.className = 'chain-image';
       t.textContent = `after ${names[k]}: p ↦ ${fmtPoint(q)}`;

@@ -213,7 +213,6 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   return {
     editors: { first, then },
     swap,
-    chain: () => chain,
     unmount() { if (chain) chain.destroy(); panels.forEach((p) => p.plot.destroy()); root.remove(); },
   };
 }

@@ -16,6 +16,9 @@ import { DECOMP_MODES } from './hash-params.js';
 const HUE = ['#5c6675', '#7a4fc0', '#d0612a', '#2457c5'];
 const TITLES = { svd: 'SVD', polar: 'Polar', eigen: 'Eigenvectors' };
 const SAME = 1e-9;   // relative: equal singular values, a zero angle (the readings in words)
+// The marked point's typed angle, in degrees: within ±this (a larger or non-finite one is refused, the
+// field is marked invalid and the last good angle stays).
+export const ANGLE_MAX_ABS = 3600;
 
 // A 2x2 [a, b, c, d] as the 3x3 linear map; the linear part of a 3x3 (m22 divided out, as the core does).
 const lift = ([a, b, c, d]) => [a, b, 0, c, d, 0, 0, 0, 1];
@@ -79,7 +82,7 @@ export function mountDecomposition(container, { core, mode = 'svd' } = {}) {
   stepInput.addEventListener('input', draw);
   angleInput.addEventListener('input', () => {
     const v = Number(angleInput.value);
-    if (angleInput.value.trim() !== '' && Number.isFinite(v)) { angle = v; angleInput.removeAttribute('aria-invalid'); draw(); }
+    if (angleInput.value.trim() !== '' && Math.abs(v) <= ANGLE_MAX_ABS) { angle = v; angleInput.removeAttribute('aria-invalid'); draw(); }
     else angleInput.setAttribute('aria-invalid', 'true');   // the last good angle stays
   });
 

@@ -9,6 +9,8 @@ export function mount(container) {
         <li><a href="#fig=compose"><strong>Compose</strong> — why T·S ≠ S·T</a></li>
         <li><a href="#fig=invert"><strong>Invert</strong> — M and M⁻¹, and what collapses when det = 0</a></li>
         <li><a href="#fig=classify"><strong>Classify</strong> — rigid ⊂ similarity ⊂ affine ⊂ projective</a></li>
+        <li><a href="#fig=compose&amp;chain=R(45);T(1,0);S(2,1)"><strong>Chain</strong> — more than two factors, the running product right to left</a></li>
+        <li><a href="#fig=classify&amp;m=R(45)%20S(1,2)%20R(-45)&amp;decomp=svd"><strong>Decompositions</strong> — SVD, polar and eigenvectors on the unit circle</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>
         <li><a href="#ws=index"><strong>Worksheets</strong> — checked exercises that name your mistake</a></li>
