@@ -6,6 +6,7 @@
 // decomp= deep links and their bad case; the module is fetched only when asked for.
 import assert from 'node:assert/strict';
 import { figTest as labTest, stats } from './figures_util.mjs';
+import { waitText, feedback, press } from './worksheet-util.mjs';
 
 const num = (s) => Number(s.replace('−', '-'));
 // the last "(x, y)" of a line ("after diag(2, 1): (1.73, 0.5)" -> [1.73, 0.5])
@@ -139,5 +140,47 @@ labTest('a bad decomp= is named and ignored: Classify shows with the panel close
   assert.match(await page.locator('#route-message').innerText(), /decomp=lu is not one of svd,polar,eigen/);
   assert.equal(await page.locator('.decomp-figure').count(), 0);
   assert.equal(await page.getByRole('button', { name: 'Show the decompositions step by step' }).isVisible(), true);
+  lab.expectNoErrors();
+});
+
+// The worksheet's steps (worksheets/decompositions.json, variant 1: the lecture's R(45)·S(1,2)·R(−45)).
+async function typeExpression(page, text) {
+  const box = page.getByLabel('Your answer as a transform expression');
+  await box.focus();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(text);
+  await page.keyboard.press('Enter');
+}
+
+labTest('worksheet: inverting through the SVD refuses inv(), names the left-to-right mistake, takes R(45) S(1,1/2) R(-45)', '#ws=decompositions&step=6', async ({ page, lab }) => {
+  await page.getByRole('heading', { name: /Step 6 of 6/ }).waitFor();
+  await typeExpression(page, 'inv(R(45) S(1,2) R(-45))');
+  await waitText(feedback(page), /inverse yourself/);
+  await typeExpression(page, 'R(-45) S(1,1/2) R(45)');   // the factors reversed but the order of reading wrong
+  await waitText(feedback(page), /order|first/i);
+  await typeExpression(page, 'R(45) S(1,1/2) R(-45)');
+  await waitText(feedback(page), /Correct/);
+  lab.expectNoErrors();
+});
+
+labTest('worksheet: the lecture\'s matrix reads as a scale by 2 along the 135° direction; (−1, 1) goes to (−2, 2)', '#ws=decompositions&step=3', async ({ page, lab }) => {
+  await page.getByRole('heading', { name: /Step 3 of 6/ }).waitFor();
+  await page.getByLabel('x′', { exact: true }).fill('-1');
+  await page.getByLabel('y′', { exact: true }).fill('1');
+  await press(page, 'button', 'Check');
+  await waitText(feedback(page), /left to right|R\(−45\)/);
+  await page.getByLabel('x′', { exact: true }).fill('-2');
+  await page.getByLabel('y′', { exact: true }).fill('2');
+  await press(page, 'button', 'Check');
+  await waitText(feedback(page), /Correct/);
+  // the reading in words
+  await press(page, 'button', /Next step/);
+  await page.getByRole('heading', { name: /Step 4 of 6/ }).waitFor();
+  await press(page, 'radio', /a scale by 2 along the 45° direction$/, 'Space');
+  await press(page, 'button', 'Check');
+  await waitText(feedback(page), /keeps its length/);
+  await press(page, 'radio', /a scale by 2 along the 135° direction, and by 1 along the 45° direction/, 'Space');
+  await press(page, 'button', 'Check');
+  await waitText(feedback(page), /Correct/);
   lab.expectNoErrors();
 });
