@@ -13,6 +13,9 @@ import { labTest, SITE } from './harness.mjs';
 // the bindings and renderers with -Os (they marshal; the hot loops stay -O3 in tlcore_hot) brought it
 // back to 311 KiB. The budget catches growth nobody decided on: raise it only with the reason here.
 const BUDGET = 320 * 1024;
+// Parts of those figures fetched only when asked for (a third factor, the decompositions panel, a
+// singular M): none of them is in the figures' first download.
+const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js'];
 
 // The wasm and JS files a fresh page fetched for `hash` (site-relative paths).
 async function loadedFiles(lab, hash) {
@@ -45,6 +48,7 @@ labTest('the wasm + JS of the 2D figures stays under 320 KiB gzipped', '', async
   const files = [...figures];
   assert.ok(files.includes('transformlab.wasm'), `the module was fetched: ${files.join(', ')}`);
   assert.ok(files.some((f) => f.endsWith('compose.js')), `the figure modules were fetched: ${files.join(', ')}`);
+  for (const lazy of LAZY) assert.ok(!files.some((f) => f.endsWith(lazy)), `${lazy} is fetched only when needed: ${files.join(', ')}`);
   const t = gzipTotal(files);
   console.log(`2D figures: ${files.length} files, ${kib(t.raw)} raw, ${kib(t.gz)} gzipped (budget ${kib(BUDGET)})`);
   assert.ok(t.gz < BUDGET, `${kib(t.gz)} gzipped is over the ${kib(BUDGET)} budget: ${files.join(', ')}`);
