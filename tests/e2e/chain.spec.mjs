@@ -116,3 +116,12 @@ labTest('a chain= factor the core refuses is named in its row; the others still 
   assert.equal(await page.getByRole('button', { name: 'Add a factor' }).isEnabled(), true);
   lab.expectNoErrors();
 });
+
+labTest('a double click on "Add a third factor…" opens one chain, not two', '#fig=compose', async ({ page, lab }) => {
+  await page.getByRole('button', { name: 'Add a third factor…' }).dblclick();
+  await page.locator('.compose-chain').first().waitFor();
+  await page.waitForTimeout(300);
+  assert.equal(await page.locator('.compose-chain').count(), 1);
+  assert.equal(await page.locator('.plot-chain').count(), 1);
+  lab.expectNoErrors();
+});

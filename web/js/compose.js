@@ -202,10 +202,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   // (compose-chain.js), fetched when asked for
   root.querySelector('.order-preset').onclick = () => { first.setExpression('T(1,0)', { silent: true }); then.setExpression('R(45)'); };
   let chain = null;
-  const openChain = async (text) => {
-    chain = (await import('./compose-chain.js')).mountChain(root, { core, text, point, link,
-      factors: ['R(90)', exprOrLiteral(then), exprOrLiteral(first)], onClose: () => { chain = null; update(); } });
-  };
+  const openChain = (text) => chain || (chain = import('./compose-chain.js').then((m) => (chain = m.mountChain(root, { core, text, point,
+    link, factors: ['R(90)', exprOrLiteral(then), exprOrLiteral(first)], onClose: () => { chain = null; update(); } }))));
   root.querySelector('.chain-open').onclick = () => openChain();
 
   update();
@@ -213,6 +211,6 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   return {
     editors: { first, then },
     swap,
-    unmount() { if (chain) chain.destroy(); panels.forEach((p) => p.plot.destroy()); root.remove(); },
+    unmount() { if (chain && chain.destroy) chain.destroy(); panels.forEach((p) => p.plot.destroy()); root.remove(); },
   };
 }
