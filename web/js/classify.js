@@ -8,7 +8,7 @@
 // mount(container, { core, params }) -> { unmount(), editor }
 import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, circlePoints, mapPoints, fmt } from './plot.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, circlePoints, mapPoints } from './plot.js';
 import { evalTransform, classify } from './core.js';
 
 const DEFAULT_M = 'R(30) S(2,1)';
