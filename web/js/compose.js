@@ -198,8 +198,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   }
   root.querySelector('.swap-button').addEventListener('click', swap);
 
-  // CS184's order example, R(45)·T(1,0) beside T(1,0)·R(45); more than two factors: the chain editor
-  // (compose-chain.js), fetched when asked for
+  // CS184's order example, R(45)·T(1,0) beside T(1,0)·R(45); the chain editor, fetched when asked for
   root.querySelector('.order-preset').onclick = () => { first.setExpression('T(1,0)', { silent: true }); then.setExpression('R(45)'); };
   let chain = null;
   const openChain = (text) => chain || (chain = import('./compose-chain.js').then((m) => (chain = m.mountChain(root, { core, text, point,
