@@ -57,8 +57,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
         <div class="swap-row">
           <button type="button" class="swap-button">⇅ Swap order</button>
           <p class="order-words" aria-live="polite"></p>
-          <button type="button" class="order-preset">R(45)·T(1,0) vs T(1,0)·R(45)</button>
-          <button type="button" class="chain-open">Add a third factor…</button>
+          <button type="button" class="preset order-preset">R(45)·T(1,0) vs T(1,0)·R(45)</button>
+          <button type="button" class="preset chain-open">Add a third factor…</button>
         </div>
         <div class="slot slot-then"></div>
         <p class="hint">Cells take numbers or arithmetic: <code>1/2</code>, <code>sqrt(2)/2</code>, <code>cos(45)</code>
