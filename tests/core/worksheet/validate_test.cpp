@@ -22,7 +22,7 @@ using namespace tl::ws::test;
 
 TEST(Worksheet, ShippedWorksheetsAreValid) {
     auto files = shipped();
-    EXPECT_GE(files.size(), 12u);  // IndexListsEveryWorksheet checks the list itself
+    EXPECT_GE(files.size(), 13u);  // IndexListsEveryWorksheet checks the list itself
     std::set<std::string> ids;
     std::set<std::string> kinds;
     for (const auto& f : files) {
@@ -50,7 +50,7 @@ TEST(Worksheet, ShippedWorksheetsAreValid) {
         }
     }
     for (const char* id : {"what-is-a-transformation", "classes", "homogeneous", "composition", "four-points", "inverses",
-                           "rotate-about-point", "ifs", "frames", "linearity", "reflections", "points-vectors"})
+                           "rotate-about-point", "ifs", "frames", "linearity", "reflections", "points-vectors", "decompositions"})
         EXPECT_TRUE(ids.count(id)) << id;
     for (const char* k : {"explore", "matrix", "expression", "point", "choice", "manipulate", "ifs"})
         EXPECT_TRUE(kinds.count(k)) << "no shipped step of kind " << k;
