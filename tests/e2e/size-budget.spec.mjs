@@ -12,10 +12,12 @@ import { labTest, SITE } from './harness.mjs';
 // paths after a lost WebGL context, the trap guard, the deep-link decoder took it to 319 KiB; compiling
 // the bindings and renderers with -Os (they marshal; the hot loops stay -O3 in tlcore_hot) brought it
 // back to 311 KiB. The budget catches growth nobody decided on: raise it only with the reason here.
+// 320.1 KiB after the chain editor, the decompositions figure and five new figures' deep-link parameters;
+// fetching core-recovery.js only when a trap happens brought it to 318.3 KiB.
 const BUDGET = 320 * 1024;
 // Parts of those figures fetched only when asked for (a third factor, the decompositions panel, a
-// singular M): none of them is in the figures' first download.
-const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js'];
+// singular M, the recovery after a trap in the core): none of them is in the figures' first download.
+const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js', 'core-recovery.js'];
 
 // The wasm and JS files a fresh page fetched for `hash` (site-relative paths).
 async function loadedFiles(lab, hash) {

@@ -1,24 +1,11 @@
-// core-recovery.js — after a trap in the wasm core (see wasm.js, which calls recoverFromTrap once per
-// dead instance): note location.hash and the view's field values, load a fresh module, mount the view
+// core-recovery.js — after a trap in the wasm core (see wasm.js, which fetches this module and calls
+// recoverFromTrap once per dead instance: it is not part of the first download): note location.hash and the view's field values, load a fresh module, mount the view
 // again, put the values back (an input event each), show NOTICE. Errors are told apart by type only.
 // A second trap within REPEAT_MS re-shows the view plain (no loop). Tests read transformlabCoreRestarts.
 export const NOTICE = 'The lab’s core stopped on an internal error and was restarted; your inputs are kept.';
 export const NOTICE_REPEAT = 'The lab’s core stopped again on an internal error and was restarted; this view was ' +
   'shown afresh, without your last inputs.';
 const REPEAT_MS = 5000;
-
-// A call into an instance discarded after a trap.
-export class CoreStoppedError extends Error {
-  constructor() {
-    super('the lab’s core was restarted after an internal error; this object belonged to the old one');
-    this.name = 'CoreStoppedError';
-  }
-}
-
-// An error from a call into the core after which the instance cannot be trusted.
-export function isCoreTrap(err) {
-  return err instanceof WebAssembly.RuntimeError || err instanceof RangeError;
-}
 
 let running = null;     // the recovery in progress (one at a time)
 let pending = null;     // the restart of an instance that trapped while `running`: run right after it

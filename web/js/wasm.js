@@ -1,10 +1,22 @@
 // wasm.js — loads the C++ core (transformlab.mjs + .wasm) once; every figure awaits the same module.
 // The module is handed out behind a guard (Proxy) over its functions and the objects its classes make:
-// a call that throws a trap (isCoreTrap) marks the instance dead and core-recovery.js loads a fresh one
+// a call that throws a trap (isCoreTrap) marks the instance dead and core-recovery.js (fetched then) loads a fresh one
 // and re-shows the view; the error still reaches the caller. Later calls into the dead instance throw
 // CoreStoppedError, except delete()/destroy() of its objects, which do nothing (clean unmounting).
 import createTransformlab from '../transformlab.mjs';
-import { CoreStoppedError, isCoreTrap, recoverFromTrap } from './core-recovery.js';
+
+// A call into an instance discarded after a trap.
+export class CoreStoppedError extends Error {
+  constructor() {
+    super('the lab’s core was restarted after an internal error; this object belonged to the old one');
+    this.name = 'CoreStoppedError';
+  }
+}
+
+// An error from a call into the core after which the instance cannot be trusted.
+export function isCoreTrap(err) {
+  return err instanceof WebAssembly.RuntimeError || err instanceof RangeError;
+}
 
 let modulePromise = null;
 
@@ -16,7 +28,8 @@ function guard(raw) {
     if (!state.dead && isCoreTrap(err)) {
       state.dead = true;
       modulePromise = null;   // nobody gets this instance any more
-      recoverFromTrap(err, loadCore);
+      // the recovery (snapshot, fresh module, view mounted again) is fetched only when a trap happens
+      import('./core-recovery.js').then((m) => m.recoverFromTrap(err, loadCore));
     }
     return err;
   };
