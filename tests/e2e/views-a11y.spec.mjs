@@ -24,7 +24,7 @@ const AXE_PATH = '__test-axe.min.js';
 const PHONE = { width: 390, height: 844 };
 const LAPTOP = { width: 1300, height: 1000 };
 
-const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d'];
+const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d', 'solve'];
 const worksheets = JSON.parse(fs.readFileSync(path.join(SITE, 'worksheets', 'index.json'), 'utf8'));
 const wsList = (Array.isArray(worksheets) ? worksheets : worksheets.worksheets).map((w) => {
   const doc = JSON.parse(fs.readFileSync(path.join(SITE, 'worksheets', w.file), 'utf8'));

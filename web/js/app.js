@@ -14,6 +14,7 @@ const FIGURES = {
   classify: './classify.js',
   ifs: './ifs/index.js',
   ifs3d: './ifs3d.js',
+  solve: './solve.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

@@ -38,6 +38,7 @@ export const FIGURE_PARAMS = Object.freeze({
   classify: ['m'],
   ifs: ['entry'],
   ifs3d: ['entry'],
+  solve: ['mode', 'from', 'to', 'mark'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

@@ -9,6 +9,7 @@ export function mount(container) {
         <li><a href="#fig=compose"><strong>Compose</strong> — why T·S ≠ S·T</a></li>
         <li><a href="#fig=invert"><strong>Invert</strong> — M and M⁻¹, and what collapses when det = 0</a></li>
         <li><a href="#fig=classify"><strong>Classify</strong> — rigid ⊂ similarity ⊂ affine ⊂ projective</a></li>
+        <li><a href="#fig=solve"><strong>Solve</strong> — the matrix that maps 3 or 4 points to their images</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>
         <li><a href="#ws=index"><strong>Worksheets</strong> — checked exercises that name your mistake</a></li>

@@ -11,4 +11,5 @@ export const STEP_FIGURES = {
   ifs: at('../ifs.js'),
   'ifs-target': at('../ifs.js'),
   ifs3d: at('../ifs3d.js'),
+  solve: at('../solve.js'),
 };
