@@ -98,7 +98,7 @@ const meet = (a, b) => a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top
 const distToRect = ([x, y], r) => Math.hypot(Math.max(r.left - x, 0, x - r.right), Math.max(r.top - y, 0, y - r.bottom));
 const nums = (s) => s.replace(/−/g, '-').match(/-?\d+(\.\d+)?/g).map(Number);
 
-for (const ws of ['what-is-a-transformation', 'homogeneous', 'four-points', 'rotate-about-point']) {
+for (const ws of ['what-is-a-transformation', 'homogeneous', 'rotate-about-point']) {   // four-points step 1 uses the Solve figure (solve.spec.mjs)
   for (const viewport of [PHONE, LAPTOP]) {
     figTest(`${ws} step 1 at ${viewport.width} px: corner labels apart, off the square before and after, each beside its own corner`, `#ws=${ws}`,
       async ({ page, lab }) => {

@@ -6,6 +6,7 @@
 #include "display.hpp"
 
 #include "expr.hpp"
+#include "worksheet/mistakes.hpp"
 #include "worksheet/reference.hpp"
 #include "worksheet/render.hpp"
 
@@ -89,10 +90,15 @@ json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
             products_of(*ref);
             if (ref->how == Reference::Solve) {
                 const std::size_t n = ref->solve_from.size();
+                // The system the student writes: a … f when the step wants an affine map (3 pairs, or 4 pairs
+                // whose map is affine: the fourth pair is then one more check of the same six unknowns),
+                // a … h with i = 1 only for a projective step.
+                const bool affine_system = n == 3 || (!step.projective && is_affine(ref->matrix));
+                out["system"] = affine_system ? "affine" : "projective";
                 for (std::size_t k = 0; k < n; ++k) {
                     const std::string X = display_decimals(ref->solve_from[k].x), Y = display_decimals(ref->solve_from[k].y);
                     const std::string U = display_decimals(ref->solve_to[k].x), V = display_decimals(ref->solve_to[k].y);
-                    if (n == 3) {
+                    if (affine_system) {
                         out["equations"].push_back("a\xC2\xB7" + X + " + b\xC2\xB7" + Y + " + c = " + U);
                         out["equations"].push_back("d\xC2\xB7" + X + " + e\xC2\xB7" + Y + " + f = " + V);
                     } else {

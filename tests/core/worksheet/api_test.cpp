@@ -71,6 +71,14 @@ bool deliberately_changed(const json& g, const json& now, bool inverse_step) {
     return g["answer"].contains("expression") && (rule == "numbers" || rule == "forbid" || rule == "allow");
 }
 
+// ---- four-points: re-recorded lines (worksheets/four-points.json) ---------------------------------------
+// Step 1 (index 0, "Four points, one map") was an explore step whose prompt said "drag … so that only one
+// corner moves" over a figure without handles; it is now a manipulate step answered with the Solve figure
+// (move p3' onto the goal). Its 12 explore lines (answer {}, attempts 0 and 2, variants 1..6) were replaced
+// by 24, 4 a variant, recorded from the new step: the figure's reference matrix (correct), twice it (correct: the step is
+// projective), and the untouched figure (the identity) at 0 and 2 attempts. No other four-points line changed.
+constexpr int kFourPointsStep1Added = 24 - 12;
+
 TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
     const std::string dir = std::string(TL_SOURCE_DIR) + "/worksheets/";
     std::ifstream golden(std::string(TL_SOURCE_DIR) + "/tests/data/golden/verdicts.jsonl");
@@ -104,7 +112,7 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
                               << "\n  expected: " << g["verdict"].dump() << "\n  got:      " << got.dump();
         }
     }
-    EXPECT_EQ(n, 3140);
+    EXPECT_EQ(n, 3140 + kFourPointsStep1Added);
     // 171 = 25 mistake messages on inverse steps that quote the reference (now written with primitives),
     // two negated directions (now the opposite direction), the expression answers the new answer policies refuse (ref-expr, listed-expr and bad-expr on
     // the "write the matrix" and "invert" steps) plus the wrong-form answers now no longer counted as

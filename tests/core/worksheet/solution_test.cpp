@@ -46,3 +46,27 @@ TEST(Solution, PointStepShowsTheMultiplication) {
 }
 
 // ---- bad input never crashes, never NaN ---------------------------------------------------------------
+
+// A solve step whose map is affine lists the affine system (a … f, 2 equations a pair) even when it gives
+// 4 pairs (four-points step 2: the square onto a rectangle); only a projective step lists a … h.
+TEST(Solution, AffineSolveWithFourPairsListsTheAffineSystem) {
+    json step = {{"kind", "matrix"}, {"title", "m"}, {"prompt", "p"},
+                 {"answer", {{"solve", {{"from", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {"to", {{1, 2}, {3, 2}, {3, 5}, {1, 5}}}}}}}};
+    json s = solution(one_step(step), 1, 0);
+    ASSERT_TRUE(s["ok"].get<bool>()) << s.dump();
+    EXPECT_EQ(s["system"], "affine");
+    ASSERT_EQ(s["equations"].size(), 8u);
+    for (const auto& e : s["equations"]) EXPECT_EQ(e.get<std::string>().find("g\xC2\xB7"), std::string::npos) << e;
+    EXPECT_EQ(s["equations"][2], "a\xC2\xB7" "1 + b\xC2\xB7" "0 + c = 3");
+    // the same points in a projective step: the 8-unknown system
+    step["projective"] = true;
+    json p = solution(one_step(step), 1, 0);
+    EXPECT_EQ(p["system"], "projective");
+    EXPECT_NE(p["equations"][2].get<std::string>().find("(g\xC2\xB7" "1 + h\xC2\xB7" "0 + 1)"), std::string::npos) << p["equations"][2];
+    // the shipped worksheet's step 2 (lecture variant): the affine system
+    Loaded l = load_worksheet(slurp(kShipped / "four-points.json"));
+    ASSERT_TRUE(l.ok());
+    json box = solution(l.ws, 1, 1);
+    EXPECT_EQ(box["system"], "affine");
+    EXPECT_EQ(box["equations"][0], "a\xC2\xB7" "0 + b\xC2\xB7" "0 + c = 1");
+}
