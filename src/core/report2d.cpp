@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "expr.hpp"
-#include "solve_degeneracy.hpp"
 
 namespace tl {
 
@@ -244,13 +243,7 @@ std::string solve(const std::string& pairs) {
         pp.push_back(PointPair{Vec2(q[0], q[1]), Vec2(q[2], q[3])});
     }
     auto r = solve_pairs(pp);
-    if (r) return solve_report(pp, *r).dump();
-    json e = error_json(r.err());
-    // which points, for the figure to name and mark them (never read from the message)
-    if (r.code() == Errc::Degenerate)
-        if (auto d = find_degeneracy(pp))
-            e["degenerate"] = {{"set", d->image ? "image" : "source"}, {"kind", degeneracy_kind_name(d->kind)}, {"points", d->points}};
-    return e.dump();
+    return r ? solve_report(pp, *r).dump() : error_json(r.err()).dump();
 }
 
 }  // namespace api2d

@@ -57,8 +57,7 @@ std::string invert(const std::string& matrix);               // transform_report
 std::string apply(const std::string& matrix, double x, double y, double w);  // image_report
 std::string classify(const std::string& matrix);             // classify_report
 std::string decompose(const std::string& matrix);            // decomposition_report
-std::string solve(const std::string& pairs);                 // solve_report (3 or 4 pairs); a degenerate failure adds
-                                                             // "degenerate": {"set": "source"|"image", "kind": "coincident"|"collinear", "points": [1-based]}
+std::string solve(const std::string& pairs);                 // solve_report (3 or 4 pairs)
 }  // namespace api2d
 
 }  // namespace tl

@@ -1,7 +1,6 @@
 // solve.cpp — the affine map (3 pairs) or homography (4 pairs) taking points to images (solve.hpp), in
 // Hartley-normalized coordinates, refined, and checked by mapping the points before it is returned.
 #include "solve.hpp"
-#include "solve_degeneracy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,41 +45,28 @@ Frame normalize(const std::vector<Vec2>& p) {
     return f;
 }
 
-// The first repeated point (relative to the spread) or, when `triples`, the first 3 collinear (|sin| <= tol).
-std::optional<Degeneracy> degeneracy_in(const Frame& f, bool image, bool triples, double tol) {
-    using K = Degeneracy::Kind;
+// No point repeats (relative to the spread) and, when `triples`, no 3 are collinear (|sin| <= tol).
+Result<void> check_points(const std::vector<Vec2>& p, const Frame& f, const char* what, bool triples, double tol) {
     const auto& n = f.n;
     double sc = 0;
     for (const auto& q : n) sc = std::max(sc, std::hypot(q.x, q.y));
-    for (size_t i = 0; i < n.size(); ++i)
-        for (size_t j = i + 1; j < n.size(); ++j)
+    for (size_t i = 0; i < p.size(); ++i)
+        for (size_t j = i + 1; j < p.size(); ++j)
             if (f.s == 0 || std::hypot(n[i].x - n[j].x, n[i].y - n[j].y) <= tol * sc)
-                return Degeneracy{K::Coincident, image, {int(i + 1), int(j + 1)}};
-    if (!triples) return std::nullopt;
-    for (size_t i = 0; i < n.size(); ++i)
-        for (size_t j = i + 1; j < n.size(); ++j)
-            for (size_t k = j + 1; k < n.size(); ++k) {
+                return Result<void>::fail(Errc::Degenerate, std::string(what) + " points " + std::to_string(i + 1) + " and " +
+                                                                std::to_string(j + 1) + " are the same point " +
+                                                                display_point(p[i].x, p[i].y) + ": every point must be different");
+    if (!triples) return {};
+    for (size_t i = 0; i < p.size(); ++i)
+        for (size_t j = i + 1; j < p.size(); ++j)
+            for (size_t k = j + 1; k < p.size(); ++k) {
                 const Vec2 u = n[j] - n[i], v = n[k] - n[i];
                 const double cr = u.x * v.y - u.y * v.x;
                 if (std::fabs(cr) <= tol * std::hypot(u.x, u.y) * std::hypot(v.x, v.y))
-                    return Degeneracy{K::Collinear, image, {int(i + 1), int(j + 1), int(k + 1)}};
+                    return Result<void>::fail(Errc::Degenerate, std::string(what) + " points " + std::to_string(i + 1) + ", " +
+                                                                    std::to_string(j + 1) + " and " + std::to_string(k + 1) +
+                                                                    " are collinear (on one line): no 3 of them may lie on a line");
             }
-    return std::nullopt;
-}
-
-// The sentence the solver says for a degeneracy of the points `p`.
-std::string degeneracy_message(const Degeneracy& d, const std::vector<Vec2>& p) {
-    const std::string what = d.image ? "image" : "source";
-    const auto& k = d.points;
-    if (d.kind == Degeneracy::Kind::Coincident)
-        return what + " points " + std::to_string(k[0]) + " and " + std::to_string(k[1]) + " are the same point " +
-               display_point(p[k[0] - 1].x, p[k[0] - 1].y) + ": every point must be different";
-    return what + " points " + std::to_string(k[0]) + ", " + std::to_string(k[1]) + " and " + std::to_string(k[2]) +
-           " are collinear (on one line): no 3 of them may lie on a line";
-}
-
-Result<void> check_points(const std::vector<Vec2>& p, const Frame& f, bool image, bool triples, double tol) {
-    if (auto d = degeneracy_in(f, image, triples, tol)) return Result<void>::fail(Errc::Degenerate, degeneracy_message(*d, p));
     return {};
 }
 
@@ -148,7 +134,7 @@ Result<Prepared> prepare(const std::array<PointPair, N>& pairs, double tol, cons
     if (auto f = check_finite(p.dst, "image"); !f) return Result<Prepared>(f.err());
     p.fs = normalize(p.src);
     p.fd = normalize(p.dst);
-    if (auto ok = check_points(p.src, p.fs, false, true, tol); !ok)
+    if (auto ok = check_points(p.src, p.fs, "source", true, tol); !ok)
         return Result<Prepared>::fail(Errc::Degenerate, ok.error() + ", so " + undetermined);
     return p;
 }
@@ -190,7 +176,7 @@ Result<Mat3> solve_projective(const std::array<PointPair, 4>& pairs, double tol)
     const std::vector<Vec2>& dst = pr->dst;
     const Frame& fs = pr->fs;
     const Frame& fd = pr->fd;
-    if (auto ok = check_points(dst, fd, true, true, tol); !ok)
+    if (auto ok = check_points(dst, fd, "image", true, tol); !ok)
         return R::fail(Errc::Degenerate, ok.error() + ", so no invertible homography maps onto them");
     // H_n = F_dst F_src^-1 in normalized coordinates (F maps the standard frame to the 4 points).
     Mat3 hn = frame4(fd.n) * glm::inverse(frame4(fs.n));
@@ -252,20 +238,6 @@ Result<Mat3> solve_projective(const std::array<PointPair, 4>& pairs, double tol)
     if (auto ok = check_solution(hn, H, fs, fd, src); !ok) return R(ok.err());
     return without_negative_zero(H);
 }
-
-std::optional<Degeneracy> find_degeneracy(const std::vector<PointPair>& pairs, double tol) {
-    if (pairs.size() != 3 && pairs.size() != 4) return std::nullopt;
-    std::vector<Vec2> src, dst;
-    for (const auto& pp : pairs) { src.push_back(pp.from); dst.push_back(pp.to); }
-    for (const auto* set : {&src, &dst})
-        for (const auto& q : *set)
-            if (!std::isfinite(q.x) || !std::isfinite(q.y)) return std::nullopt;
-    if (auto d = degeneracy_in(normalize(src), false, true, tol)) return d;
-    if (pairs.size() == 4) return degeneracy_in(normalize(dst), true, true, tol);
-    return std::nullopt;
-}
-
-const char* degeneracy_kind_name(Degeneracy::Kind k) { return k == Degeneracy::Kind::Coincident ? "coincident" : "collinear"; }
 
 // ---- Reading one "x,y->u,v" pair ------------------------------------------------------------------------
 Result<PointPair> parse_point_pair(const std::string& text, int index) {

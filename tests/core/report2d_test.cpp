@@ -119,12 +119,6 @@ TEST(Report2d, ApiErrorsAreDataWithCodeAndColumn) {
     EXPECT_EQ(nonfinite["error"], "matrix entry row 2, column 2 is not a finite number");
     EXPECT_EQ(json::parse(api2d::classify("[1,2]"))["error"], "expected 9 matrix entries, got 2");
     EXPECT_EQ(json::parse(api2d::solve("[[0,0,1,1],[1,1,2,2],[2,2,0,0]]"))["code"], "degenerate");
-    // the page marks the points from "degenerate" (set, kind, 1-based points), not from the message
-    const json deg = json::parse(api2d::solve("[[0,0,1,1],[1,1,2,2],[2,2,0,0]]"));
-    EXPECT_EQ(deg["degenerate"], json::parse(R"({"set": "source", "kind": "collinear", "points": [1, 2, 3]})"));
-    const json same = json::parse(api2d::solve("[[0,0,0,0],[1,0,1,0],[1,1,1,0],[0,1,0,1]]"));
-    EXPECT_EQ(same["degenerate"], json::parse(R"({"set": "image", "kind": "coincident", "points": [2, 3]})"));
-    EXPECT_FALSE(json::parse(api2d::solve("[[0,0,1,1]]")).contains("degenerate"));
     EXPECT_EQ(json::parse(api2d::apply("[0,0,0,0,0,0,0,0,0]", 1, 1, 1))["code"], "singular");
 }
 

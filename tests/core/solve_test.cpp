@@ -10,7 +10,6 @@
 
 #include "linalg.hpp"
 #include "transform2d.hpp"
-#include "solve_degeneracy.hpp"
 
 using namespace tl;
 
@@ -141,40 +140,6 @@ TEST(Solve, DegenerateInputNamesThePoints) {
     auto flat = solve_affine({PointPair{{0, 0}, {0, 0}}, PointPair{{1, 0}, {1, 0}}, PointPair{{0, 1}, {0, 0}}});
     ASSERT_TRUE(flat.ok());
     EXPECT_EQ(classify(*flat).kind, Kind::Degenerate);
-}
-
-// The figure marks the points from find_degeneracy (never from the message): set, kind and 1-based points,
-// the same degeneracy the solver refused, for 3 pairs (sources only) and 4 (sources, then images).
-TEST(Solve, FindDegeneracyNamesSetKindAndPoints) {
-    using K = Degeneracy::Kind;
-    const std::vector<PointPair> coincident = {{{0, 0}, {0, 0}}, {{1, 0}, {1, 0}}, {{0, 0}, {2, 2}}};
-    auto d = find_degeneracy(coincident);
-    ASSERT_TRUE(d.has_value());
-    EXPECT_EQ(d->kind, K::Coincident);
-    EXPECT_FALSE(d->image);
-    EXPECT_EQ(d->points, (std::vector<int>{1, 3}));
-    // three of four sources on a line (1, 2, 4: the x axis)
-    const std::vector<PointPair> three = {{{0, 0}, {0, 0}}, {{1, 0}, {1, 0}}, {{5, 5}, {1, 1}}, {{2, 0}, {0, 1}}};
-    d = find_degeneracy(three);
-    ASSERT_TRUE(d.has_value());
-    EXPECT_EQ(d->kind, K::Collinear);
-    EXPECT_EQ(d->points, (std::vector<int>{1, 2, 4}));
-    // images: only a projective solve refuses them (an affine map may squash the plane onto a line)
-    const std::vector<PointPair> img = {{{0, 0}, {0, 0}}, {{1, 0}, {1, 0}}, {{1, 1}, {2, 0}}, {{0, 1}, {0, 1}}};
-    d = find_degeneracy(img);
-    ASSERT_TRUE(d.has_value());
-    EXPECT_TRUE(d->image);
-    EXPECT_EQ(d->kind, K::Collinear);
-    EXPECT_EQ(d->points, (std::vector<int>{1, 2, 3}));
-    EXPECT_EQ(std::string(degeneracy_kind_name(d->kind)), "collinear");
-    EXPECT_FALSE(solve_projective({img[0], img[1], img[2], img[3]}).ok());
-    const std::vector<PointPair> flat = {{{0, 0}, {0, 0}}, {{1, 0}, {1, 0}}, {{0, 1}, {0, 0}}};
-    EXPECT_FALSE(find_degeneracy(flat).has_value());
-    EXPECT_TRUE(solve_affine({flat[0], flat[1], flat[2]}).ok());
-    // a solvable set has none, and neither has a wrong count (the solver says Invalid)
-    const std::vector<PointPair> good = {{{0, 0}, {0, 0}}, {{1, 0}, {2, 0}}, {{1, 1}, {2, 2}}, {{0, 1}, {0, 2}}};
-    EXPECT_FALSE(find_degeneracy(good).has_value());
-    EXPECT_FALSE(find_degeneracy({good[0], good[1]}).has_value());
 }
 
 // ---- Hartley-normalized solves (issue 9) ----------------------------------------------------------------

@@ -90,10 +90,12 @@ labTest('solve: arrow keys move a focused point, typed fields take arithmetic, a
 
 labTest('solve: degenerate points are named and marked on the figure, the last good matrix stays', '#fig=solve', async ({ page, lab }) => {
   await page.waitForSelector('.figure-solve .plot[data-view]');
-  const good = await shownMatrix(page);
   const status = fig(page).locator('.solve-status');
-  // three of four sources on a line: p3 to (2, 0), with p1 (0, 0) and p2 (1, 0)
+  // three of four sources on a line: p3 to (2, 0), with p1 (0, 0) and p2 (1, 0); (2, 1) still solves
   await typeInto(page, 'Source point 3, x', '2');
+  await waitText(status, /maps the 4 source points/);
+  const good = await shownMatrix(page);
+  close(good, nativeSolve([[0, 0, 1, 2], [1, 0, 3, 2], [2, 1, 3, 5], [0, 1, 1, 5]]), 6e-5, 'p3 at (2, 1)');
   await typeInto(page, 'Source point 3, y', '0');
   await waitText(status, /Three of the four source points, p1, p2 and p3, lie on one line/);
   assert.equal(await fig(page).getAttribute('data-degenerate'), 'source:collinear:1,2,3');

@@ -3,8 +3,8 @@
 // (drag them, move them with the arrow keys, or type them), an affine (3 pairs) / projective (4 pairs)
 // switch, the matrix the core solves (solve.cpp) live, the source quadrilateral and the grid mapped by it.
 // Degenerate points (two at one place, three on a line, three of four on a line) are named and marked on
-// the figure from the core's structured answer ("degenerate": set, kind, points — never its message text),
-// and the last good matrix stays. Then the slide's "solve the problem using a different technique" as a
+// the figure — which points, found with the core's solver on groups of them (its code "degenerate", never
+// its message text) — and the last good matrix stays. Then the slide's "solve the problem using a different technique" as a
 // checked second step: build the same matrix from T, R, S (or type the matrix found by the other
 // technique); the core's worksheet checker says whether it is the same map and names a mistake.
 //
@@ -276,8 +276,37 @@ export function mount(container, { core, params = new URLSearchParams(), value =
     const r = solve(core, pairs);
     if (r.ok) { M = r.matrix; good = true; degenerate = null; return r; }
     good = false;
-    degenerate = r.degenerate || null;
+    degenerate = r.code === 'degenerate' ? locateDegeneracy(n) : null;
     return r;
+  }
+
+  // Which points make the solve degenerate: { set: 'source' | 'image', kind: 'coincident' | 'collinear',
+  // points: [1-based] }, in the order the core checks (sources, then for 4 pairs the images; coincident
+  // pairs, then collinear triples), or null. Every judgement is the core's: a group of points is degenerate
+  // when the core's solver refuses to map it onto itself (code "degenerate"), so the figure uses the
+  // solver's own tolerance and never reads its message. Two points coincide when both a third point off
+  // to the right and one off above are refused with them (two different points cannot be on a line with both).
+  function refuses(list) {
+    const r = solve(core, list.map(([x, y]) => [x, y, x, y]));
+    return !r.ok && r.code === 'degenerate';
+  }
+  function degenerateIn(set, list) {
+    let L = 0;
+    for (const a of list) for (const b of list) L = Math.max(L, Math.abs(a[0] - b[0]), Math.abs(a[1] - b[1]));
+    L = L || 1;
+    for (let i = 0; i < list.length; i++)
+      for (let j = i + 1; j < list.length; j++) {
+        const [a, b] = [list[i], list[j]];
+        if (refuses([a, b, [a[0] + L, a[1]]]) && refuses([a, b, [a[0], a[1] + L]])) return { set, kind: 'coincident', points: [i + 1, j + 1] };
+      }
+    for (let i = 0; i < list.length; i++)
+      for (let j = i + 1; j < list.length; j++)
+        for (let k = j + 1; k < list.length; k++)
+          if (refuses([list[i], list[j], list[k]])) return { set, kind: 'collinear', points: [i + 1, j + 1, k + 1] };
+    return null;
+  }
+  function locateDegeneracy(n) {
+    return degenerateIn('source', pts.source.slice(0, n)) || (n === 4 ? degenerateIn('image', pts.target.slice(0, n)) : null);
   }
 
   // Words a student reads for each degeneracy (from the core's set/kind/points).

@@ -94,7 +94,6 @@ json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
                 // whose map is affine: the fourth pair is then one more check of the same six unknowns),
                 // a … h with i = 1 only for a projective step.
                 const bool affine_system = n == 3 || (!step.projective && is_affine(ref->matrix));
-                out["system"] = affine_system ? "affine" : "projective";
                 for (std::size_t k = 0; k < n; ++k) {
                     const std::string X = display_decimals(ref->solve_from[k].x), Y = display_decimals(ref->solve_from[k].y);
                     const std::string U = display_decimals(ref->solve_to[k].x), V = display_decimals(ref->solve_to[k].y);

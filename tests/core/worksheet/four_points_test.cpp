@@ -53,7 +53,8 @@ TEST(FourPoints, StepOneHasTheHandlesItsPromptPromises) {
     // the reference moves one corner only: (1,1) -> (sx, sy); the other three stay
     json sol = solution(ws, 1, 0);
     ASSERT_TRUE(sol["ok"].get<bool>()) << sol.dump();
-    EXPECT_EQ(sol["system"], "projective");
+    ASSERT_EQ(sol["equations"].size(), 8u);  // the projective system: a … h
+    EXPECT_NE(sol["equations"][0].get<std::string>().find("(g\xC2\xB7"), std::string::npos) << sol["equations"][0];
 }
 
 // The slide's worksheet wants the student to find the construction (scale, rotate, translate) from the points.

@@ -54,19 +54,18 @@ TEST(Solution, AffineSolveWithFourPairsListsTheAffineSystem) {
                  {"answer", {{"solve", {{"from", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {"to", {{1, 2}, {3, 2}, {3, 5}, {1, 5}}}}}}}};
     json s = solution(one_step(step), 1, 0);
     ASSERT_TRUE(s["ok"].get<bool>()) << s.dump();
-    EXPECT_EQ(s["system"], "affine");
     ASSERT_EQ(s["equations"].size(), 8u);
     for (const auto& e : s["equations"]) EXPECT_EQ(e.get<std::string>().find("g\xC2\xB7"), std::string::npos) << e;
     EXPECT_EQ(s["equations"][2], "a\xC2\xB7" "1 + b\xC2\xB7" "0 + c = 3");
     // the same points in a projective step: the 8-unknown system
     step["projective"] = true;
     json p = solution(one_step(step), 1, 0);
-    EXPECT_EQ(p["system"], "projective");
     EXPECT_NE(p["equations"][2].get<std::string>().find("(g\xC2\xB7" "1 + h\xC2\xB7" "0 + 1)"), std::string::npos) << p["equations"][2];
     // the shipped worksheet's step 2 (lecture variant): the affine system
     Loaded l = load_worksheet(slurp(kShipped / "four-points.json"));
     ASSERT_TRUE(l.ok());
     json box = solution(l.ws, 1, 1);
-    EXPECT_EQ(box["system"], "affine");
+    ASSERT_EQ(box["equations"].size(), 8u);
+    for (const auto& e : box["equations"]) EXPECT_EQ(e.get<std::string>().find("g\xC2\xB7"), std::string::npos) << e;
     EXPECT_EQ(box["equations"][0], "a\xC2\xB7" "0 + b\xC2\xB7" "0 + c = 1");
 }
