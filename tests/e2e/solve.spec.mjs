@@ -120,6 +120,7 @@ labTest('solve: degenerate points are named and marked on the figure, the last g
   await affine.focus();
   await page.keyboard.press('Space');
   await waitText(status, /maps the 3 source points/);
+  assert.equal(await fig(page).getByRole('radio', { name: /^Projective/ }).isChecked(), false, 'one mode at a time');
   assert.equal(await field(page, 'Target point 4, x').isDisabled(), true, 'the fourth target is computed in affine mode');
   await typeInto(page, 'Source point 3, x', '2');
   await typeInto(page, 'Source point 3, y', '2');

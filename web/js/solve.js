@@ -116,11 +116,12 @@ export function mount(container, { core, params = new URLSearchParams(), value =
   const modeBox = el('fieldset', 'solve-mode');
   modeBox.append(el('legend', '', 'Which map'));
   const radios = {};
+  const group = `solve-mode-${Math.random().toString(36).slice(2)}`;   // one group per mounted figure
   for (const [m, text] of [['affine', 'Affine: 3 pairs, 6 unknowns a … f'], ['projective', 'Projective: 4 pairs, 8 unknowns a … h']]) {
     const lab = el('label', 'solve-mode-option');
     const r = document.createElement('input');
     r.type = 'radio';
-    r.name = `solve-mode-${Math.random().toString(36).slice(2)}`;
+    r.name = group;
     r.value = m;
     r.checked = m === mode;
     r.addEventListener('change', () => { if (r.checked) { mode = m; update(); } });
@@ -355,7 +356,7 @@ export function mount(container, { core, params = new URLSearchParams(), value =
     } else {
       status.className = 'solve-status bad';
       status.textContent = degenerate ? explain(degenerate, n) : `These points do not give a matrix: ${r.error}`;
-      why.textContent = 'The figure keeps the last matrix that solved (drawn below); move a point to solve again.';
+      why.textContent = 'The figure keeps the last matrix that solved (it maps the grid and the square on the plane); move a point to solve again.';
       root.dataset.degenerate = degenerate ? `${degenerate.set}:${degenerate.kind}:${degenerate.points.join(',')}` : 'other';
     }
     if (!worksheet) other.querySelector('.solve-help').textContent = otherHelpText();
