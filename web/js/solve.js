@@ -136,7 +136,7 @@ export function mount(container, { core, params = new URLSearchParams(), value =
   table.append(el('caption', '', 'The point pairs (type a number or arithmetic: 1/2, sqrt(2))'));
   const thead = el('thead');
   const hr = el('tr');
-  for (const t of ['Pair', 'source x', 'source y', '', 'target x', 'target y']) hr.append(el('th', '', t));
+  for (const t of ['Pair', 'source x', 'source y', '↦', 'target x', 'target y']) hr.append(el('th', '', t));
   thead.append(hr);
   table.append(thead);
   const tbody = el('tbody');
