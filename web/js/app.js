@@ -19,6 +19,7 @@ const FIGURES = {
   linearity: './linearity.js',
   reflect: './reflect.js',
   vectors: './vectors.js',
+  solve: './solve.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

@@ -44,6 +44,7 @@ export const FIGURE_PARAMS = Object.freeze({
   linearity: ['m', 'p', 'q', 'a', 'mode'],
   reflect: ['across', 'angle', 'p'],
   vectors: ['a', 'at', 'b', 'bt', 'op', 'k'],
+  solve: ['mode', 'from', 'to', 'mark'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

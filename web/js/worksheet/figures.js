@@ -16,4 +16,5 @@ export const STEP_FIGURES = {
   linearity: at('../linearity.js'),
   reflect: at('../reflect.js'),
   vectors: at('../vectors.js'),
+  solve: at('../solve.js'),
 };
