@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -45,7 +46,9 @@ TEST(Worksheet, ShippedWorksheetsAreValid) {
         for (std::uint32_t v = 1; v <= 5; ++v) {
             std::string out = instantiate(l.ws, v).dump();
             EXPECT_EQ(out.find("{{"), std::string::npos) << f << " variant " << v;
-            EXPECT_EQ(out.find("nan"), std::string::npos) << f << " variant " << v;
+            // a NaN or inf printed as a number (not the letters inside a word such as "determinant")
+            static const std::regex kNonFinite("(^|[^A-Za-z])(-?nan|-?inf|NaN|Infinity)([^A-Za-z]|$)");
+            EXPECT_FALSE(std::regex_search(out, kNonFinite)) << f << " variant " << v;
             EXPECT_EQ(out.find("\"ok\":false"), std::string::npos) << f << " variant " << v << out.substr(0, 300);
         }
     }
