@@ -8,9 +8,12 @@
 //               prompts can be followed.
 //       params: m=EXPR (default I), mark=[x,y] (JSON), show_directions=true
 //   manipulate  the student moves the square until it covers a dashed ghost (the target): drag the
-//               three handles (the images of (0,0), (1,0), (0,1) — an affine map is fixed by them), or
-//               type the matrix / an expression. handle.getMatrix() gives the current M (9 numbers, rows
-//               first) for the Check button; the core compares it with the target.
+//               three handles (the images of (0,0), (1,0), (0,1) — an affine map is fixed by them; the
+//               image of (0,0) slides the whole square), turn it with the rotation knob (a slider and a
+//               degrees field: the square turns about the image of (0,0)), or type the matrix / an
+//               expression. Dragged handles snap to quarter units while "Snap to ¼" is ticked (the
+//               default; Shift while dragging places freely too). handle.getMatrix() gives the current M
+//               (9 numbers, rows first) for the Check button; the core compares it with the target.
 //       params: start=EXPR (default I), target=EXPR, mark=[x,y]; option value: 9 numbers to resume from
 //   Keyboard: every cell and the expression field are reachable by Tab (arrow keys move between cells);
 //   the drag handles are a pointer shortcut for what the cells do.
@@ -86,19 +89,69 @@ export function mount(container, { core, params = new URLSearchParams(), value =
   container.append(root);
   if (problems.length) side.append(el('p', 'wsf-problem', `This figure's setup has a problem: ${problems.join('; ')}.`));
 
+  let knob = null, knobField = null, snapBox = null;   // the manipulate controls (below)
   const readout = el('p', 'wsf-readout');
   readout.setAttribute('aria-live', 'polite');
   const editor = createMatrixEditor(side, {
     core, name: 'M', size: 3, value: M, showExpression: true,
     title: kind === 'manipulate' ? 'Your transform M (cells, expression, or drag in the picture)' : 'The map M (edit it to explore)',
-    onChange: (m) => { M = m; draw(); },
+    onChange: (m) => { M = m; syncKnob(); draw(); },
   });
   side.append(readout);
+  // the rotation knob (manipulate): the angle of the image of the x axis, in degrees; setting it turns
+  // the square's linear part about the image of (0,0), which stays where it is
+  const angleOf = (m) => Math.atan2(m[3], m[0]) * 180 / Math.PI;
+  function syncKnob() {
+    if (!knob) return;
+    const a = Math.round(angleOf(M) * 100) / 100;
+    knob.value = String(Math.round(a));
+    knob.setAttribute('aria-valuetext', `${fmt(a)} degrees`);
+    if (document.activeElement !== knobField) { knobField.value = fmt(a); knobField.removeAttribute('aria-invalid'); }
+  }
+  function turnTo(deg) {
+    const d = (deg - angleOf(M)) * Math.PI / 180;
+    const c = Math.cos(d), s = Math.sin(d);
+    const [a, b, tx, e, f, ty] = M;
+    M = [c * a - s * e, c * b - s * f, tx, s * a + c * e, s * b + c * f, ty, M[6], M[7], M[8]];
+    editor.setMatrix(M.slice(), { silent: true });
+    draw();
+  }
   if (kind === 'manipulate') {
+    const knobBox = el('div', 'wsf-knob');
+    const knobLabel = el('label', '', 'Rotation knob (degrees; turns the square about the image of (0,0))');
+    knob = document.createElement('input');
+    knob.type = 'range'; knob.min = '-180'; knob.max = '180'; knob.step = '1';
+    knobLabel.append(knob);
+    const fieldLabel = el('label', '', 'Angle (°) ');
+    knobField = document.createElement('input');
+    knobField.type = 'text'; knobField.inputMode = 'decimal'; knobField.size = 7;
+    fieldLabel.append(knobField);
+    const knobError = el('span', 'wsf-knob-error');
+    knobError.setAttribute('aria-live', 'polite');
+    knobBox.append(knobLabel, fieldLabel, knobError);
+    side.append(knobBox);
+    knob.addEventListener('input', () => { knobError.textContent = ''; turnTo(Number(knob.value)); syncKnob(); });
+    knobField.addEventListener('change', () => {
+      const v = Number(knobField.value.trim());
+      if (knobField.value.trim() === '' || !Number.isFinite(v)) {
+        knobField.setAttribute('aria-invalid', 'true');
+        knobError.textContent = `Angle: “${knobField.value.slice(0, 20)}” is not a number of degrees; the square keeps its turn.`;
+        return;
+      }
+      knobError.textContent = '';
+      turnTo(v);
+      syncKnob();
+    });
+    const snapLabel = el('label', 'wsf-snap');
+    snapBox = document.createElement('input');
+    snapBox.type = 'checkbox'; snapBox.checked = true;
+    snapLabel.append(snapBox, document.createTextNode(' Snap to ¼: dragged handles land on quarter units (untick, or hold Shift, to place them freely)'));
+    side.append(snapLabel);
+    syncKnob();
     side.append(el('p', 'wsf-help', 'Drag the blue handles in the picture: the image of (0,0) moves the whole square; the images of (1,0) and (0,1) turn, stretch and shear it. The dashed orange outline is the target.'));
     const reset = el('button', 'wsf-reset', 'Start again from the identity');
     reset.type = 'button';
-    reset.addEventListener('click', () => { editor.setMatrix(IDENTITY.slice()); });
+    reset.addEventListener('click', () => { editor.setMatrix(IDENTITY.slice()); syncKnob(); });
     side.append(reset);
   }
 
@@ -206,12 +259,18 @@ export function mount(container, { core, params = new URLSearchParams(), value =
     if (dragging < 0) return;
     const w = toWorld(e);
     if (!w) return;
-    const snap = (v) => (e.shiftKey ? v : Math.round(v * 4) / 4);  // quarter units; Shift for free
+    const free = e.shiftKey || !snapBox.checked;
+    const snap = (v) => (free ? v : Math.round(v * 4) / 4);  // quarter units while "Snap to ¼" is ticked
     const c = corners(core, M).map((q) => q || [0, 0]);
-    c[dragging] = [snap(w.x), snap(w.y)];
+    const p = [snap(w.x), snap(w.y)];
+    if (dragging === 0) {   // the image of (0,0) slides the whole square: the linear part stays
+      const dx = p[0] - c[0][0], dy = p[1] - c[0][1];
+      for (const q of c) { q[0] += dx; q[1] += dy; }
+    } else c[dragging] = p;
     const [o, ex, ey] = c;
     M = [ex[0] - o[0], ey[0] - o[0], o[0], ex[1] - o[1], ey[1] - o[1], o[1], 0, 0, 1];
     editor.setMatrix(M.slice(), { silent: true });
+    syncKnob();
     draw();
   }
   function onUp() { if (dragging >= 0) { dragging = -1; view = null; draw(); } }
