@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "display.hpp"
 #include "expr.hpp"
@@ -18,6 +20,41 @@ std::string fmt(double v) { return format_number(v); }
 
 // A text quoted in a message (display.hpp).
 std::string quoted(const std::string& text) { return display_quoted(text); }
+
+// {{linear: A, B, C}}: A·x + B·y + C as a person writes it — a zero term left out, a coefficient 1 or −1
+// not printed ("x", "−y"), a negative term joined with " − " (U+2212), the constant last, "0" when all
+// three are zero: "2x + y + 1", "x − y − 3". The numbers are display_decimals() (display.hpp).
+Result<std::string> linear_form(const std::string& body, const Params& params) {
+    std::vector<std::string> parts;
+    std::string cur;
+    int depth = 0;
+    for (char ch : body) {
+        if (ch == '(') ++depth;
+        if (ch == ')') --depth;
+        if (ch == ',' && depth == 0) { parts.push_back(cur); cur.clear(); }
+        else cur += ch;
+    }
+    parts.push_back(cur);
+    if (parts.size() != 3)
+        return Result<std::string>::fail("{{linear: …}} takes three numbers, the coefficients of x and y and the constant (got " +
+                                         std::to_string(parts.size()) + ")");
+    static const char* const kVar[] = {"x", "y", ""};
+    static const char* const kNames[] = {"x coefficient", "y coefficient", "constant"};
+    std::string out;
+    for (int k = 0; k < 3; ++k) {
+        auto v = eval_over(parts[k], params);
+        if (!v) return Result<std::string>::fail("{{linear: …}}: the " + std::string(kNames[k]) + ": " + v.error());
+        std::string t = display_decimals(*v);
+        if (t == "0") continue;
+        const bool negative = t[0] == '-';
+        if (negative) t.erase(0, 1);
+        if (*kVar[k] && t == "1") t.clear();
+        t += kVar[k];
+        if (out.empty()) out = negative ? "\xE2\x88\x92" + t : t;
+        else out += (negative ? " \xE2\x88\x92 " : " + ") + t;
+    }
+    return out.empty() ? std::string("0") : out;
+}
 
 }  // namespace
 
@@ -225,6 +262,10 @@ Result<std::string> substitute_text(const std::string& text, const Params& param
             auto v = eval_over(inner.substr(1), params);
             if (!v) return Result<std::string>::fail("{{" + (inner.size() <= kQuotedBytes ? inner : quoted(inner)) + "}}: " + v.error());
             out += fmt(*v);
+        } else if (inner.rfind("linear:", 0) == 0) {
+            auto t = linear_form(inner.substr(7), params);
+            if (!t) return t;
+            out += *t;
         } else if (inner.rfind("matrix:", 0) == 0 || inner.rfind("expr:", 0) == 0) {
             // left for the worksheet layer: keep verbatim
             out += text.substr(open, close + 2 - open);

@@ -730,7 +730,7 @@ Loaded load_worksheet(const std::string& json_text) {
     if (!doc.is_object()) { rd.fail("", "a worksheet must be a JSON object {\"id\": …, \"steps\": […]}"); return out; }
     Worksheet& ws = out.ws;
     rd.unknown_keys(doc, "", {"schema", "id", "title", "section", "intro", "hint_after", "solution_after", "params",
-                              "constraints", "steps"});
+                              "constraints", "steps", "lecture_numbers"});
     if (doc.contains("schema")) {
         if (!doc["schema"].is_number_integer() || doc["schema"].get<long long>() != 1)
             rd.fail("/schema", "\"schema\" must be 1 (the only version so far)");
@@ -742,6 +742,7 @@ Loaded load_worksheet(const std::string& json_text) {
     rd.get_string(doc, "intro", "", ws.intro, false);
     rd.get_int(doc, "hint_after", "", ws.hint_after, 0, 100);
     rd.get_int(doc, "solution_after", "", ws.solution_after, 0, 100);
+    rd.get_bool(doc, "lecture_numbers", "", ws.lecture_numbers);
     read_params(rd, doc, ws);
     rd.slots = param_slots(ws);
     if (doc.contains("constraints")) {

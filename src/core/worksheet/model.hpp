@@ -87,6 +87,7 @@ struct Worksheet {
     std::string intro;               // text shown above the steps
     int hint_after = 2;              // offer hints after this many wrong attempts
     int solution_after = 3;          // offer the worked solution after this many
+    bool lecture_numbers = false;    // variant 1 really is the slides' own numbers (the player says so)
     std::vector<ParamSpec> params;
     std::vector<Constraint> constraints;
     std::vector<Step> steps;

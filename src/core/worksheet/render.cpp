@@ -181,6 +181,7 @@ json instantiate(const Worksheet& ws, std::uint32_t variant) {
     out["intro"] = render_text(ws.intro, p, &err);
     out["hint_after"] = ws.hint_after;
     out["solution_after"] = ws.solution_after;
+    out["lecture_numbers"] = ws.lecture_numbers;
     out["steps"] = json::array();
     for (std::size_t k = 0; k < ws.steps.size(); ++k) {
         const Step& s = ws.steps[k];

@@ -1,12 +1,29 @@
 // verdict_golden_test.cpp — the verdicts a student sees do not drift.
 //
-// tests/data/golden/verdicts.jsonl holds 3,140 answers to the eight worksheets' steps (variants 1..6):
+// tests/data/golden/verdicts.jsonl holds 3,080 answers to the eight worksheets' steps (variants 1..6):
 // every reference answer in each accepted form, every listed mistake, every built-in mistake that
 // applies, every option, and a few unreadable or unrelated answers, each with the verdict the checker
 // gave before the engine redesign (issue 8). Each answer is replayed through the string API the page
 // uses (ws_check) and the fields a student sees are compared: correctness, the diagnosed mistake and
 // its message, the marked cells, the message, the hint/solution offers.
 // Deliberate changes are listed in kChanged below with the reason; nothing else may change.
+//
+// Steps the worksheets changed on purpose were re-recorded (replayed through ws_check, every variant);
+// all other lines are the original recording:
+//   homogeneous   "Translation as a matrix" moved before "Translate a point" (whose prompt no longer shows
+//                 the matrix): 194 lines re-keyed from steps 3, 4, 5 to 4, 5, 3 with their verdicts unchanged;
+//                 step 6 "Why w = 0 is at infinity" is a new question: its 36 lines replaced by 42 (ref,
+//                 four options, no choice at 0 and 2 attempts).
+//   classes       step 6 asks the class of S(z, k), not whether it is invertible (inverses asks that):
+//                 30 lines replaced by 42 (ref, four options, no choice ×2).
+//   inverses      step 5 asks about the uniform scale S(z) (the lecture's S(0)) instead of S(z, 2): its 30
+//                 answers re-recorded (6 differ: the options' feedback names the uniform scale).
+//   rotate-about-point  step 2 now asks the rotation back (by −α about c) and step 3 matches a turn about
+//                 the corner (1, 0), so neither checks the matrix of step 1: 120 + 120 lines replaced by
+//                 54 + 48 (the reference, its listed and applicable built-in mistakes, identity and bad
+//                 input at 0 and 2 attempts).
+//   composition   new step 7 (CS184's R(45)·T(1,0)): 60 lines added (the reference, reversed order,
+//                 transpose, row vector, wrong direction, identity and bad input).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -104,12 +121,13 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
                               << "\n  expected: " << g["verdict"].dump() << "\n  got:      " << got.dump();
         }
     }
-    EXPECT_EQ(n, 3140);
+    EXPECT_EQ(n, 3080);
     // 171 = 25 mistake messages on inverse steps that quote the reference (now written with primitives),
     // two negated directions (now the opposite direction), the expression answers the new answer policies refuse (ref-expr, listed-expr and bad-expr on
     // the "write the matrix" and "invert" steps) plus the wrong-form answers now no longer counted as
     // wrong attempts (their offers of a hint and a solution went)
-    EXPECT_EQ(deliberate, 171);
+    // (171 before the worksheet fixes; 18 of them were answers to the two replaced rotate-about-point steps)
+    EXPECT_EQ(deliberate, 153);
     EXPECT_EQ(mismatches, 0) << mismatches << " of " << n << " verdicts changed";
 }
 
