@@ -33,7 +33,7 @@ labTest('an imported answer over the caps is left out with a note; the worksheet
   const file = tmpFile('huge.json', progressFile(record({ [EXPR_STEP]: { answer: { form: 'expression', expression: HUGE_SUM }, attempts: 1, correct: true, completed: true, seed: 1 } }, EXPR_STEP)));
   await importFile(page, file);
   await waitText(page.locator('.ws-notice'), /Imported the progress of 1 worksheet.*step 6 was left out.*19999 characters.*at most 500/);
-  await waitText(stepTitle(page), /Step 6 of 7/);
+  await waitText(stepTitle(page), /Step 6 of 8/);
   assert.equal(await page.getByLabel('Your answer as a transform expression').inputValue(), '');
   const rec = JSON.parse(await stored(page));
   assert.equal(rec.steps[EXPR_STEP].answer?.expression ?? '', '', 'the huge answer was not stored');
@@ -43,7 +43,7 @@ labTest('an imported answer over the caps is left out with a note; the worksheet
   for (let k = 0; k < 2; k++) {
     await page.reload();
     await page.waitForFunction(() => window.transformlabReady === true);
-    await waitText(stepTitle(page), /Step 6 of 7/);
+    await waitText(stepTitle(page), /Step 6 of 8/);
   }
   lab.expectNoErrors();
 });
@@ -54,9 +54,9 @@ labTest('a stored record with an answer over the caps, or steps past the end, sh
     150: { completed: true },
   }, EXPR_STEP))]);
   await lab.gotoHash('#ws=composition');
-  await waitText(stepTitle(page), /Step 6 of 7/);
+  await waitText(stepTitle(page), /Step 6 of 8/);
   const notice = await waitText(page.locator('.ws-notice'), /saved answer of step 6 was left out/);
-  assert.match(notice, /names step 151, but this worksheet has 7 steps/);
+  assert.match(notice, /names step 151, but this worksheet has 8 steps/);
   assert.equal(await page.getByLabel('Your answer as a transform expression').inputValue(), '');
   lab.expectNoErrors();
 });
@@ -91,7 +91,7 @@ labTest('not-JSON stored progress is kept as it was, not overwritten on load', '
 });
 
 labTest('importing while a step is open: the imported answer wins over the one on screen', `#ws=composition&step=${MATRIX_STEP + 1}`, async ({ page, lab }) => {
-  await waitText(stepTitle(page), /Step 2 of 7/);
+  await waitText(stepTitle(page), /Step 2 of 8/);
   // something typed but not checked (the save is scheduled)
   await page.getByLabel('Answer, row 1, column 1').fill('7');
   const cells = TS.map((row) => row.map(String));
@@ -108,7 +108,7 @@ labTest('importing while a step is open: the imported answer wins over the one o
 });
 
 labTest('an imported `correct` the core does not agree with is cleared', `#ws=composition&step=${MATRIX_STEP + 1}`, async ({ page, lab }) => {
-  await waitText(stepTitle(page), /Step 2 of 7/);
+  await waitText(stepTitle(page), /Step 2 of 8/);
   const wrong = [['1', '0', '0'], ['0', '1', '0'], ['0', '0', '1']];
   const file = tmpFile('lie.json', progressFile(record({ [MATRIX_STEP]: { answer: { form: 'matrix', cells: wrong }, attempts: 1, correct: true, completed: false, seed: 1 } }, MATRIX_STEP)));
   await importFile(page, file);
@@ -119,7 +119,7 @@ labTest('an imported `correct` the core does not agree with is cleared', `#ws=co
 });
 
 labTest('a full storage: the import says that nothing was saved', '#ws=composition', async ({ page, lab }) => {
-  await waitText(stepTitle(page), /Step 1 of 7/);
+  await waitText(stepTitle(page), /Step 1 of 8/);
   // fill the origin's storage to the last few hundred characters
   const filled = await page.evaluate(() => {
     let n = 0;
@@ -132,11 +132,11 @@ labTest('a full storage: the import says that nothing was saved', '#ws=compositi
   });
   assert.ok(filled > 0);
   const steps = {};
-  for (let i = 0; i < 7; i++) steps[i] = { answer: { form: 'expression', expression: 'T(3,1) S(2,2)'.padEnd(400, ' ') }, attempts: 3, correct: false, completed: true, seed: 1 };
+  for (let i = 0; i < 8; i++) steps[i] = { answer: { form: 'expression', expression: 'T(3,1) S(2,2)'.padEnd(400, ' ') }, attempts: 3, correct: false, completed: true, seed: 1 };
   await importFile(page, tmpFile('big.json', progressFile(record(steps))));
   const status = await waitText(page.locator('.ws-notice'), /could not be saved: this browser's storage for the lab is full/);
   assert.doesNotMatch(status, /Imported the progress of 1 worksheet/);
-  await waitText(page.getByRole('navigation', { name: 'Steps' }), /7 of 7 steps completed/);  // shown for this session
+  await waitText(page.getByRole('navigation', { name: 'Steps' }), /8 of 8 steps completed/);  // shown for this session
   lab.expectNoErrors();
 });
 
@@ -164,7 +164,7 @@ labTest('every view: unknown, repeated and too long parameters are named; the vi
   await waitText(routeMessage(page), /gives “first” more than once: the first, first=R\(30\), is used/);
   await lab.gotoHash('#ws=composition&step=2&color=red');
   await waitText(routeMessage(page), /“color” is not a setting of this worksheet/);
-  await waitText(stepTitle(page), /Step 2 of 7/);
+  await waitText(stepTitle(page), /Step 2 of 8/);
   await lab.gotoHash('#ws=composition&step=1e308');
   await waitText(page.locator('.ws-notice'), /no step “1e308”.*steps 1 to 7/);
   await lab.gotoHash('#ws=composition&seed=NaN');

@@ -44,14 +44,14 @@ labTest('a manipulate step is checked from the figure: the wrong turn is named, 
   await openStep(page, /match the ghost/i);
   const expr = page.getByLabel('M from an expression');
   await expr.focus();
-  await page.keyboard.type('T(1,1) R(-90) T(-1,-1)');
+  await page.keyboard.type('T(1,0) R(-90) T(-1,0)');
   await press(page, 'button', 'Check');
   const wrong = await waitText(feedback(page), /Not yet/);
   assert.match(wrong, /direction|clockwise/i, 'the rotation direction is diagnosed');
   await expr.focus();
   await page.keyboard.press('Control+A');
-  await page.keyboard.type('T(1,1) R(90) T(-1,-1)');
-  assert.equal(await page.getByLabel('M, row 1, column 3').inputValue(), '2', 'the figure shows the typed map');
+  await page.keyboard.type('T(1,0) R(90) T(-1,0)');
+  assert.equal(await page.getByLabel('M, row 1, column 3').inputValue(), '1', 'the figure shows the typed map');
   await press(page, 'button', 'Check');
   await waitText(feedback(page), /Correct/);
   assert.match(await page.getByRole('navigation', { name: 'Steps' }).textContent(), /1 of \d+ steps completed/);

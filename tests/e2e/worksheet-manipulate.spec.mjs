@@ -68,17 +68,17 @@ labTest('manipulate: a 30° ghost is matched with the knob and a free drag; with
   const field = page.getByLabel(/^Angle \(°\)/);
   await field.fill('30');
   await field.press('Enter');
-  // the ghost: R(30) about the square's centre c = (1/2, 1/2); its (0,0) corner is c − R(30) c
+  // the ghost: R(30) about the square's corner c = (1, 0); its (0,0) corner is c − R(30) c
   const c = Math.cos(Math.PI / 6), s = 0.5;
-  const o = [0.5 - (c * 0.5 - s * 0.5), 0.5 - (s * 0.5 + c * 0.5)];   // (0.317, −0.183)
+  const o = [1 - c, -s];   // (0.134, −0.5)
   await drag(page, [0, 0], o);
   assert.equal(await cellValue(page, 1, 3), 0.25, 'snapped to a quarter unit');
-  assert.equal(await cellValue(page, 2, 3), -0.25);
+  assert.equal(await cellValue(page, 2, 3), -0.5);
   assert.ok(Math.abs(await cellValue(page, 1, 1) - c) < 1e-3, 'dragging the image of (0,0) slides the square: the turn stays');
   await press(page, 'button', 'Check');
   await waitText(feedback(page), /Not yet/);
   await snap.uncheck();
-  await drag(page, [0.25, -0.25], o);
+  await drag(page, [0.25, -0.5], o);
   assert.ok(Math.abs(await cellValue(page, 1, 3) - o[0]) < 0.03, `free drag: ${await cellValue(page, 1, 3)} vs ${o[0]}`);
   assert.ok(Math.abs(await cellValue(page, 2, 3) - o[1]) < 0.03);
   await press(page, 'button', 'Check');

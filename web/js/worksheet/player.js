@@ -322,7 +322,7 @@ class Player {
   updateVariantBar() {
     const n = this.rec.seed;
     this.variantLabel.replaceChildren(h('strong', { text: `Variant ${n}` }),
-      n === 1 ? ' (the lecture’s numbers)' : ' (numbers drawn for this variant)');
+      n === 1 ? (this.ws.lecture_numbers ? ' (the lecture’s numbers)' : '') : ' (numbers drawn for this variant)');
     this.toolsSummary.replaceChildren(h('strong', { text: `Variant ${n}` }), ' · change it, print, export');
     this.variantInput.value = String(n);
   }
@@ -368,7 +368,7 @@ class Player {
     this.printImages.clear();
     this.buildLayout();
     this.go(this.cur, { focus: false });
-    this.setNotice(`Now on variant ${n}${n === 1 ? ' (the lecture’s numbers)' : ''}: the numbers in every step changed; steps you completed stay ticked.`);
+    this.setNotice(`Now on variant ${n}${n === 1 && this.ws.lecture_numbers ? ' (the lecture’s numbers)' : ''}: the numbers in every step changed; steps you completed stay ticked.`);
     this.variantInput.focus();
   }
 

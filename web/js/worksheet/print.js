@@ -38,7 +38,7 @@ export function buildPrintView(section, ws, { renderSegments, images = new Map()
   section.replaceChildren();
   const head = el('header', 'wsp-head');
   head.append(el('h1', 'wsp-title', ws.title));
-  const meta = el('p', 'wsp-meta', `${ws.section ? `Follows ${ws.section}. ` : ''}Variant ${ws.variant || 1}${(ws.variant || 1) === 1 ? ' (the lecture’s numbers)' : ''}.`);
+  const meta = el('p', 'wsp-meta', `${ws.section ? `Follows ${ws.section}. ` : ''}Variant ${ws.variant || 1}${(ws.variant || 1) === 1 && ws.lecture_numbers ? ' (the lecture’s numbers)' : ''}.`);
   head.append(meta);
   const names = el('p', 'wsp-names', 'Names: ______________________________   ______________________________');
   head.append(names);
