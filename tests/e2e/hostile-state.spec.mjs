@@ -166,7 +166,7 @@ labTest('every view: unknown, repeated and too long parameters are named; the vi
   await waitText(routeMessage(page), /“color” is not a setting of this worksheet/);
   await waitText(stepTitle(page), /Step 2 of 8/);
   await lab.gotoHash('#ws=composition&step=1e308');
-  await waitText(page.locator('.ws-notice'), /no step “1e308”.*steps 1 to 7/);
+  await waitText(page.locator('.ws-notice'), /no step “1e308”.*steps 1 to 8/);
   await lab.gotoHash('#ws=composition&seed=NaN');
   await waitText(page.locator('.ws-notice'), /“NaN” is not a variant number/);
   await lab.gotoHash('#fig=__proto__');
