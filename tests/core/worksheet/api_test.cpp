@@ -1,6 +1,6 @@
 // verdict_golden_test.cpp — the verdicts a student sees do not drift.
 //
-// tests/data/golden/verdicts.jsonl holds 3,080 answers to the eight worksheets' steps (variants 1..6):
+// tests/data/golden/verdicts.jsonl holds 3,062 answers to the eight worksheets' steps (variants 1..6):
 // every reference answer in each accepted form, every listed mistake, every built-in mistake that
 // applies, every option, and a few unreadable or unrelated answers, each with the verdict the checker
 // gave before the engine redesign (issue 8). Each answer is replayed through the string API the page
@@ -22,8 +22,9 @@
 //                 the corner (1, 0), so neither checks the matrix of step 1: 120 + 120 lines replaced by
 //                 54 + 48 (the reference, its listed and applicable built-in mistakes, identity and bad
 //                 input at 0 and 2 attempts).
-//   composition   new step 7 (CS184's R(45)·T(1,0)): 60 lines added (the reference, reversed order,
-//                 transpose, row vector, wrong direction, identity and bad input).
+//   composition   new step 7 (CS184's R(45)·T(1,0): where does (1, 0) go?): 42 lines added (the reference
+//                 as decimals and as sqrt(2), the reversed order, the point taken as a direction, the
+//                 origin at 0 and 2 attempts, bad input).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -121,7 +122,7 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
                               << "\n  expected: " << g["verdict"].dump() << "\n  got:      " << got.dump();
         }
     }
-    EXPECT_EQ(n, 3080);
+    EXPECT_EQ(n, 3062);
     // 171 = 25 mistake messages on inverse steps that quote the reference (now written with primitives),
     // two negated directions (now the opposite direction), the expression answers the new answer policies refuse (ref-expr, listed-expr and bad-expr on
     // the "write the matrix" and "invert" steps) plus the wrong-form answers now no longer counted as

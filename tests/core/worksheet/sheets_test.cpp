@@ -350,7 +350,7 @@ TEST(SheetAnswers, CompositionHasTheCs184OrderExample) {
     const int k = step_index(ws, "rotate-translate");
     ASSERT_GE(k, 0);
     const Step& st = ws.steps[k];
-    EXPECT_EQ(st.kind, StepKind::Matrix);
+    EXPECT_EQ(st.kind, StepKind::Point);
     EXPECT_EQ(st.figure.value("figure", ""), "compose");
     auto first = eval_transform(st.figure.value("first", "")), then = eval_transform(st.figure.value("then", ""));
     auto r45 = eval_transform("R(45)"), t10 = eval_transform("T(1,0)");
@@ -359,22 +359,20 @@ TEST(SheetAnswers, CompositionHasTheCs184OrderExample) {
     for (std::uint32_t v = 1; v <= kVariants; ++v) {
         auto ref = reference_answer(st, params_of(ws, v));
         ASSERT_TRUE(ref.ok());
-        EXPECT_TRUE(same(ref->matrix, *r45 * *t10));
-        EXPECT_FALSE(same(ref->matrix, *t10 * *r45));
+        EXPECT_TRUE(same(ref->matrix, *r45 * *t10));   // translate first: R(45)·T(1,0)
+        EXPECT_NEAR(ref->point.x / ref->point.z, std::sqrt(2.0), 1e-12);
+        EXPECT_NEAR(ref->point.y / ref->point.z, std::sqrt(2.0), 1e-12);
     }
-    // the other order is diagnosed as the reversed order
+    // the other order's image of (1, 0), (1 + √2/2, √2/2), is diagnosed as the reversed order
     const std::string text = text_of("composition");
-    const Mat3 wrong = *t10 * *r45;
-    json cells = json::array();
-    for (int r = 0; r < 3; ++r) {
-        json row = json::array();
-        for (int c = 0; c < 3; ++c) row.push_back(format_number(at(wrong, r, c)));
-        cells.push_back(row);
-    }
-    json verdict = json::parse(ws_check(text, 1, k, json({{"cells", cells}}).dump()));
+    const double h = std::sqrt(2.0) / 2;
+    json answer = {{"point", {format_number(1 + h), format_number(h)}}};
+    json verdict = json::parse(ws_check(text, 1, k, answer.dump()));
     EXPECT_FALSE(verdict["correct"].get<bool>());
     ASSERT_TRUE(verdict["diagnosis"].is_object()) << verdict.dump();
     EXPECT_EQ(verdict["diagnosis"]["id"], "reversed_order");
+    json right = {{"point", {"sqrt(2)", "sqrt(2)"}}};
+    EXPECT_TRUE(json::parse(ws_check(text, 1, k, right.dump()))["correct"].get<bool>());
 }
 
 TEST(SheetText, TheLecturesNumbersAreClaimedOnlyByComposition) {
