@@ -10,6 +10,7 @@
 //   const pts = createDragPoints(plot, core, fieldsBox, [{ id, name, value: [x, y], color }], onChange)
 //   pts.get(id) -> [x, y]      pts.set(id, [x, y])  (no onChange)      pts.place()  (after each draw)
 //   pts.destroy()
+// The handles are placed again whenever the plot's canvas changes size (after the plot has redrawn).
 // onChange(id, [x, y]) is called after every move; the figure redraws and calls pts.place(). While a
 // drag lasts, pts.dragging() is true: the figure keeps its view (a view refitted under the pointer would
 // run away from it) and refits when the drag ends (onChange is called once more then).
@@ -151,12 +152,16 @@ export function createDragPoints(plot, core, fieldsBox, specs, onChange) {
     }
   }
 
+  // after the plot has redrawn for the new size (its own observer, made first, redraws in the same frame)
+  const resized = new ResizeObserver(() => requestAnimationFrame(place));
+  resized.observe(plot.canvas);
+
   return {
     get: (id) => state.get(id).value.slice(),
     set(id, v) { const st = state.get(id); st.value = v.map((c) => clean(clamp(c))); st.describe(); },
     place,
     dragging: () => active > 0,
     handles: () => [...state.values()].map((st) => st.handle),
-    destroy() { layer.remove(); for (const st of state.values()) st.input.parentElement.remove(); },
+    destroy() { resized.disconnect(); layer.remove(); for (const st of state.values()) st.input.parentElement.remove(); },
   };
 }

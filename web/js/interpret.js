@@ -12,7 +12,7 @@
 //   reading=object|frame&blind=1                 (worksheet steps) one reading only, not named, no controls
 // mount(container, { core, params }) -> { unmount(), setStep(k), step() }
 import { matrixToMathML } from './mathml.js';
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoints, mapPoint } from './plot.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, addLetterSquare, mapPoints, mapPoint } from './plot.js';
 import { evalTransform, compose, classify } from './core.js';
 import { formatPoint } from './display.js';
 
@@ -35,10 +35,6 @@ function el(tag, cls, text) {
   return e;
 }
 
-function drawLetter(p, M, { fill, stroke, width, dashed, letter }) {
-  p.addPolygon(M, UNIT_SQUARE, fill, stroke, width, dashed);
-  if (letter) for (const piece of LETTER_F) p.addPolygon(M, piece, letter, '', 0, false);
-}
 
 export function mount(container, { core, params = new URLSearchParams() } = {}) {
   const problems = [];
@@ -171,7 +167,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       p.setBackground('#ffffff');
       p.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
       p.addAxes('#3b4350', 1.25);
-      drawLetter(p, IDENTITY, { fill: '', stroke: '#5c6675', width: 1.5, dashed: true, letter: '' });
+      addLetterSquare(p, IDENTITY, { fill: '', stroke: '#5c6675', width: 1.5, dashed: true, letter: '' });
       const labels = [];
       if (reading === 'frame') {
         p.addGrid(P, 12, 1, `${hue}33`, 1);
@@ -181,7 +177,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
         p.addPoint(o.x, o.y, hue, 4);
         if (!blind) labels.push({ x: u.x, y: u.y, text: 'u', color: hue, anchor: 'e' }, { x: v.x, y: v.y, text: 'v', color: hue, anchor: 'n' });
       }
-      drawLetter(p, P, { fill: `${hue}30`, stroke: hue, width: 2, dashed: false, letter: `${hue}cc` });
+      addLetterSquare(p, P, { fill: `${hue}30`, stroke: hue, width: 2, dashed: false, letter: `${hue}cc` });
       return labels;
     }, { view, fit: true, avoid: [mapPoints(core, P, UNIT_SQUARE).flat()] });
   }

@@ -1,10 +1,10 @@
 // invert-singular.js — the Invert figure when det M = 0 (fetched by invert.js the first time M is
 // singular): why M⁻¹ does not exist, and what the square collapses to (a segment or a point), drawn thick.
-import { IDENTITY, UNIT_SQUARE, mapPoints, fmtPoint } from './plot.js';
+import { IDENTITY, UNIT_SQUARE, addLetterSquare, mapPoints, fmtPoint } from './plot.js';
 
 const RED = '#b3261e';
 
-export function show({ core, el, M, inv, cls, corner, view, back, backMsg, drawForward, drawShape }) {
+export function show({ core, el, M, inv, cls, corner, view, back, backMsg, drawForward }) {
   const singular = el('.singular');
   const r = cls.rank;  // the core's numerical rank (the same rule that refused the inverse)
   const what = r <= 1
@@ -32,7 +32,7 @@ export function show({ core, el, M, inv, cls, corner, view, back, backMsg, drawF
   back.draw((p) => {
     p.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
     p.addAxes('#3b4350', 1.25);
-    drawShape(p, IDENTITY, { fill: '#5c667522', stroke: '#5c6675', width: 1.5, dashed: true, letter: '#5c667566' });
+    addLetterSquare(p, IDENTITY, { fill: '#5c667522', stroke: '#5c6675', width: 1.5, dashed: true, letter: '#5c667566' });
     // the collapsed image: the four corners' images joined (a segment), or one point
     const pts = mapPoints(core, M, UNIT_SQUARE);
     if (pts.length >= 2) p.addPolyline(IDENTITY, pts.flat(), RED, 4, false, true);

@@ -8,7 +8,7 @@
 // mount(container, { core, params }) -> { unmount(), editor }
 import { createMatrixEditor, addPresetButtons } from './matrix-editor.js';
 import { matrixToMathML } from './mathml.js';
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, addLetterSquare, mapPoint, mapPoints, fmt, fmtPoint } from './plot.js';
 import { evalTransform, invert, classify, det, compose } from './core.js';
 import { formatNumber } from './display.js';
 
@@ -24,11 +24,6 @@ const PRESETS = [
 ];
 const BLUE = '#2457c5', GREEN = '#1b7f3b';
 
-// The unit square (fill, outline) with the letter F inside it (filled with `letter`), all mapped by M.
-function drawShape(p, M, { fill, stroke, width, dashed, letter }) {
-  p.addPolygon(M, UNIT_SQUARE, fill, stroke, width, dashed);
-  for (const piece of LETTER_F) p.addPolygon(M, piece, letter, '', 0, false);
-}
 
 export async function mount(container, { core, params = new URLSearchParams() } = {}) {
   const root = document.createElement('section');
@@ -125,8 +120,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
         p.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
         p.addGrid(Minv, 12, 1, `${GREEN}30`, 1);
         p.addAxes('#3b4350', 1.25);
-        drawShape(p, M, { fill: '', stroke: `${BLUE}aa`, width: 1.5, dashed: true, letter: `${BLUE}55` });
-        drawShape(p, compose(core, M, Minv).matrix, { fill: `${GREEN}40`, stroke: GREEN, width: 2.5, dashed: false, letter: GREEN });
+        addLetterSquare(p, M, { fill: '', stroke: `${BLUE}aa`, width: 1.5, dashed: true, letter: `${BLUE}55` });
+        addLetterSquare(p, compose(core, M, Minv).matrix, { fill: `${GREEN}40`, stroke: GREEN, width: 2.5, dashed: false, letter: GREEN });
         const labels = [];
         if (!corner.atInfinity) {
           p.addPoint(corner.x, corner.y, `${BLUE}aa`, 4);
@@ -138,7 +133,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
         return labels;
       }, { view, fit: true });
     } else if (singularView) {
-      singularView.show({ core, el, M, inv, cls, corner, view: fitBounds(fwdPts, { minSize: 3 }), back, backMsg, drawForward, drawShape });
+      singularView.show({ core, el, M, inv, cls, corner, view: fitBounds(fwdPts, { minSize: 3 }), back, backMsg, drawForward });
     } else {   // the singular case's words and picture are fetched the first time they are needed
       loadSingular().then(update);
     }
@@ -156,8 +151,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
       p.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
       p.addGrid(M, 12, 1, `${BLUE}30`, 1);
       p.addAxes('#3b4350', 1.25);
-      drawShape(p, IDENTITY, { fill: '#5c667522', stroke: '#5c6675', width: 1.5, dashed: true, letter: '#5c667566' });
-      drawShape(p, M, { fill: `${BLUE}40`, stroke: BLUE, width: 2.5, dashed: false, letter: BLUE });
+      addLetterSquare(p, IDENTITY, { fill: '#5c667522', stroke: '#5c6675', width: 1.5, dashed: true, letter: '#5c667566' });
+      addLetterSquare(p, M, { fill: `${BLUE}40`, stroke: BLUE, width: 2.5, dashed: false, letter: BLUE });
       p.addPoint(1, 1, '#3b4350', 4);
       const labels = [{ x: 1, y: 1, text: '(1, 1)', anchor: 'nw', className: 'lab-orig' }];
       if (!corner.atInfinity) {

@@ -11,7 +11,7 @@
 // Every number shown comes from the core (applyPoint: images, sums and multiples as matrix products;
 // evalNumber: the typed a) and is formatted by display.js.
 // mount(container, { core, params }) -> { unmount(), state() }
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoints } from './plot.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, addLetterSquare, mapPoints } from './plot.js';
 import { evalTransform, evalNumber, applyPoint } from './core.js';
 import { decodePoint } from './hash-params.js';
 import { formatCoordinate as fmt, formatNumber } from './display.js';
@@ -240,13 +240,10 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     legend($('.lin-legend-after'), [[C.p, 'L(p)'], [C.q, 'L(q)'], [C.sum, 'L(p + q) (dot)'], [C.gap, 'L(p) + L(q) (ring)', true], [C.ap, 'L(a·p) (dot), a·L(p) (ring)']]);
   }
 
-  // after the plot has redrawn for the new size (its own observer, made first, redraws in the same frame)
-  const ro = new ResizeObserver(() => requestAnimationFrame(() => pts.place()));
-  ro.observe(before.canvas);
   update();
   return {
     state: () => ({ ...last }),
-    unmount() { ro.disconnect(); pts.destroy(); before.destroy(); after.destroy(); root.remove(); },
+    unmount() { pts.destroy(); before.destroy(); after.destroy(); root.remove(); },
   };
 }
 
@@ -273,10 +270,8 @@ function mountPicture(container, core, params) {
     g.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
     g.addGrid(M, 12, 1, '#2457c530', 1);
     g.addAxes(C.ink, 1.25);
-    g.addPolygon(IDENTITY, UNIT_SQUARE, '#00000000', C.grey, 1.5, true);
-    for (const piece of LETTER_F) g.addPolygon(IDENTITY, piece, '#5c667533', '', 0, false);
-    g.addPolygon(M, UNIT_SQUARE, '#2457c533', '#2457c5', 2, false);
-    for (const piece of LETTER_F) g.addPolygon(M, piece, '#2457c599', '', 0, false);
+    addLetterSquare(g, IDENTITY, { fill: '#00000000', stroke: C.grey, width: 1.5, dashed: true, letter: '#5c667533' });
+    addLetterSquare(g, M, { fill: '#2457c533', stroke: '#2457c5', width: 2, dashed: false, letter: '#2457c599' });
     return [];
   }, { view: fitBounds([...mapPoints(core, M, UNIT_SQUARE), [1, 1]], { pad: 0.25, minSize: 4 }), fit: true });
   draw();

@@ -294,6 +294,12 @@ export const LETTER_F = [
   [0.38, 0.72, 0.8, 0.72, 0.8, 0.9, 0.38, 0.9],
   [0.38, 0.42, 0.66, 0.42, 0.66, 0.58, 0.38, 0.58],
 ];
+// The unit square (fill, outline) with the letter F inside it (filled with `letter`; '' leaves it out),
+// all mapped by M, into the Plot2D p.
+export function addLetterSquare(p, M, { fill, stroke, width, dashed, letter }) {
+  p.addPolygon(M, UNIT_SQUARE, fill, stroke, width, dashed);
+  if (letter) for (const piece of LETTER_F) p.addPolygon(M, piece, letter, '', 0, false);
+}
 // A circle of radius r about (cx, cy) as a polygon with n corners.
 export function circlePoints(cx = 0.5, cy = 0.5, r = 0.5, n = 64) {
   const pts = [];

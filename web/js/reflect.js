@@ -9,7 +9,7 @@
 // Every number shown comes from the core (evalTransform, applyPoint, classify: det and reflection) and
 // is formatted by display.js.
 // mount(container, { core, params }) -> { unmount(), state() }
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoints } from './plot.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, addLetterSquare, mapPoints } from './plot.js';
 import { evalTransform, evalNumber, applyPoint, classify } from './core.js';
 import { decodePoint } from './hash-params.js';
 import { matrixToMathML } from './mathml.js';
@@ -149,10 +149,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
       g.addAxes(C.ink, 1.25);
       const L = 60;
       g.addPolyline(IDENTITY, [-L * dir.x, -L * dir.y, L * dir.x, L * dir.y], C.line, 2, true, false);
-      g.addPolygon(IDENTITY, UNIT_SQUARE, '#00000000', C.before, 1.5, true);
-      for (const piece of LETTER_F) g.addPolygon(IDENTITY, piece, '#5c667544', '', 0, false);
-      g.addPolygon(M, UNIT_SQUARE, `${C.after}22`, C.after, 2, false);
-      for (const piece of LETTER_F) g.addPolygon(M, piece, `${C.after}aa`, '', 0, false);
+      addLetterSquare(g, IDENTITY, { fill: '#00000000', stroke: C.before, width: 1.5, dashed: true, letter: '#5c667544' });
+      addLetterSquare(g, M, { fill: `${C.after}22`, stroke: C.after, width: 2, dashed: false, letter: `${C.after}aa` });
       // the turn arrow, before and after: its head at the end of the arc
       const n = arc.length;
       g.addPolyline(IDENTITY, arc.slice(0, n - 4), C.before, 1.5, false, false);
@@ -169,12 +167,9 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }, { view, fit: true });
     pts.place();
   }
-  // after the plot has redrawn for the new size (its own observer, made first, redraws in the same frame)
-  const ro = new ResizeObserver(() => requestAnimationFrame(() => pts.place()));
-  ro.observe(plot.canvas);
   update();
   return {
     state: () => ({ ...last }),
-    unmount() { ro.disconnect(); pts.destroy(); plot.destroy(); root.remove(); },
+    unmount() { pts.destroy(); plot.destroy(); root.remove(); },
   };
 }

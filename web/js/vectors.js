@@ -197,12 +197,9 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     }, { view, fit: true });
     pts.place();
   }
-  // after the plot has redrawn for the new size (its own observer, made first, redraws in the same frame)
-  const ro = new ResizeObserver(() => requestAnimationFrame(() => pts.place()));
-  ro.observe(plot.canvas);
   update();
   return {
     state: () => ({ ...last }),
-    unmount() { ro.disconnect(); pts.destroy(); plot.destroy(); root.remove(); },
+    unmount() { pts.destroy(); plot.destroy(); root.remove(); },
   };
 }

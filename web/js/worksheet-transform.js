@@ -18,7 +18,7 @@
 //   Keyboard: every cell and the expression field are reachable by Tab (arrow keys move between cells);
 //   the drag handles are a pointer shortcut for what the cells do.
 import { createMatrixEditor } from './matrix-editor.js';
-import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, LETTER_F, mapPoints, fmt } from './plot.js';
+import { createPlot, fitBounds, IDENTITY, UNIT_SQUARE, addLetterSquare, mapPoints, fmt } from './plot.js';
 import { evalTransform, applyPoint } from './core.js';
 
 const BLUE = '#2457c5', GREY = '#5c6675', GHOST = '#d0612a', GREEN = '#1b8f6a';
@@ -46,10 +46,6 @@ function el(tag, cls, text) {
   return e;
 }
 
-function drawShape(p, M, { fill, stroke, width, dashed, letter }) {
-  p.addPolygon(M, UNIT_SQUARE, fill, stroke, width, dashed);
-  if (letter) for (const piece of LETTER_F) p.addPolygon(M, piece, letter, '', 0, false);
-}
 
 // Images of the unit square's corners under M: [[x, y] or null (at infinity)] for (0,0), (1,0), (0,1), (1,1).
 function corners(core, M) {
@@ -195,9 +191,9 @@ export function mount(container, { core, params = new URLSearchParams(), value =
       p.addGrid(IDENTITY, 40, 1, '#eef0f4', 1);
       p.addGrid(M, 12, 1, `${BLUE}30`, 1);
       p.addAxes('#3b4350', 1.25);
-      drawShape(p, IDENTITY, { fill: '#00000000', stroke: GREY, width: 1.5, dashed: true, letter: '#5c667533' });
-      if (target) drawShape(p, target, { fill: `${GHOST}22`, stroke: GHOST, width: 2.5, dashed: true, letter: '' });
-      drawShape(p, M, { fill: `${BLUE}33`, stroke: BLUE, width: 2, dashed: false, letter: `${BLUE}99` });
+      addLetterSquare(p, IDENTITY, { fill: '#00000000', stroke: GREY, width: 1.5, dashed: true, letter: '#5c667533' });
+      if (target) addLetterSquare(p, target, { fill: `${GHOST}22`, stroke: GHOST, width: 2.5, dashed: true, letter: '' });
+      addLetterSquare(p, M, { fill: `${BLUE}33`, stroke: BLUE, width: 2, dashed: false, letter: `${BLUE}99` });
       const labels = [];
       if (showDirections) {
         // a direction (w = 0) keeps its arrow: only the linear part acts on it, and it is drawn from the
