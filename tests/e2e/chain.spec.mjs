@@ -4,19 +4,10 @@
 // keys; the running product P_k and the image after each factor are read from the page. The chain module
 // is fetched only when asked for; chain= deep links and their bad cases.
 import assert from 'node:assert/strict';
-import { figTest as labTest, stats } from './figures_util.mjs';
+import { figTest as labTest, stats, plotProjector } from './figures_util.mjs';
 
 const images = (page) => page.locator('.chain-image').allInnerTexts();
 const fetched = (page) => page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name).filter((n) => n.endsWith('compose-chain.js')).length);
-// world (x, y) -> page coordinates, from the plot's actual window (data-view) and the canvas box
-async function projector(page, plotSel) {
-  const { view, box } = await page.$eval(plotSel, (p) => {
-    const r = p.querySelector('canvas').getBoundingClientRect();
-    return { view: p.dataset.view.split(',').map(Number), box: { x: r.left, y: r.top, w: r.width, h: r.height } };
-  });
-  const [x0, x1, y0, y1] = view;
-  return ([x, y]) => [box.x + ((x - x0) / (x1 - x0)) * box.w, box.y + ((y1 - y) / (y1 - y0)) * box.h];
-}
 
 labTest('the CS184 order example: R(45)·T(1,0) against T(1,0)·R(45), as a preset', '#fig=compose', async ({ page, lab }) => {
   await page.getByRole('button', { name: 'R(45)·T(1,0) vs T(1,0)·R(45)' }).click();
@@ -78,7 +69,7 @@ labTest('a third factor from the keyboard; reorder, remove, add and type factors
 labTest('chain= deep link: the lecture order R(45)·T(1,0); drag the marked point, then step it with arrow keys', '#fig=compose&chain=R(45);T(1,0)', async ({ page, lab }) => {
   await page.locator('.compose-chain').waitFor();
   assert.deepEqual(await images(page), ['after F1: p ↦ (2, 1)', 'after F2: p ↦ (0.71, 2.12)']);
-  const toPage = await projector(page, '.plot-chain');
+  const toPage = await plotProjector(page, '.plot-chain');
   const [x, y] = toPage([1, 1]);
   const [x2, y2] = toPage([0, 1]);
   await page.mouse.move(x, y);

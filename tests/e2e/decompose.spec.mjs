@@ -5,7 +5,7 @@
 // The lecture's R(45)·S(1,2)·R(−45) reads as a scale along a diagonal; the inverse through the SVD;
 // decomp= deep links and their bad case; the module is fetched only when asked for.
 import assert from 'node:assert/strict';
-import { figTest as labTest, stats } from './figures_util.mjs';
+import { figTest as labTest, stats, plotProjector } from './figures_util.mjs';
 import { waitText, feedback, press } from './worksheet-util.mjs';
 
 const num = (s) => Number(s.replace('−', '-'));
@@ -21,14 +21,6 @@ async function svdFactors(page) {
   const m = /R\((-?[\d.]+)°\) · diag\((-?[\d.]+), (-?[\d.]+)\) · R\((-?[\d.]+)°\)/.exec(t.replace(/−/g, '-'));
   assert.ok(m, t);
   return m.slice(1).map(Number);
-}
-async function projector(page, plotSel) {
-  const { view, box } = await page.$eval(plotSel, (p) => {
-    const r = p.querySelector('canvas').getBoundingClientRect();
-    return { view: p.dataset.view.split(',').map(Number), box: { x: r.left, y: r.top, w: r.width, h: r.height } };
-  });
-  const [x0, x1, y0, y1] = view;
-  return ([x, y]) => [box.x + ((x - x0) / (x1 - x0)) * box.w, box.y + ((y1 - y) / (y1 - y0)) * box.h];
 }
 
 labTest('SVD step by step: the unit circle through R(β), diag(σ1, σ2), R(α); the point x followed by keyboard and drag', '#fig=classify&m=R(30) S(2,1)', async ({ page, lab }) => {
@@ -71,7 +63,7 @@ labTest('SVD step by step: the unit circle through R(β), diag(σ1, σ2), R(α);
   assert.equal(await angle.inputValue(), '35');
   await check(35);
   // drag in the picture: x follows the pointer's direction from the origin (straight up: 90°)
-  const toPage = await projector(page, '.plot-decomp');
+  const toPage = await plotProjector(page, '.plot-decomp');
   const [px, py] = toPage([1, 0]), [qx, qy] = toPage([0, 1.5]);
   await page.mouse.move(px, py);
   await page.mouse.down();

@@ -105,6 +105,23 @@ export function diff(page, sel, key) {
   }, key);
 }
 
+// World coordinates -> page CSS px over a plot.js plot, from its element's data-view and its canvas's box.
+// `sel` names the plot element or its canvas; the returned function maps [x, y] to [px, py].
+export async function plotProjector(page, sel) {
+  const { view, box } = await page.$eval(sel, (e) => {
+    const c = e.tagName === 'CANVAS' ? e : e.querySelector('canvas');
+    const r = c.getBoundingClientRect();
+    return { view: c.parentElement.dataset.view.split(',').map(Number), box: { x: r.left, y: r.top, w: r.width, h: r.height } };
+  });
+  const [x0, x1, y0, y1] = view;
+  return ([x, y]) => [box.x + ((x - x0) / (x1 - x0)) * box.w, box.y + ((y1 - y) / (y1 - y0)) * box.h];
+}
+// The page position {x, y} of the world point (x, y) over the plot `sel` (for page.mouse).
+export async function worldToPage(page, sel, x, y) {
+  const [px, py] = (await plotProjector(page, sel))([x, y]);
+  return { x: px, y: py };
+}
+
 export function pixelAt(page, sel, x, y) {
   return page.$eval(sel, (c, [px, py]) => {
     const cv = document.createElement('canvas'); cv.width = c.width; cv.height = c.height;

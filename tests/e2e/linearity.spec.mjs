@@ -3,18 +3,9 @@
 // numbers are checked against hand computations. Its picture mode (the worksheet's "name the transform
 // from its picture") shows no name or matrix. The linearity worksheet's choice and point steps check.
 import assert from 'node:assert/strict';
-import { figTest, stats, snap, diff } from './figures_util.mjs';
+import { figTest, stats, snap, diff, worldToPage } from './figures_util.mjs';
 import { waitText, press, feedback, openStep } from './worksheet-util.mjs';
 
-// The page position of the world point (x, y) on the canvas `sel` (the plot's actual view is in the
-// data-view of its .plot element; x and y scales are equal).
-async function worldToPage(page, sel, x, y) {
-  return page.$eval(sel, (c, [wx, wy]) => {
-    const [xmin, xmax, ymin, ymax] = c.parentElement.dataset.view.split(',').map(Number);
-    const r = c.getBoundingClientRect();
-    return { x: r.left + ((wx - xmin) / (xmax - xmin)) * r.width, y: r.top + ((ymax - wy) / (ymax - ymin)) * r.height };
-  }, [x, y]);
-}
 async function drag(page, handle, to) {
   const b = await handle.boundingBox();
   await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);

@@ -3,16 +3,9 @@
 // keys; det, orientation and p′ are read from the page. The reflections worksheet's matrix step names
 // the rotation-for-reflection mistake.
 import assert from 'node:assert/strict';
-import { figTest, stats, snap, diff } from './figures_util.mjs';
+import { figTest, stats, snap, diff, worldToPage } from './figures_util.mjs';
 import { waitText, typeMatrix, press, feedback } from './worksheet-util.mjs';
 
-async function worldToPage(page, sel, x, y) {
-  return page.$eval(sel, (c, [wx, wy]) => {
-    const [xmin, xmax, ymin, ymax] = c.parentElement.dataset.view.split(',').map(Number);
-    const r = c.getBoundingClientRect();
-    return { x: r.left + ((wx - xmin) / (xmax - xmin)) * r.width, y: r.top + ((ymax - wy) / (ymax - ymin)) * r.height };
-  }, [x, y]);
-}
 const CANVAS = '.ref-panel canvas';
 
 figTest('default: across the y axis (x′ = −x), det = −1, orientation reversed, p′ = (−1.5, 0.5)', '#fig=reflect', async ({ page, lab }) => {

@@ -3,16 +3,9 @@
 // w of the result and what it is are read from the page. The points-vectors worksheet's typed point step
 // and its choices check.
 import assert from 'node:assert/strict';
-import { figTest, stats, snap, diff } from './figures_util.mjs';
+import { figTest, stats, snap, diff, worldToPage } from './figures_util.mjs';
 import { waitText, press, feedback } from './worksheet-util.mjs';
 
-async function worldToPage(page, sel, x, y) {
-  return page.$eval(sel, (c, [wx, wy]) => {
-    const [xmin, xmax, ymin, ymax] = c.parentElement.dataset.view.split(',').map(Number);
-    const r = c.getBoundingClientRect();
-    return { x: r.left + ((wx - xmin) / (xmax - xmin)) * r.width, y: r.top + ((ymax - wy) / (ymax - ymin)) * r.height };
-  }, [x, y]);
-}
 const CANVAS = '.vec-panel canvas';
 const result = (page) => page.locator('.vec-result');
 const kind = (page) => page.locator('.figure-vectors').getAttribute('data-result-kind');
