@@ -217,6 +217,14 @@ Result<Trace> run(const Program& p, const Params& params) {
     Mat4 cur(1.0);
     std::vector<Mat4> stack;
     for (const Statement& s : p.statements) {
+        // a program built by hand (an edited flatten()) is checked as parse() would
+        const OpInfo& oi = info(s.op);
+        const int n = static_cast<int>(s.args.size());
+        const bool bad_count = s.op == Op::Draw ? n != 0 : (n < oi.min_args || n > oi.max_args || (s.op == Op::Scale && n == 2));
+        const auto& parts = part_names();
+        if (bad_count || (s.op == Op::Draw && std::find(parts.begin(), parts.end(), s.part) == parts.end()))
+            return R::fail(Errc::Invalid, where(s.line, s.column) + "a malformed " + std::string(oi.name) + " statement (" + oi.usage + ")",
+                           s.column);
         std::vector<double> v;
         for (const Arg& a : s.args) {
             if (a.param.empty()) { v.push_back(a.value); continue; }

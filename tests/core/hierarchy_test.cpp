@@ -264,3 +264,22 @@ TEST(Hierarchy, Limits) {
     ASSERT_FALSE(huge);
     EXPECT_EQ(huge.code(), Errc::Range);
 }
+
+TEST(Hierarchy, AProgramBuiltByHandIsCheckedToo) {
+    Program p;
+    Statement t;
+    t.op = Op::Translate;
+    t.line = 7;
+    t.args.resize(2);  // translate needs 3
+    p.statements.push_back(t);
+    auto r = run(p);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.code(), Errc::Invalid);
+    EXPECT_EQ(r.error(), "line 7, column 1: a malformed translate statement (translate x y z)");
+    Program q;
+    Statement d;
+    d.op = Op::Draw;
+    d.part = "dragon";
+    q.statements.push_back(d);
+    EXPECT_FALSE(run(q));
+}
