@@ -422,4 +422,25 @@ nlohmann::json hierarchy_json(const Trace& t) {
     return json{{"steps", steps}, {"draws", draws}};
 }
 
+std::string run_json(const std::string& program, const std::string& params_json) {
+    using nlohmann::json;
+    const json pj = json::parse(params_json, nullptr, false);
+    if (pj.is_discarded() || !pj.is_object())
+        return error_json(Error{Errc::Invalid, "the joint parameters must be a JSON object of numbers, as {\"elbow_l\": 30}", -1}).dump();
+    Params params;
+    for (auto it = pj.begin(); it != pj.end(); ++it) {
+        if (!it.value().is_number() || !std::isfinite(it.value().get<double>()))
+            return error_json(Error{Errc::Invalid, "the joint parameter " + display_quoted(it.key()) + " is not a finite number", -1}).dump();
+        params[it.key()] = it.value().get<double>();
+    }
+    auto p = parse(program);
+    if (!p) return error_json(p.err()).dump();
+    auto t = run(*p, params);
+    if (!t) return error_json(t.err()).dump();
+    json j = hierarchy_json(*t);
+    auto f = flatten(*t);
+    if (f) j["flat"] = print(*f);
+    return j.dump();
+}
+
 }  // namespace tl::hierarchy

@@ -100,4 +100,9 @@ std::string rpi_program();
 //                          "draws": [{"part", "matrix": 4 rows, "line"}]}
 nlohmann::json hierarchy_json(const Trace& t);
 
+// The page's API: a program's text and its joint parameters as a JSON object of numbers ({"elbow_l": 30});
+// returns hierarchy_json(run) plus "flat": print(flatten) (absent when the flattened program would be over
+// the limit), or error_json() with the line and column in the message and the column in "column".
+std::string run_json(const std::string& program, const std::string& params_json = "{}");
+
 }  // namespace tl::hierarchy

@@ -65,4 +65,44 @@ Result<json> decomposition_report(const Mat4& m) {
     return j;
 }
 
+// ---- page API ------------------------------------------------------------------------------------------
+namespace api3d {
+
+Result<Mat4> read_matrix4(const std::string& text) {
+    const json j = json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_array()) return Result<Mat4>::fail(Errc::Invalid, "expected a 4x4 matrix as an array of 16 numbers (rows first)");
+    if (j.size() != 16) return Result<Mat4>::fail(Errc::Invalid, "expected 16 matrix entries, got " + std::to_string(j.size()));
+    std::array<double, 16> r{};
+    for (size_t i = 0; i < 16; ++i) {
+        if (!j[i].is_number() || !std::isfinite(j[i].get<double>()))
+            return Result<Mat4>::fail(Errc::Invalid, "matrix entry row " + std::to_string(i / 4 + 1) + ", column " +
+                                                         std::to_string(i % 4 + 1) + " is not a finite number");
+        r[i] = j[i].get<double>();
+    }
+    return from_rows4(r);
+}
+
+std::string classify(const std::string& matrix) {
+    auto m = read_matrix4(matrix);
+    if (!m) return error_json(m.err()).dump();
+    return classify_report(*m).dump();
+}
+
+std::string decompose(const std::string& matrix) {
+    auto m = read_matrix4(matrix);
+    if (!m) return error_json(m.err()).dump();
+    auto r = decomposition_report(*m);
+    return r ? r->dump() : error_json(r.err()).dump();
+}
+
+std::string invert(const std::string& matrix) {
+    auto m = read_matrix4(matrix);
+    if (!m) return error_json(m.err()).dump();
+    auto inv = inverse(*m);
+    if (!inv) return error_json(inv.err()).dump();
+    return transform_report(*inv).dump();
+}
+
+}  // namespace api3d
+
 }  // namespace tl

@@ -27,4 +27,14 @@ nlohmann::json transform_report(const Mat4& m, double tol = kTol);
 nlohmann::json classify_report(const Mat4& m, double tol = kTol);
 Result<nlohmann::json> decomposition_report(const Mat4& m);
 
+// ---- the page's API (the 3D module's bindings pass these strings through): JSON text in, JSON text out ----
+// A matrix argument is a JSON array of 16 numbers, rows first. Every function returns one JSON object: the
+// report above, or error_json() (a key "error") naming the entry that is not a finite number.
+namespace api3d {
+Result<Mat4> read_matrix4(const std::string& text);           // the 16 numbers -> Mat4 (Errc::Invalid)
+std::string classify(const std::string& matrix);             // classify_report
+std::string decompose(const std::string& matrix);            // decomposition_report
+std::string invert(const std::string& matrix);               // transform_report of the inverse
+}  // namespace api3d
+
 }  // namespace tl

@@ -146,3 +146,20 @@ TEST(Classify3d, JsonHasFourRowsAndTheClass) {
     EXPECT_EQ(big["det_overflows"], true);
     EXPECT_EQ(transform_report(scale3(1, 1, 0))["rank"], 3);
 }
+
+TEST(Classify3d, PageApiReadsSixteenNumbers) {
+    const auto j = nlohmann::json::parse(api3d::classify("[0,-1,0,0, 1,0,0,0, 0,0,1,0, 0,0,0,1]"));
+    EXPECT_EQ(j["class"], "rigid");
+    const auto e = nlohmann::json::parse(api3d::classify("[1,2,3]"));
+    EXPECT_EQ(e["error"], "expected 16 matrix entries, got 3");
+    const auto n = nlohmann::json::parse(api3d::decompose("[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,\"x\",1]"));
+    EXPECT_EQ(n["error"], "matrix entry row 4, column 3 is not a finite number");
+    const auto s = nlohmann::json::parse(api3d::invert("[1,0,0,0, 0,1,0,0, 0,0,0,0, 0,0,0,1]"));
+    EXPECT_EQ(s["code"], "singular");
+    const auto i = nlohmann::json::parse(api3d::invert("[2,0,0,1, 0,2,0,0, 0,0,2,0, 0,0,0,1]"));
+    EXPECT_EQ(i["matrix"][0][0], 0.5);
+    EXPECT_EQ(i["matrix"][0][3], -0.5);
+    const auto d = nlohmann::json::parse(api3d::decompose("[2,0,0,1, 0,3,0,0, 0,0,4,0, 0,0,0,1]"));
+    EXPECT_EQ(d["translation"][0], 1.0);
+    EXPECT_NEAR(d["scale_factors"][0].get<double>(), 4, 1e-15);
+}

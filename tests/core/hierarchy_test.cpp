@@ -283,3 +283,18 @@ TEST(Hierarchy, AProgramBuiltByHandIsCheckedToo) {
     q.statements.push_back(d);
     EXPECT_FALSE(run(q));
 }
+
+TEST(Hierarchy, RunJsonForThePage) {
+    const auto j = nlohmann::json::parse(run_json(rpi_program()));
+    ASSERT_EQ(j["draws"].size(), 1u);
+    EXPECT_EQ(j["draws"][0]["matrix"][1][3], 0.5);
+    EXPECT_EQ(j["flat"], "load 2 0 0 1 0 2 0 0.5 0 0 2 0\ndraw sphere\n");
+    const auto e = nlohmann::json::parse(run_json("push\npop\npop\n"));
+    EXPECT_EQ(e["code"], "invalid");
+    EXPECT_EQ(e["column"], 1);
+    EXPECT_EQ(e["error"], "line 3, column 1: pop with an empty stack: every pop needs a push before it");
+    const auto p = nlohmann::json::parse(run_json("rotz elbow_l\ndraw hand\n", "{\"elbow_l\": 90}"));
+    EXPECT_EQ(p["draws"][0]["matrix"][1][0], 1.0);
+    EXPECT_TRUE(nlohmann::json::parse(run_json("draw box\n", "[1]")).contains("error"));
+    EXPECT_TRUE(nlohmann::json::parse(run_json("draw box\n", "{\"a\": \"x\"}")).contains("error"));
+}
