@@ -240,9 +240,12 @@ TEST(Euler, NearTheLockButOutsideTheTolerance) {
     for (const EulerOrder& o : all_euler_orders()) {
         const double lock = lock_value(o, true);
         const double inward = o.proper() ? 1 : -1;   // from the lock into the principal range
-        for (double off : {1e-3, 1e-5}) {
+        for (double off : {1e-3, 1e-5, 2e-6}) {
             const EulerAngles a{rr.uniform(-170, 170), lock + inward * off, rr.uniform(-170, 170)};
-            const Mat3 m = ref_euler(o, a);
+            // through a product with a rotation and its transpose: the small entries now carry absolute
+            // rounding errors of about 1e-16, as in any matrix computed by products (not only relative ones)
+            const Mat3 g = rr.matrix();
+            const Mat3 m = glm::transpose(g) * (g * ref_euler(o, a));
             const EulerSolution s = matrix_to_euler(m, o);   // default tolerance 1e-6 degrees
             ASSERT_FALSE(s.gimbal_lock) << o.name() << " " << off;
             ASSERT_LT(max_diff(euler_to_matrix(o, s.angles), m), 1e-12) << o.name() << " " << off;
