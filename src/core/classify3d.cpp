@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "display.hpp"
+#include "rotation/expmap.hpp"
 
 namespace tl {
 
@@ -32,11 +33,16 @@ std::string point3(Vec3 p) {
     return "(" + display_short(p.x, s) + ", " + display_short(p.y, s) + ", " + display_short(p.z, s) + ")";
 }
 
-// What the orthogonal part R (A divided by its scale) does, in words: "" for none (R = I), "a rotation",
+// What the orthogonal part R (A divided by its scale) does, in words: "" for none (R = I), "a rotation by
+// 90° about (0, 0, 1)" (the log map's angle and axis),
 // "a reflection across the plane through the origin with normal (0, 0, 1)", "a point reflection through
 // the origin", "a rotation combined with a reflection (det < 0)".
 std::string orthogonal_phrase(const Mat3& r, bool reflection) {
-    if (!reflection) return max_abs3(r - Mat3(1.0)) <= 1e-9 ? "" : "a rotation";
+    if (!reflection) {
+        if (max_abs3(r - Mat3(1.0)) <= 1e-9) return "";
+        const AxisAngle aa = log_map(r);  // the angle in [0, 180] about the axis (right-handed)
+        return "a rotation by " + display_short(aa.angle_deg) + "° about " + point3(aa.axis);
+    }
     if (max_abs3(r - glm::transpose(r)) <= 1e-9) {
         const double tr = at(r, 0, 0) + at(r, 1, 1) + at(r, 2, 2);
         if (std::fabs(tr + 3) <= 1e-9) return "a point reflection through the origin";

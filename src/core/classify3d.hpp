@@ -22,6 +22,10 @@ namespace tl {
 // Property names (strongest first): "every point", "lengths", "angles", "ratios of lengths", "volumes"
 // (|det A| = 1), "parallel lines", "ratios along a line", "ratios of volumes", "straight lines",
 // "cross-ratios", "orientation" (det A > 0, handedness kept), "the origin".
+// The summary names a similarity's motion: "a rotation by 90° about (0, 0, 1)" (the log map of
+// rotation/expmap.hpp on A / scale), "a reflection across the plane through the origin with normal n",
+// "a point reflection through the origin", "a rotation combined with a reflection (det < 0)", the scaling,
+// and the translation that follows.
 Classification classify(const Mat4& m, double tol = kTol);
 
 }  // namespace tl

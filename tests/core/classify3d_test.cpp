@@ -35,13 +35,14 @@ TEST(Classify3d, RotationsAreRigidWithDetPlusOne) {
     EXPECT_FALSE(r.reflection);
     EXPECT_TRUE(r.is_rigid && r.is_similarity && r.is_affine && r.is_linear);
     EXPECT_TRUE(has(r, "lengths") && has(r, "angles") && has(r, "orientation") && has(r, "the origin"));
-    EXPECT_TRUE(says(r, "Rigid (Euclidean): a rotation")) << r.summary;
-    EXPECT_TRUE(says(r, "lengths and angles are preserved.")) << r.summary;
+    EXPECT_EQ(r.summary, "Rigid (Euclidean): a rotation by 90° about (0, 0, 1); lengths and angles are preserved.");
+    EXPECT_TRUE(says(classify(rotate_x(Angle::deg(-30))), "a rotation by 30° about (-1, 0, 0)"));
+    EXPECT_TRUE(says(classify(rotate_axis(Angle::deg(120), *unit_axis(Vec3(1, 1, 1)))), "a rotation by 120° about (0.57735, 0.57735, 0.57735)"));
     auto rt = classify(translate3(1, 2, 3) * rotate_x(Angle::deg(30)));
     EXPECT_EQ(rt.kind, Kind::Rigid);
     EXPECT_FALSE(rt.is_linear);
     EXPECT_FALSE(has(rt, "the origin"));
-    EXPECT_TRUE(says(rt, "a rotation, then a translation by (1, 2, 3)")) << rt.summary;
+    EXPECT_TRUE(says(rt, "a rotation by 30° about (1, 0, 0), then a translation by (1, 2, 3)")) << rt.summary;
     auto t = classify(translate3(0, 0, 5));
     EXPECT_EQ(t.kind, Kind::Rigid);
     EXPECT_TRUE(says(t, "Rigid (Euclidean): a translation by (0, 0, 5)")) << t.summary;
@@ -69,7 +70,7 @@ TEST(Classify3d, MirrorsAreReflections) {
 TEST(Classify3d, SimilarityLinearAffineProjective) {
     auto s = classify(scale3(2) * rotate_y(Angle::deg(10)));
     EXPECT_EQ(s.kind, Kind::Similarity);
-    EXPECT_TRUE(says(s, "a rotation and a scaling of every length by 2")) << s.summary;
+    EXPECT_TRUE(says(s, "a rotation by 10° about (0, 1, 0) and a scaling of every length by 2")) << s.summary;
     EXPECT_FALSE(has(s, "lengths"));
     EXPECT_TRUE(has(s, "angles"));
     auto l = classify(scale3(1, 2, 3));
