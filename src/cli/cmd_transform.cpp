@@ -1,13 +1,15 @@
-// cmd_transform.cpp — the 2D transform subcommands of `transformlab`: eval, invert, apply, classify,
-// decompose, solve. Each has --json (shapes in src/core/report2d.hpp); bad input exits 2 with a message
+// cmd_transform.cpp — the transform subcommands of `transformlab`: eval, invert, apply, classify,
+// decompose (2D or 3D: the expression's dimension decides, expr.hpp), solve (2D). Each has --json (shapes in src/core/report2d.hpp); bad input exits 2 with a message
 // on stderr that names the problem (for an expression: its column, with a caret under it).
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 
 #include "commands.hpp"
 #include "expr.hpp"
 #include "report2d.hpp"
+#include "report3d.hpp"
 
 namespace {
 
@@ -27,15 +29,49 @@ void bad_expr(const std::string& cmd, const std::string& what, const std::string
     }
 }
 
-// Evaluates EXPR or reports the error; nullptr-like empty optional on failure.
-bool eval_or_report(const std::string& cmd, const std::string& text, tl::Mat3& out) {
-    auto r = tl::eval_transform(text);
-    if (!r) {
-        bad_expr(cmd, "bad expression: ", text, r.error(), r.column());
+// An expression evaluated in its own dimension: a 3x3 (2D, or "either" such as S(2)) or a 4x4 (3D), with
+// the notes of what evaluating did (a quaternion normalized, ...).
+struct Evaluated {
+    bool three = false;
+    tl::Mat3 m2{1.0};
+    tl::Mat4 m4{1.0};
+    std::vector<std::string> notes;
+};
+
+// Parses and evaluates EXPR (in 3D when it is 3D, or when it fits both and `prefer3d`), or reports the error.
+bool eval_or_report(const std::string& cmd, const std::string& text, Evaluated& out, bool prefer3d = false) {
+    auto e = tl::parse_transform(text);
+    if (!e) {
+        bad_expr(cmd, "bad expression: ", text, e.error(), e.column());
         return false;
     }
-    out = r.value();
+    const tl::Dim d = tl::dimension(*e).value();  // parse_transform refused a mix
+    out.three = d == tl::Dim::Three || (d == tl::Dim::Either && prefer3d);
+    if (out.three) {
+        auto r = tl::evaluate3d(*e);
+        if (!r) {
+            bad_expr(cmd, "bad expression: ", text, r.error(), r.column());
+            return false;
+        }
+        out.m4 = *r;
+        out.notes = tl::evaluation_notes(*e);
+    } else {
+        auto r = tl::evaluate(*e);
+        if (!r) {
+            bad_expr(cmd, "bad expression: ", text, r.error(), r.column());
+            return false;
+        }
+        out.m2 = *r;
+    }
     return true;
+}
+
+// The notes on stderr (text output) or as "notes" (JSON, only when there are some).
+void print_notes(const Evaluated& ev) {
+    for (const auto& n : ev.notes) std::cerr << "note: " << n << "\n";
+}
+void add_notes(nlohmann::json& j, const Evaluated& ev) {
+    if (!ev.notes.empty()) j["notes"] = ev.notes;
 }
 
 std::string join(const std::vector<std::string>& v, const std::string& sep) {
@@ -45,11 +81,13 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 }
 
 // The human-readable report: the matrix as the lecture prints it, det, class, preserved properties.
-void print_report(const std::string& title, const tl::Mat3& m) {
+template <class M>
+void print_report(const std::string& title, const M& m) {
     const tl::Classification c = tl::classify(m);
     if (!title.empty()) std::cout << title << "\n";
     std::cout << tl::display_matrix(m, "  ");
-    std::cout << "det:       " << tl::det_text(m) << "\n";
+    if constexpr (std::is_same_v<M, tl::Mat3>) std::cout << "det:       " << tl::det_text(m) << "\n";
+    else std::cout << "det:       " << tl::display_number(tl::det(m)) << "\n";
     std::cout << "class:     " << tl::kind_name(c.kind) << (c.reflection ? " (with a reflection)" : "") << "\n";
     std::cout << "preserves: " << (c.preserves.empty() ? "nothing (not invertible)" : join(c.preserves, ", ")) << "\n";
     std::cout << c.summary << "\n";
@@ -74,16 +112,19 @@ void tl::cli::register_transform_commands(CLI::App& app) {
     // ---- eval ----
     {
         auto a = std::make_shared<ExprArgs>();
-        auto* s = add_expr_command(app, "eval", "evaluate a transform expression: its 3x3 matrix, det, class, preserved properties", a);
+        auto* s = add_expr_command(app, "eval", "evaluate a transform expression: its matrix (3x3 in 2D, 4x4 in 3D), det, class, preserved properties", a);
         s->callback([a] {
-            Mat3 m;
-            if (!eval_or_report("eval", a->expr, m)) return;
+            Evaluated ev;
+            if (!eval_or_report("eval", a->expr, ev)) return;
             if (a->json) {
-                json j = transform_report(m);
+                json j = ev.three ? transform_report(ev.m4) : transform_report(ev.m2);
                 j["expression"] = normalize_transform(a->expr);
+                add_notes(j, ev);
                 std::cout << j.dump() << "\n";
             } else {
-                print_report(normalize_transform(a->expr), m);
+                print_notes(ev);
+                if (ev.three) print_report(normalize_transform(a->expr), ev.m4);
+                else print_report(normalize_transform(a->expr), ev.m2);
             }
         });
     }
@@ -92,69 +133,119 @@ void tl::cli::register_transform_commands(CLI::App& app) {
         auto a = std::make_shared<ExprArgs>();
         auto* s = add_expr_command(app, "invert", "the inverse of a transform (or why it has none)", a);
         s->callback([a] {
-            Mat3 m;
-            if (!eval_or_report("invert", a->expr, m)) return;
-            auto inv = inverse(m);
-            if (!inv) {
-                bad("invert", inv.error());
-                return;
-            }
+            Evaluated ev;
+            if (!eval_or_report("invert", a->expr, ev)) return;
             const std::string title = "inv(" + normalize_transform(a->expr) + ")";
-            if (a->json) {
-                json j = transform_report(*inv);
-                j["expression"] = title;
-                std::cout << j.dump() << "\n";
-            } else {
-                print_report(title, *inv);
-            }
+            auto report = [&](const auto& m) {
+                auto inv = inverse(m);
+                if (!inv) {
+                    bad("invert", inv.error());
+                    return;
+                }
+                if (a->json) {
+                    json j = transform_report(*inv);
+                    j["expression"] = title;
+                    add_notes(j, ev);
+                    std::cout << j.dump() << "\n";
+                } else {
+                    print_notes(ev);
+                    print_report(title, *inv);
+                }
+            };
+            if (ev.three) report(ev.m4);
+            else report(ev.m2);
         });
     }
     // ---- apply ----
     {
         struct ApplyArgs { std::string expr; std::vector<std::string> coords; bool json = false; };
         auto a = std::make_shared<ApplyArgs>();
-        CLI::App* s = app.add_subcommand("apply", "apply a transform to a point X Y (w = 1) or to X Y W (W = 0: a direction)");
+        CLI::App* s = app.add_subcommand("apply", "apply a transform to a point: 2D X Y (w = 1) or X Y W; 3D X Y Z (w = 1) or X Y Z W "
+                                                  "(W = 0: a direction)");
         s->add_option("EXPR", a->expr, "transform expression")->required();
-        s->add_option("X Y [W]", a->coords, "coordinates (numbers or expressions; put -- before a value like -pi)")->required();
+        s->add_option("COORDS", a->coords, "coordinates, numbers or expressions: X Y [W] in 2D, X Y Z [W] in 3D (put -- before a value like -pi)")->required();
         s->add_flag("--json", a->json, "machine-readable output");
         s->callback([a] {
-            if (a->coords.size() < 2 || a->coords.size() > 3) {
-                bad("apply", "expected 2 coordinates X Y (a point) or 3 coordinates X Y W (homogeneous), got " +
-                                 std::to_string(a->coords.size()));
+            const size_t n = a->coords.size();
+            if (n < 2 || n > 4) {
+                bad("apply", "expected 2 or 3 coordinates in 2D (X Y, X Y W) or 3 or 4 in 3D (X Y Z, X Y Z W), got " + std::to_string(n));
                 return;
             }
-            Mat3 m;
-            if (!eval_or_report("apply", a->expr, m)) return;
-            double v[3] = {0, 0, 1};
-            const char* names[3] = {"X", "Y", "W"};
-            for (size_t k = 0; k < a->coords.size(); ++k) {
+            Evaluated ev;
+            if (!eval_or_report("apply", a->expr, ev, n == 4)) return;
+            if (!ev.three && n == 4) {
+                bad("apply", "4 coordinates X Y Z W are a 3D point, but " + normalize_transform(a->expr) +
+                                 " is a 2D transform: give X Y or X Y W");
+                return;
+            }
+            if (ev.three && n == 2) {
+                bad("apply", normalize_transform(a->expr) + " is a 3D transform: give X Y Z (a point) or X Y Z W");
+                return;
+            }
+            const int dims = ev.three ? 4 : 3;
+            const bool homogeneous = static_cast<int>(n) == dims;
+            double v[4] = {0, 0, 0, 0};
+            v[dims - 1] = 1;
+            const char* names2[3] = {"X", "Y", "W"};
+            const char* names3[4] = {"X", "Y", "Z", "W"};
+            for (size_t k = 0; k < n; ++k) {
+                const char* name = ev.three ? names3[k] : names2[k];
                 auto r = eval_number(a->coords[k]);
                 if (!r) {
-                    bad_expr("apply", std::string("bad ") + names[k] + ": ", a->coords[k], r.error(), r.column());
+                    bad_expr("apply", std::string("bad ") + name + ": ", a->coords[k], r.error(), r.column());
                     return;
                 }
                 v[k] = r.value();
             }
-            if (a->coords.size() == 3 && v[0] == 0 && v[1] == 0 && v[2] == 0) {
-                bad("apply", "(0, 0, 0) is not a point: at least one of X, Y, W must be non-zero");
+            bool all_zero = true;
+            for (int k = 0; k < dims; ++k) all_zero = all_zero && v[k] == 0;
+            if (homogeneous && all_zero) {
+                bad("apply", ev.three ? "(0, 0, 0, 0) is not a point: at least one of X, Y, Z, W must be non-zero"
+                                      : "(0, 0, 0) is not a point: at least one of X, Y, W must be non-zero");
+                return;
+            }
+            auto f = [](double x) { return display_number(x); };
+            std::string src = "(";
+            for (size_t k = 0; k < n; ++k) src += (k ? ", " : "") + f(v[k]);
+            src += ")";
+            if (ev.three) {
+                const Vec4 in(v[0], v[1], v[2], v[3]);
+                auto rep = image_report(ev.m4, in);
+                if (!rep) {
+                    bad("apply", rep.error());
+                    return;
+                }
+                if (a->json) {
+                    json j = *rep;
+                    j["matrix"] = matrix_rows_json(ev.m4);
+                    add_notes(j, ev);
+                    std::cout << j.dump() << "\n";
+                    return;
+                }
+                print_notes(ev);
+                const Image3 im = apply(ev.m4, in);
+                if (im.at_infinity)
+                    std::cout << src << " -> a point at infinity in the direction (" << f(im.direction.x) << ", "
+                              << f(im.direction.y) << ", " << f(im.direction.z) << ")\n";
+                else
+                    std::cout << src << " -> (" << f(im.point.x) << ", " << f(im.point.y) << ", " << f(im.point.z) << ")\n";
+                std::cout << "homogeneous: (" << f(im.homogeneous.x) << ", " << f(im.homogeneous.y) << ", "
+                          << f(im.homogeneous.z) << ", " << f(im.homogeneous.w) << ")\n";
                 return;
             }
             const Vec3 in(v[0], v[1], v[2]);
-            auto rep = image_report(m, in);
+            auto rep = image_report(ev.m2, in);
             if (!rep) {
                 bad("apply", rep.error());
                 return;
             }
             if (a->json) {
                 json j = *rep;
-                j["matrix"] = matrix_rows_json(m);
+                j["matrix"] = matrix_rows_json(ev.m2);
                 std::cout << j.dump() << "\n";
                 return;
             }
-            const Image im = apply(m, in);
-            auto f = [](double x) { return display_number(x); };
-            std::string src = a->coords.size() == 3 ? "(" + f(v[0]) + ", " + f(v[1]) + ", " + f(v[2]) + ")"
-                                                    : "(" + f(v[0]) + ", " + f(v[1]) + ")";
+            const Image im = apply(ev.m2, in);
             if (im.at_infinity)
                 std::cout << src << " -> a point at infinity in the direction (" << f(im.direction.x) << ", "
                           << f(im.direction.y) << ")\n";
@@ -171,19 +262,21 @@ void tl::cli::register_transform_commands(CLI::App& app) {
         auto* s = add_expr_command(app, "classify", "class of a transform (identity, rigid, similarity, linear, affine, projective, degenerate) and what it preserves", a);
         s->add_option("--tol", *tol, "the one tolerance of the scale-free tests (README: classes and invertibility; default 1e-9)");
         s->callback([a, tol] {
-            Mat3 m;
-            if (!eval_or_report("classify", a->expr, m)) return;
+            Evaluated ev;
+            if (!eval_or_report("classify", a->expr, ev)) return;
             if (!(*tol >= 0 && *tol < 1)) {
                 bad("classify", "--tol must be between 0 and 1");
                 return;
             }
-            const Classification c = classify(m, *tol);
+            const Classification c = ev.three ? classify(ev.m4, *tol) : classify(ev.m2, *tol);
             if (a->json) {
-                json j = classify_report(m, *tol);
+                json j = ev.three ? classify_report(ev.m4, *tol) : classify_report(ev.m2, *tol);
                 j["expression"] = normalize_transform(a->expr);
+                add_notes(j, ev);
                 std::cout << j.dump() << "\n";
                 return;
             }
+            print_notes(ev);
             std::cout << "class:     " << kind_name(c.kind) << (c.reflection ? " (with a reflection)" : "") << "\n";
             std::cout << "preserves: " << (c.preserves.empty() ? "nothing (not invertible)" : join(c.preserves, ", ")) << "\n";
             std::cout << c.summary << "\n";
@@ -192,10 +285,36 @@ void tl::cli::register_transform_commands(CLI::App& app) {
     // ---- decompose ----
     {
         auto a = std::make_shared<ExprArgs>();
-        auto* s = add_expr_command(app, "decompose", "decompose the linear part: polar, SVD, eigen, rotation x scale x shear", a);
+        auto* s = add_expr_command(app, "decompose", "decompose the linear part: 2D polar, SVD, eigen, rotation x scale x shear; 3D polar R S and the scale factors", a);
         s->callback([a] {
-            Mat3 m;
-            if (!eval_or_report("decompose", a->expr, m)) return;
+            Evaluated ev;
+            if (!eval_or_report("decompose", a->expr, ev)) return;
+            if (ev.three) {
+                auto rep = decomposition_report(ev.m4);
+                if (!rep) {
+                    bad("decompose", rep.error());
+                    return;
+                }
+                if (a->json) {
+                    json j = *rep;
+                    j["matrix"] = matrix_rows_json(ev.m4);
+                    j["expression"] = normalize_transform(a->expr);
+                    add_notes(j, ev);
+                    std::cout << j.dump() << "\n";
+                    return;
+                }
+                print_notes(ev);
+                const Decomposition3 d = decompose(ev.m4).value();  // succeeded above
+                auto f = [](double x) { return display_number(x); };
+                std::cout << display_matrix(ev.m4, "  ");
+                std::cout << "polar:  A = R S, R " << (d.reflection ? "(a reflection, det R = -1)" : "(a rotation)") << " =\n"
+                          << display_matrix(d.polar_r, "    ") << "        S (the stretch) =\n" << display_matrix(d.polar_s, "    ");
+                std::cout << "scale factors: " << f(d.scale_factors[0]) << ", " << f(d.scale_factors[1]) << ", "
+                          << f(d.scale_factors[2]) << "\n";
+                std::cout << "translation: (" << f(d.translation.x) << ", " << f(d.translation.y) << ", " << f(d.translation.z) << ")\n";
+                return;
+            }
+            const Mat3& m = ev.m2;
             auto rep = decomposition_report(m);
             if (!rep) {
                 bad("decompose", rep.error());
@@ -213,7 +332,7 @@ void tl::cli::register_transform_commands(CLI::App& app) {
             std::cout << display_matrix(m, "  ");
             std::cout << "SVD:    A = R(" << f(d.svd_alpha_deg) << ") S(" << f(d.sigma1) << ", " << f(d.sigma2) << ") R("
                       << f(d.svd_beta_deg) << ")\n";
-            std::cout << "polar:  A = Q P, Q = " << (d.reflection ? "R(" + f(d.rotation_deg) + ") Rx" : "R(" + f(d.rotation_deg) + ")")
+            std::cout << "polar:  A = Q P, Q = " << (d.reflection ? "R(" + f(d.rotation_deg) + ") Rex" : "R(" + f(d.rotation_deg) + ")")
                       << ", P = [" << f(d.polar_p[0][0]) << " " << f(d.polar_p[1][0]) << "; " << f(d.polar_p[0][1]) << " "
                       << f(d.polar_p[1][1]) << "]\n";
             if (d.eigen_real)

@@ -34,22 +34,29 @@ std::string display_point(double x, double y) {
     return "(" + display_short(x, s) + ", " + display_short(y, s) + ")";
 }
 
-std::string display_matrix(const Mat3& m, const std::string& indent) {
-    std::string cell[3][3];
-    size_t width[3] = {0, 0, 0};
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            cell[r][c] = display_number(at(m, r, c));
+namespace {
+// The rows of an n x n matrix, each column right-aligned to its widest entry.
+template <class M, int N>
+std::string matrix_lines(const M& m, const std::string& indent) {
+    std::string cell[N][N];
+    size_t width[N] = {};
+    for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c) {
+            cell[r][c] = display_number(m[c][r]);
             width[c] = std::max(width[c], cell[r][c].size());
         }
     std::string out;
-    for (int r = 0; r < 3; ++r) {
+    for (int r = 0; r < N; ++r) {
         out += indent + "[";
-        for (int c = 0; c < 3; ++c) out += " " + std::string(width[c] - cell[r][c].size(), ' ') + cell[r][c];
+        for (int c = 0; c < N; ++c) out += " " + std::string(width[c] - cell[r][c].size(), ' ') + cell[r][c];
         out += " ]\n";
     }
     return out;
 }
+}  // namespace
+
+std::string display_matrix(const Mat3& m, const std::string& indent) { return matrix_lines<Mat3, 3>(m, indent); }
+std::string display_matrix(const Mat4& m, const std::string& indent) { return matrix_lines<Mat4, 4>(m, indent); }
 
 std::string display_quoted(const std::string& text) {
     if (text.size() <= kQuotedBytes) return "\"" + text + "\"";

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "transform2d.hpp"
+#include "transform3d.hpp"
 
 namespace tl {
 
@@ -31,6 +32,7 @@ std::string display_point(double x, double y);
 // The matrix as the lecture prints it: three bracketed rows, columns right-aligned, display_number() entries,
 // each row prefixed by `indent` and ended by a newline.
 std::string display_matrix(const Mat3& m, const std::string& indent = "");
+std::string display_matrix(const Mat4& m, const std::string& indent = "");   // the 4x4, the same way
 // A text a person typed, quoted in a message: in full up to kQuotedBytes bytes, else its start (never cut
 // inside a UTF-8 character), "…" and its length — a hostile 60,000-character input must not make a
 // 60,000-character message. "\"1,2\"", "\"1+1+1+…\" (60003 bytes)".

@@ -11,7 +11,12 @@
 //   7. Public API
 #include "expr.hpp"
 
+#include "rotation/euler.hpp"
+#include "rotation/expmap.hpp"
+#include "rotation/quaternion.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <clocale>
 #include <cmath>
@@ -187,21 +192,36 @@ void make_binary(NumExpr& out, NumExpr::Op op, int col, NumExpr rhs) {
     out = std::move(n);
 }
 
-// The transform names: accepted argument counts and how to write them.
-struct NameInfo { const char* name; std::vector<int> counts; const char* forms; const char* meaning; std::vector<bool> angle; };
+// The transform names: accepted argument counts, the dimension of each count (0: either, 2, 3), how to
+// write them, and which arguments are angles (a 'rad' suffix is allowed there).
+struct NameInfo {
+    const char* name;
+    std::vector<int> counts;
+    std::vector<int> dims;
+    const char* forms;
+    const char* meaning;
+    std::vector<bool> angle;
+};
 const std::vector<NameInfo>& names() {
     static const std::vector<NameInfo> n = {
-        {"T", {2}, "T(tx, ty)", "translation", {false, false}},
-        {"R", {1, 3}, "R(deg) or R(deg, cx, cy)", "rotation", {true, false, false}},
-        {"S", {1, 2, 4}, "S(s), S(sx, sy) or S(sx, sy, cx, cy)", "scale", {false, false, false, false}},
-        {"H", {2}, "H(shx, shy)", "shear", {false, false}},
-        {"Hx", {1}, "Hx(k)", "shear in x", {false}},
-        {"Hy", {1}, "Hy(k)", "shear in y", {false}},
-        {"Rx", {0}, "Rx", "reflection across the x axis", {}},
-        {"Ry", {0}, "Ry", "reflection across the y axis", {}},
-        {"Rl", {1}, "Rl(deg)", "reflection across the line at deg", {true}},
-        {"M", {6, 9}, "M(a, b, c, d, e, f) or M(a, b, c, d, e, f, g, h, i)", "matrix by rows", std::vector<bool>(9, false)},
-        {"I", {0}, "I", "identity", {}},
+        {"T", {2, 3}, {2, 3}, "T(tx, ty) or T(x, y, z)", "translation", {false, false, false}},
+        {"R", {1, 3, 4, 7}, {2, 2, 3, 3}, "R(deg), R(deg, cx, cy), R(deg, kx, ky, kz) or R(deg, kx, ky, kz, px, py, pz)",
+         "rotation", {true}},
+        {"S", {1, 2, 3, 4}, {0, 2, 3, 2}, "S(s), S(sx, sy), S(sx, sy, sz) or S(sx, sy, cx, cy)", "scale", {}},
+        {"H", {2}, {2}, "H(shx, shy)", "shear", {}},
+        {"Hx", {1}, {2}, "Hx(k)", "shear in x", {}},
+        {"Hy", {1}, {2}, "Hy(k)", "shear in y", {}},
+        {"Rex", {0}, {2}, "Rex", "reflection across the x axis", {}},
+        {"Rey", {0}, {2}, "Rey", "reflection across the y axis", {}},
+        {"Rl", {1}, {2}, "Rl(deg)", "reflection across the line at deg", {true}},
+        {"M", {6, 9}, {2, 2}, "M(a, b, c, d, e, f) or M(a, b, c, d, e, f, g, h, i)", "matrix by rows", {}},
+        {"I", {0}, {0}, "I", "identity", {}},
+        {"Rx", {1}, {3}, "Rx(deg)", "rotation about the x axis (3D)", {true}},
+        {"Ry", {1}, {3}, "Ry(deg)", "rotation about the y axis (3D)", {true}},
+        {"Rz", {1}, {3}, "Rz(deg)", "rotation about the z axis (3D)", {true}},
+        {"Q", {4}, {3}, "Q(w, x, y, z)", "rotation by a quaternion, scalar first (3D)", {}},
+        {"Euler", {4}, {3}, "Euler(XYZ, a, b, c)", "rotation by Euler angles (3D)", {false, true, true, true}},
+        {"Rv", {3}, {3}, "Rv(rx, ry, rz)", "rotation by a rotation vector in degrees (3D)", {true, true, true}},
     };
     return n;
 }
@@ -210,7 +230,14 @@ const NameInfo* find_name(const std::string& s) {
         if (s == n.name) return &n;
     return nullptr;
 }
-const char* kKnownTransforms = "T, R, S, H, Hx, Hy, Rx, Ry, Rl, M, I, inv(...), [a b c; d e f; g h i]";
+// The dimension (0 either, 2, 3) of a call of `info` with `count` arguments (a count it accepts).
+int name_dim(const NameInfo& info, size_t count) {
+    for (size_t k = 0; k < info.counts.size(); ++k)
+        if (static_cast<size_t>(info.counts[k]) == count) return info.dims[k];
+    return 0;
+}
+const char* kKnownTransforms = "T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I (2D); T, S, Rx, Ry, Rz, R, Q, Euler, Rv (3D); "
+                               "inv(...), [a b c; d e f; g h i], [4x4]";
 const char* kKnownNumbers = "pi, sqrt, sin, cos, tan, asin, acos, atan, atan2, abs (angles in degrees; write 'rad' after radians, e.g. pi/4 rad)";
 
 int fn_arity(const std::string& f) {
@@ -228,7 +255,8 @@ std::string suggestion(const std::string& s) {
     static const Alias aliases[] = {{"rotate", "R"}, {"rot", "R"}, {"rotation", "R"}, {"translate", "T"},
                                     {"trans", "T"}, {"translation", "T"}, {"scale", "S"}, {"scaling", "S"},
                                     {"shear", "H"}, {"identity", "I"}, {"inverse", "inv"}, {"invert", "inv"},
-                                    {"matrix", "M"}, {"reflect", "Rx, Ry or Rl"}};
+                                    {"matrix", "M"}, {"reflect", "Rex, Rey or Rl"},
+                                    {"quaternion", "Q"}, {"quat", "Q"}, {"euler", "Euler"}};
     for (const auto& a : aliases)
         if (low == a.word) return std::string("; did you mean ") + a.name + "?";
     for (const auto& n : names()) {
@@ -553,17 +581,22 @@ public:
                 has_parens = empty_list || (number_next && !cur().space_before);
             }
             if (!has_parens) {
-                if (info->counts[0] == 0) return true;  // Rx, Ry, I
+                if (info->counts[0] == 0) return true;  // Rex, Rey, I
+                if (out.name == "Rx" || out.name == "Ry")  // the 2D reflections' names before 3D
+                    return fail(cur().col, std::string("expected '(' after ") + info->name + ": write " + info->forms +
+                                               " (the 3D rotation); the reflection across the " +
+                                               (out.name == "Rx" ? "x axis is Rex" : "y axis is Rey"));
                 return fail(cur().col, std::string("expected '(' after ") + info->name + ": write " + info->forms);
             }
             const int open = cur().col;
             ++pos_;
             const std::string where = std::string(" in the arguments of ") + info->forms;
+            if (out.name == "Euler" && !euler_order(out)) return false;
             if (cur().type == Tok::Op && cur().op == ')') {
                 ++pos_;
             } else {
                 for (;;) {
-                    const size_t k = out.args.size();
+                    const size_t k = out.args.size() + (out.name == "Euler" ? 1 : 0);
                     const bool angle = k < info->angle.size() && info->angle[k];
                     NumExpr a;
                     if (!numexpr(a, angle, false, where)) return false;
@@ -574,7 +607,7 @@ public:
                     return fail(sep.col, "expected ',' or ')'" + where + ", found " + describe(sep) + implicit_hint(sep));
                 }
             }
-            const int n = static_cast<int>(out.args.size());
+            const int n = static_cast<int>(out.args.size()) + (out.name == "Euler" ? 1 : 0);
             bool okc = false;
             for (int c : info->counts) okc = okc || c == n;
             if (!okc)
@@ -591,6 +624,22 @@ public:
             return fail(t.col, "expected a transform (" + std::string(kKnownTransforms) + "), found " + describe(t) +
                                    "; numbers go inside the parentheses, as in S(" + t.text + ")");
         return fail(t.col, "expected a transform (" + std::string(kKnownTransforms) + "), found " + describe(t));
+    }
+
+    // Euler's first argument: the axis order, a word of three letters (XYZ intrinsic, xyz extrinsic), then ','.
+    bool euler_order(Expr& out) {
+        const Token& o = cur();
+        if (o.type != Tok::Ident)
+            return fail(o.col, "expected the axis order first in Euler(XYZ, a, b, c) (upper case: intrinsic, lower case: "
+                               "extrinsic), found " + describe(o));
+        auto order = parse_euler_order(o.text);
+        if (!order) return fail(o.col, order.error());
+        out.tag = o.text;
+        ++pos_;
+        if (!(cur().type == Tok::Op && cur().op == ','))
+            return fail(cur().col, "expected ',' after the order in Euler(" + o.text + ", a, b, c), found " + describe(cur()));
+        ++pos_;
+        return true;
     }
 
     static std::string arity_text(const NameInfo& info) {
@@ -641,11 +690,12 @@ public:
         }
         out.rows = static_cast<int>(row_len.size());
         out.cols = row_len[0];
-        const bool shape_ok = (out.rows == 3 && out.cols == 3) || (out.rows == 2 && (out.cols == 2 || out.cols == 3));
+        const bool shape_ok = (out.rows == 3 && out.cols == 3) || (out.rows == 2 && (out.cols == 2 || out.cols == 3)) ||
+                              (out.cols == 4 && (out.rows == 3 || out.rows == 4));
         if (!shape_ok)
             return fail(open.col, "a matrix must be 3x3 [a b c; d e f; g h i], 2x3 [a b c; d e f] (affine) or 2x2 [a b; c d] "
-                                  "(linear), rows separated by ';'; this one is " + std::to_string(out.rows) + "x" +
-                                  std::to_string(out.cols));
+                                  "(linear) in 2D, 4x4 or 3x4 (affine) in 3D, rows separated by ';'; this one is " +
+                                  std::to_string(out.rows) + "x" + std::to_string(out.cols));
         return true;
     }
 
@@ -783,46 +833,108 @@ bool eval_num(const NumExpr& n, double& out, EvalError& err) {
     return true;
 }
 
-bool finite_or(const Mat3& m, int col, EvalError& err) {
+template <class M>
+bool finite_or(const M& m, int col, EvalError& err) {
     if (all_finite(m)) return true;
     err.msg = colmsg(col, "the result is too large for double precision (overflow)");
     err.col = col;
     return false;
 }
 
-bool eval_node(const Expr& n, Mat3& out, EvalError& err) {
+// The arguments of a call or the entries of a matrix, evaluated.
+bool eval_args(const Expr& n, std::vector<double>& a, EvalError& err) {
+    a.assign(n.args.size(), 0.0);
+    for (size_t i = 0; i < a.size(); ++i)
+        if (!eval_num(n.args[i], a[i], err)) return false;
+    return true;
+}
+
+// A 2D call (or an "either" one, S(s), I) with its evaluated arguments.
+bool call_node(const Expr& n, const std::vector<double>& a, Mat3& out, EvalError&) {
+    const std::string& f = n.name;
+    const size_t c = a.size();
+    if (f == "T") out = translate(a[0], a[1]);
+    else if (f == "R") out = c == 1 ? rotate(Angle::deg(a[0])) : rotate_about(Angle::deg(a[0]), Vec2(a[1], a[2]));
+    else if (f == "S") out = c == 1 ? scale(a[0]) : c == 2 ? scale(a[0], a[1]) : scale_about(a[0], a[1], Vec2(a[2], a[3]));
+    else if (f == "H") out = shear(a[0], a[1]);
+    else if (f == "Hx") out = shear_x(a[0]);
+    else if (f == "Hy") out = shear_y(a[0]);
+    else if (f == "Rex") out = reflect_x();
+    else if (f == "Rey") out = reflect_y();
+    else if (f == "Rl") out = reflect_line(Angle::deg(a[0]));
+    else if (f == "M") out = c == 6 ? affine(a[0], a[1], a[2], a[3], a[4], a[5])
+                                    : projective({a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]});
+    else out = identity();
+    return true;
+}
+
+// A 3D call (or an "either" one) with its evaluated arguments.
+bool call_node(const Expr& n, const std::vector<double>& a, Mat4& out, EvalError& err) {
+    const std::string& f = n.name;
+    const size_t c = a.size();
+    auto fail = [&](Errc code, const std::string& m) {
+        err.msg = colmsg(n.col, m);
+        err.col = n.col;
+        err.code = code;
+        return false;
+    };
+    if (f == "T") out = translate3(a[0], a[1], a[2]);
+    else if (f == "S") out = c == 1 ? scale3(a[0]) : scale3(a[0], a[1], a[2]);
+    else if (f == "Rx") out = rotate_x(Angle::deg(a[0]));
+    else if (f == "Ry") out = rotate_y(Angle::deg(a[0]));
+    else if (f == "Rz") out = rotate_z(Angle::deg(a[0]));
+    else if (f == "R") {
+        auto k = unit_axis(Vec3(a[1], a[2], a[3]));
+        if (!k) return fail(Errc::Domain, "R(deg, kx, ky, kz): " + k.error());
+        out = c == 4 ? rotate_axis(Angle::deg(a[0]), *k) : rotate_axis_about(Angle::deg(a[0]), *k, Vec3(a[4], a[5], a[6]));
+    } else if (f == "Q") {
+        auto q = normalize(Quat{a[0], a[1], a[2], a[3]});
+        if (!q) return fail(Errc::Domain, "Q(w, x, y, z): " + q.error());
+        out = from_linear(to_matrix(*q));
+    } else if (f == "Euler") {
+        auto order = parse_euler_order(n.tag);
+        if (!order) return fail(Errc::Syntax, order.error());
+        out = from_linear(euler_to_matrix(*order, {a[0], a[1], a[2]}));
+    } else if (f == "Rv") out = from_linear(exp_map(Vec3(a[0], a[1], a[2])));
+    else out = identity4();
+    return true;
+}
+
+bool matrix_node(const Expr& n, const std::vector<double>& a, Mat3& out) {
+    if (n.rows == 3) out = from_rows({a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]});
+    else if (n.cols == 3) out = affine(a[0], a[1], a[2], a[3], a[4], a[5]);
+    else out = affine(a[0], a[1], 0, a[2], a[3], 0);
+    return true;
+}
+bool matrix_node(const Expr& n, const std::vector<double>& a, Mat4& out) {
+    std::array<double, 16> r{};
+    for (size_t i = 0; i < a.size(); ++i) r[i] = a[i];
+    if (n.rows == 3) r[15] = 1;   // 3x4 affine: the bottom row 0 0 0 1
+    out = from_rows4(r);
+    return true;
+}
+
+Mat3 unit_of(const Mat3&) { return identity(); }
+Mat4 unit_of(const Mat4&) { return identity4(); }
+
+// One evaluator for both dimensions (M = Mat3 or Mat4): the tree's dimension was checked by the caller,
+// so every call and matrix in it belongs to M's dimension or to both.
+template <class M>
+bool eval_node(const Expr& n, M& out, EvalError& err) {
     switch (n.kind) {
         case Expr::Call: {
-            std::vector<double> a(n.args.size());
-            for (size_t i = 0; i < a.size(); ++i)
-                if (!eval_num(n.args[i], a[i], err)) return false;
-            const std::string& f = n.name;
-            const size_t c = a.size();
-            if (f == "T") out = translate(a[0], a[1]);
-            else if (f == "R") out = c == 1 ? rotate(Angle::deg(a[0])) : rotate_about(Angle::deg(a[0]), Vec2(a[1], a[2]));
-            else if (f == "S") out = c == 1 ? scale(a[0]) : c == 2 ? scale(a[0], a[1]) : scale_about(a[0], a[1], Vec2(a[2], a[3]));
-            else if (f == "H") out = shear(a[0], a[1]);
-            else if (f == "Hx") out = shear_x(a[0]);
-            else if (f == "Hy") out = shear_y(a[0]);
-            else if (f == "Rx") out = reflect_x();
-            else if (f == "Ry") out = reflect_y();
-            else if (f == "Rl") out = reflect_line(Angle::deg(a[0]));
-            else if (f == "M") out = c == 6 ? affine(a[0], a[1], a[2], a[3], a[4], a[5])
-                                            : projective({a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]});
-            else out = identity();
+            std::vector<double> a;
+            if (!eval_args(n, a, err)) return false;
+            if (!call_node(n, a, out, err)) return false;
             return finite_or(out, n.col, err);
         }
         case Expr::Matrix: {
-            std::vector<double> a(n.args.size());
-            for (size_t i = 0; i < a.size(); ++i)
-                if (!eval_num(n.args[i], a[i], err)) return false;
-            if (n.rows == 3) out = from_rows({a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]});
-            else if (n.cols == 3) out = affine(a[0], a[1], a[2], a[3], a[4], a[5]);
-            else out = affine(a[0], a[1], 0, a[2], a[3], 0);
-            return true;
+            std::vector<double> a;
+            if (!eval_args(n, a, err)) return false;
+            return matrix_node(n, a, out);
         }
         case Expr::Inv: {
-            Mat3 m;
+            M m;
             if (!eval_node(n.kids[0], m, err)) return false;
             auto r = inverse(m);
             if (!r) {
@@ -835,10 +947,10 @@ bool eval_node(const Expr& n, Mat3& out, EvalError& err) {
             return true;
         }
         case Expr::Product: {
-            Mat3 acc;
+            M acc;
             if (!eval_node(n.kids[0], acc, err)) return false;
             for (size_t i = 1; i < n.kids.size(); ++i) {
-                Mat3 m;
+                M m;
                 if (!eval_node(n.kids[i], m, err)) return false;
                 acc = acc * m;  // A B: B is applied first, then A
                 if (!finite_or(acc, n.kids[i].col, err)) return false;
@@ -847,7 +959,7 @@ bool eval_node(const Expr& n, Mat3& out, EvalError& err) {
             return true;
         }
         case Expr::Power: {
-            Mat3 b;
+            M b;
             if (!eval_node(n.kids[0], b, err)) return false;
             long e = n.power;
             if (e < 0) {
@@ -861,12 +973,12 @@ bool eval_node(const Expr& n, Mat3& out, EvalError& err) {
                 b = r.value();
                 e = -e;
             }
-            Mat3 r = identity();
+            M r = unit_of(b);
             while (e) {
                 if (e & 1) r = r * b;
                 b = b * b;
                 e >>= 1;
-                if (!all_finite(r) || (e && !all_finite(b))) return finite_or(Mat3(NAN), n.col, err);
+                if (!all_finite(r) || (e && !all_finite(b))) return finite_or(M(NAN), n.col, err);
             }
             out = r;
             return true;
@@ -917,8 +1029,8 @@ std::string print_num(const NumExpr& n) {
 std::string print_node(const Expr& n) {
     switch (n.kind) {
         case Expr::Call: {
-            if (n.args.empty()) return n.name;
-            std::string s = n.name + "(";
+            if (n.args.empty() && n.tag.empty()) return n.name;
+            std::string s = n.name + "(" + (n.tag.empty() ? "" : n.tag + (n.args.empty() ? "" : ", "));
             for (size_t i = 0; i < n.args.size(); ++i) s += (i ? ", " : "") + print_num(n.args[i]);
             return s + ")";
         }
@@ -952,6 +1064,43 @@ std::string print_node(const Expr& n) {
         }
     }
     return "";
+}
+
+std::string part_text(const Expr& n) { return print_node(n); }
+
+// ---- Dimension: 2D, 3D or either, from the names and matrix shapes --------------------------------
+// The first part of each dimension met in a left-to-right walk, to name both in the error of a mix.
+struct DimWalk {
+    const Expr* two = nullptr;
+    const Expr* three = nullptr;
+};
+int node_dim(const Expr& n) {
+    if (n.kind == Expr::Matrix) return n.cols == 4 ? 3 : 2;
+    if (n.kind != Expr::Call) return 0;
+    const NameInfo* info = find_name(n.name);
+    return info ? name_dim(*info, n.args.size() + (n.name == "Euler" ? 1 : 0)) : 0;
+}
+void walk_dims(const Expr& n, DimWalk& w) {
+    const int d = node_dim(n);
+    if (d == 2 && !w.two) w.two = &n;
+    if (d == 3 && !w.three) w.three = &n;
+    for (const auto& k : n.kids) walk_dims(k, w);
+}
+// "T(1, 2)" as the reader wrote it (the canonical spelling of the node).
+std::string part_text(const Expr& n);
+bool check_dims(const Expr& e, Dim& out, std::string& msg, int& col) {
+    DimWalk w;
+    walk_dims(e, w);
+    if (w.two && w.three) {
+        const Expr* later = w.two->col > w.three->col ? w.two : w.three;
+        col = later->col;
+        msg = "column " + std::to_string(col) + ": this mixes 2D and 3D transforms: " + part_text(*w.two) + " (column " +
+              std::to_string(w.two->col) + ") is 2D and " + part_text(*w.three) + " (column " + std::to_string(w.three->col) +
+              ") is 3D; in 3D write T(x, y, z), S(sx, sy, sz), R(deg, kx, ky, kz)";
+        return false;
+    }
+    out = w.three ? Dim::Three : w.two ? Dim::Two : Dim::Either;
+    return true;
 }
 
 // ---- Limits: the length before lexing, the depth after parsing (the node count is the parser's) -----
@@ -1025,6 +1174,8 @@ bool parse_transform_tree(const std::string& text, const ParseOptions& opt, Expr
         return false;
     }
     if (too_deep(&out, nullptr, msg, col)) { code = Errc::Range; return false; }
+    Dim d;
+    if (!check_dims(out, d, msg, col)) { code = Errc::Syntax; return false; }
     return true;
 }
 
@@ -1126,16 +1277,84 @@ std::string too_deep_to_walk(int d) {
 int depth(const Expr& e) { return tree_depth(&e, nullptr); }
 int depth(const NumExpr& n) { return tree_depth(nullptr, &n); }
 
-Result<Mat3> evaluate(const Expr& e, const Params& values) {
-    if (const int d = depth(e); d > kMaxExprWalkDepth) return Result<Mat3>::fail(Errc::Range, too_deep_to_walk(d));
-    Mat3 m;
+namespace {
+// The tree's dimension, or the error evaluating it in `want` gives (a 3D tree in 2D and the other way).
+Result<Dim> dimension_for(const Expr& e, Dim want) {
+    Dim d;
+    std::string msg;
+    int col = -1;
+    if (!check_dims(e, d, msg, col)) return Result<Dim>::fail(Errc::Syntax, msg, col);
+    if (d == Dim::Either || d == want) return d;
+    DimWalk w;
+    walk_dims(e, w);
+    const Expr* part = want == Dim::Two ? w.three : w.two;
+    col = part->col;
+    if (want == Dim::Two)
+        return Result<Dim>::fail(Errc::Invalid, "column " + std::to_string(col) + ": " + part_text(*part) +
+                                                    " is a 3D transform; this is a 2D view (open a 3D view for it)", col);
+    return Result<Dim>::fail(Errc::Invalid, "column " + std::to_string(col) + ": " + part_text(*part) +
+                                                " is a 2D transform; in 3D write T(x, y, z), S(sx, sy, sz), Rx/Ry/Rz(deg) or "
+                                                "R(deg, kx, ky, kz)", col);
+}
+
+template <class M, int N>
+Result<M> evaluate_as(const Expr& e, const Params& values, Dim want) {
+    if (const int d = depth(e); d > kMaxExprWalkDepth) return Result<M>::fail(Errc::Range, too_deep_to_walk(d));
+    if (auto d = dimension_for(e, want); !d) return Result<M>(d.err());
+    M m;
     EvalError err;
     err.values = &values;
-    if (!eval_node(e, m, err)) return Result<Mat3>::fail(err.code, err.msg, err.col);
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-            if (at(m, r, c) == 0) set(m, r, c, 0.0);  // never -0
+    if (!eval_node(e, m, err)) return Result<M>::fail(err.code, err.msg, err.col);
+    for (int c = 0; c < N; ++c)
+        for (int r = 0; r < N; ++r)
+            if (m[c][r] == 0) m[c][r] = 0.0;  // never -0
     return m;
+}
+}  // namespace
+
+Result<Mat3> evaluate(const Expr& e, const Params& values) { return evaluate_as<Mat3, 3>(e, values, Dim::Two); }
+Result<Mat4> evaluate3d(const Expr& e, const Params& values) { return evaluate_as<Mat4, 4>(e, values, Dim::Three); }
+
+Result<Dim> dimension(const Expr& e) {
+    Dim d;
+    std::string msg;
+    int col = -1;
+    if (!check_dims(e, d, msg, col)) return Result<Dim>::fail(Errc::Syntax, msg, col);
+    return d;
+}
+
+std::vector<std::string> evaluation_notes(const Expr& e, const Params& values) {
+    struct Notes : ExprVisitor {
+        const Params* values = nullptr;
+        std::vector<std::string> out;
+        void transform(const Expr& n) override {
+            const bool q = n.kind == Expr::Call && n.name == "Q";
+            const bool axis = n.kind == Expr::Call && n.name == "R" && n.args.size() >= 4;
+            if (!q && !axis) return;
+            std::vector<double> a;
+            EvalError err;
+            err.values = values;
+            if (!eval_args(n, a, err)) return;
+            if (q) {
+                bool unit = true;
+                auto u = normalize(Quat{a[0], a[1], a[2], a[3]}, &unit);
+                if (u && !unit)
+                    out.push_back("column " + std::to_string(n.col) + ": " + print_node(n) + " is not a unit quaternion (|q| = " +
+                                  num_text(norm(Quat{a[0], a[1], a[2], a[3]})) + "): normalized to (" + num_text(u->w) + ", " +
+                                  num_text(u->x) + ", " + num_text(u->y) + ", " + num_text(u->z) + ")");
+            } else {
+                const Vec3 k(a[1], a[2], a[3]);
+                auto u = unit_axis(k);
+                if (u && std::fabs(glm::length(k) - 1) > 1e-12)
+                    out.push_back("column " + std::to_string(n.col) + ": the axis (" + num_text(k.x) + ", " + num_text(k.y) + ", " +
+                                  num_text(k.z) + ") of " + print_node(n) + " is normalized to (" + num_text(u->x) + ", " +
+                                  num_text(u->y) + ", " + num_text(u->z) + ")");
+            }
+        }
+    } v;
+    v.values = &values;
+    walk(e, v);
+    return v.out;
 }
 
 Result<double> evaluate(const NumExpr& n, const Params& values) {
@@ -1196,6 +1415,15 @@ Expr matrix_literal(const Mat3& m) {
     return e;
 }
 
+Expr matrix_literal(const Mat4& m) {
+    Expr e;
+    e.kind = Expr::Matrix;
+    e.rows = e.cols = 4;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) e.args.push_back(number_literal(at(m, r, c)));
+    return e;
+}
+
 void walk(const NumExpr& n, ExprVisitor& v) {
     v.number(n);
     for (const auto& k : n.kids) walk(k, v);
@@ -1211,6 +1439,12 @@ Result<Mat3> eval_transform(const std::string& text) {
     auto e = parse_transform(text);
     if (!e) return Result<Mat3>(e.err());
     return evaluate(*e);
+}
+
+Result<Mat4> eval_transform3d(const std::string& text) {
+    auto e = parse_transform(text);
+    if (!e) return Result<Mat4>(e.err());
+    return evaluate3d(*e);
 }
 
 Result<double> eval_number(const std::string& text) {

@@ -41,6 +41,39 @@ json transform_report(const Mat4& m, double tol) {
     return j;
 }
 
+Result<json> image_report(const Mat4& m, Vec4 input) {
+    const Image3 im = apply(m, input);
+    if (im.vanishes)
+        return Result<json>::fail(Errc::Singular, "the image is (0, 0, 0, 0), which is no point and no direction: the matrix "
+                                                  "is singular and sends this input nowhere");
+    std::vector<std::string> over;
+    const char* names[4] = {"x", "y", "z", "w"};
+    for (int k = 0; k < 4; ++k)
+        if (!std::isfinite(im.homogeneous[k])) over.push_back(names[k]);
+    if (!over.empty()) {
+        std::string list = over[0];
+        for (size_t k = 1; k < over.size(); ++k) list += (k + 1 == over.size() ? " and " : ", ") + over[k];
+        return Result<json>::fail(Errc::Range, "the image's " + list + " coordinate" + (over.size() > 1 ? "s are" : " is") +
+                                                   " beyond double precision (above about 1.8e308): scale the matrix or the point");
+    }
+    auto vec = [](const double* v, int n) {
+        json a = json::array();
+        for (int k = 0; k < n; ++k) a.push_back(no_negative_zero(v[k]));
+        return a;
+    };
+    const double in[4] = {input.x, input.y, input.z, input.w};
+    const double h[4] = {im.homogeneous.x, im.homogeneous.y, im.homogeneous.z, im.homogeneous.w};
+    const double p[3] = {im.point.x, im.point.y, im.point.z};
+    const double d[3] = {im.direction.x, im.direction.y, im.direction.z};
+    json j;
+    j["input"] = vec(in, 4);
+    j["homogeneous"] = vec(h, 4);
+    j["at_infinity"] = im.at_infinity;
+    j["point"] = im.at_infinity ? json(nullptr) : vec(p, 3);
+    j["direction"] = im.at_infinity ? vec(d, 3) : json(nullptr);
+    return j;
+}
+
 json classify_report(const Mat4& m, double tol) {
     const Classification c = classify(m, tol);
     json j = transform_report(m, tol);

@@ -7,6 +7,9 @@
 //                          "rcond": r, "rank": n}          the scale-free measures of transform3d.hpp §5 (rank 0..4)
 //       "det" is null when |det| is beyond double precision; "det_overflows" is then true (the only null).
 //   classify_report(M) = transform_report + "is_rigid", "is_similarity", "is_affine", "is_linear", "tol"
+//   image_report(M, input) = {"input": [x,y,z,w], "homogeneous": [x',y',z',w'], "at_infinity": bool,
+//                             "point": [x,y,z] | null, "direction": [dx,dy,dz] | null}   as in 2D: one of them null
+//       Errors: the image (0, 0, 0, 0) (Errc::Singular), an image beyond double precision (Errc::Range).
 //   decomposition_report(M) = {"polar": {"R": 3 rows, "S": 3 rows, "reflection": bool},
 //                              "scale_factors": [s1, s2, s3], "svd": {"U": 3 rows, "V": 3 rows},
 //                              "translation": [x, y, z]}  or the error of decompose()
@@ -26,6 +29,7 @@ nlohmann::json matrix3_rows_json(const Mat3& m);              // a 3x3 linear ma
 nlohmann::json transform_report(const Mat4& m, double tol = kTol);
 nlohmann::json classify_report(const Mat4& m, double tol = kTol);
 Result<nlohmann::json> decomposition_report(const Mat4& m);
+Result<nlohmann::json> image_report(const Mat4& m, Vec4 input);
 
 // ---- the page's API (the 3D module's bindings pass these strings through): JSON text in, JSON text out ----
 // A matrix argument is a JSON array of 16 numbers, rows first. Every function returns one JSON object: the

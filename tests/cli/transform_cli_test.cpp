@@ -76,8 +76,9 @@ TEST(TransformCli, EvalBadExpressionNamesColumn) {
     auto r = run_cli({"eval", "T(3 1)"});
     expect_bad(r, "column 5: expected ',' or ')' in the arguments of T(tx, ty)");
     EXPECT_NE(r.err.find("  T(3 1)\n      ^"), std::string::npos) << r.err;
-    expect_bad(run_cli({"eval", "Q(1)"}), "unknown transform 'Q'");
-    expect_bad(run_cli({"eval", "R(1,2)"}), "R(deg) or R(deg, cx, cy)");
+    expect_bad(run_cli({"eval", "P(1)"}), "unknown transform 'P'");
+    expect_bad(run_cli({"eval", "Q(1)"}), "Q (rotation by a quaternion, scalar first (3D)) takes 4 arguments");
+    expect_bad(run_cli({"eval", "R(1,2)"}), "R(deg), R(deg, cx, cy), R(deg, kx, ky, kz)");
     expect_bad(run_cli({"eval", "T(1/0, 1)", "--json"}), "column 4: division by zero");
     expect_bad(run_cli({"eval", ""}), "empty expression");
     EXPECT_EQ(run_cli({"eval"}).code, 2);  // missing EXPR
@@ -151,8 +152,11 @@ TEST(TransformCli, ApplyPointsDirectionsAndNegativeArguments) {
 }
 
 TEST(TransformCli, ApplyBadInput) {
-    expect_bad(run_cli({"apply", "T(1,1)", "1"}), "expected 2 coordinates X Y");
-    expect_bad(run_cli({"apply", "T(1,1)", "1", "2", "3", "4"}), "got 4");
+    expect_bad(run_cli({"apply", "T(1,1)", "1"}), "expected 2 or 3 coordinates in 2D (X Y, X Y W) or 3 or 4 in 3D");
+    expect_bad(run_cli({"apply", "T(1,1)", "1", "2", "3", "4"}), "4 coordinates X Y Z W are a 3D point, but T(1, 1) is a 2D transform");
+    expect_bad(run_cli({"apply", "T(1,1)", "1", "2", "3", "4", "5"}), "got 5");
+    expect_bad(run_cli({"apply", "Rz(90)", "1", "2"}), "Rz(90) is a 3D transform: give X Y Z (a point) or X Y Z W");
+    expect_bad(run_cli({"apply", "Rz(90)", "0", "0", "0", "0"}), "(0, 0, 0, 0) is not a point");
     expect_bad(run_cli({"apply", "T(1,1)", "1", "x"}), "bad Y: column 1: unknown name 'x'");
     expect_bad(run_cli({"apply", "T(1,1)", "1", "1/0"}), "bad Y: column 2: division by zero");
     expect_bad(run_cli({"apply", "T(1,1)", "0", "0", "0"}), "(0, 0, 0) is not a point");
@@ -330,4 +334,47 @@ TEST(TransformCli, IssueNineExamples) {
                                      "1e6,1000001->0,1"}));
     EXPECT_EQ(s["invertible"], true);
     EXPECT_EQ(s["class"], "rigid");
+}
+
+// The same subcommands on 3D expressions: 4x4 JSON with "matrix" as 4 rows, points X Y Z [W], notes.
+TEST(TransformCli, ThreeDExpressionsEvalApplyInvertClassifyDecompose) {
+    auto e = run_cli({"eval", "T(1, 2, 3) Rz(90)", "--json"});
+    ASSERT_EQ(e.code, 0) << e.err;
+    json j = json::parse(e.out);
+    ASSERT_EQ(j["matrix"].size(), 4u);
+    EXPECT_EQ(j["matrix"][0][3], 1.0);
+    EXPECT_EQ(j["matrix"][1][0], 1.0);
+    EXPECT_EQ(j["class"], "rigid");
+    auto a = run_cli({"apply", "Rz(90)", "1", "0", "0", "--json"});
+    ASSERT_EQ(a.code, 0) << a.err;
+    j = json::parse(a.out);
+    EXPECT_NEAR(j["point"][1].get<double>(), 1, 1e-15);
+    EXPECT_EQ(j["input"].size(), 4u);
+    auto d = run_cli({"apply", "T(5, 0, 0) Rz(90)", "1", "0", "0", "0"});
+    ASSERT_EQ(d.code, 0) << d.err;
+    EXPECT_NE(d.out.find("a point at infinity in the direction (0, 1, 0)"), std::string::npos) << d.out;
+    auto inv = run_cli({"invert", "T(1, 2, 3)", "--json"});
+    ASSERT_EQ(inv.code, 0) << inv.err;
+    EXPECT_EQ(json::parse(inv.out)["matrix"][2][3], -3.0);
+    auto sing = run_cli({"invert", "S(1, 1, 0)"});
+    EXPECT_EQ(sing.code, 2);
+    EXPECT_NE(sing.err.find("not invertible"), std::string::npos) << sing.err;
+    auto c = run_cli({"classify", "Rx(30) S(2)", "--json"});
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_EQ(json::parse(c.out)["class"], "similarity");
+    auto dec = run_cli({"decompose", "Rz(30) S(1, 2, 3)", "--json"});
+    ASSERT_EQ(dec.code, 0) << dec.err;
+    EXPECT_EQ(json::parse(dec.out)["matrix"].size(), 4u);
+    // a non-unit quaternion is normalized, with a note
+    auto q = run_cli({"eval", "Q(1, 1, 0, 0)", "--json"});
+    ASSERT_EQ(q.code, 0) << q.err;
+    j = json::parse(q.out);
+    ASSERT_TRUE(j.contains("notes"));
+    EXPECT_NE(j["notes"][0].get<std::string>().find("is not a unit quaternion"), std::string::npos);
+    // a 2D/3D mix names both parts and the column
+    expect_bad(run_cli({"eval", "T(1,2) Rz(3)"}), "this mixes 2D and 3D transforms: T(1, 2) (column 1) is 2D and Rz(3) (column 8) is 3D");
+    // an "either" expression with 4 coordinates is taken in 3D
+    auto s = run_cli({"apply", "S(2)", "1", "1", "1", "1", "--json"});
+    ASSERT_EQ(s.code, 0) << s.err;
+    EXPECT_EQ(json::parse(s.out)["point"][2], 2.0);
 }

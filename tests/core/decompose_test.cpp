@@ -127,7 +127,7 @@ TEST(Decompose, ExtremeScalesGiveFiniteResultsOrAMessage) {
 }
 
 TEST(Decompose, RankOnePolarFactorIsARotationAndSaysSo) {
-    // rank 1: Q must agree with the reflection flag (the CLI prints "Rx" exactly when det Q < 0)
+    // rank 1: Q must agree with the reflection flag (the CLI prints "Rex" exactly when det Q < 0)
     for (const Mat3& m : {from_rows({1, 2, 0, 2, 4, 0, 0, 0, 1}), from_rows({-3, 1, 0, 6, -2, 0, 0, 0, 1}), scale(0, 1)}) {
         auto d = decompose(m);
         ASSERT_TRUE(d.ok());

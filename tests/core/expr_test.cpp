@@ -77,8 +77,8 @@ TEST(Expr, EveryName) {
     EXPECT_TRUE(same_bits(ev("H(1, 2)"), shear(1, 2)));
     EXPECT_TRUE(same_bits(ev("Hx(2)"), shear_x(2)));
     EXPECT_TRUE(same_bits(ev("Hy(2)"), shear_y(2)));
-    EXPECT_TRUE(same_bits(ev("Rx"), reflect_x()));
-    EXPECT_TRUE(same_bits(ev("Ry()"), reflect_y()));
+    EXPECT_TRUE(same_bits(ev("Rex"), reflect_x()));
+    EXPECT_TRUE(same_bits(ev("Rey()"), reflect_y()));
     EXPECT_TRUE(same_bits(ev("Rl(45)"), reflect_line(Angle::deg(45))));
     EXPECT_TRUE(same_bits(ev("M(1,2,3,4,5,6)"), affine(1, 2, 3, 4, 5, 6)));
     EXPECT_TRUE(same_bits(ev("M(1,2,3,4,5,6,7,8,9)"), from_rows({1, 2, 3, 4, 5, 6, 7, 8, 9})));
@@ -91,7 +91,7 @@ TEST(Expr, EveryName) {
     EXPECT_TRUE(same_bits(ev("R(30)^3"), rotate(Angle::deg(30)) * rotate(Angle::deg(30)) * rotate(Angle::deg(30))));
     EXPECT_TRUE(same_bits(ev("T(1,2)^-1"), translate(-1, -2)));
     EXPECT_TRUE(same_bits(ev("T(1,2)^0"), identity()));
-    EXPECT_TRUE(same_bits(ev("Rx (R(90))"), reflect_x() * rotate(Angle::deg(90))));
+    EXPECT_TRUE(same_bits(ev("Rex (R(90))"), reflect_x() * rotate(Angle::deg(90))));
     EXPECT_TRUE(same_bits(ev("I(T(1,2))"), translate(1, 2)));
 }
 
@@ -204,7 +204,7 @@ TEST(Expr, NormalizeCanonicalSpelling) {
     EXPECT_EQ(normalize_transform("R(-(30))"), "R(-30)");
     EXPECT_EQ(normalize_transform("R(1-(2-3))"), "R(1 - (2 - 3))");
     EXPECT_EQ(normalize_transform("R(60\xC2\xB0)"), "R(60 deg)");
-    EXPECT_EQ(normalize_transform("inv( Rx() )^2"), "inv(Rx)^2");
+    EXPECT_EQ(normalize_transform("inv( Rex() )^2"), "inv(Rex)^2");
     EXPECT_EQ(normalize_transform("(R(1)^2)^3"), "(R(1)^2)^3");
     EXPECT_EQ(normalize_transform("T(1"), "");
 }
@@ -248,7 +248,7 @@ struct Gen {
             case 4: return "S(" + num(d, false) + ", " + num(d, false) + ")";
             case 5: return "H(" + num(d, false) + ", " + num(d, false) + ")";
             case 6: return pick(2) ? "Hx(" + num(d, false) + ")" : "Hy(" + num(d, false) + ")";
-            case 7: return pick(2) ? "Rx" : "Ry()";
+            case 7: return pick(2) ? "Rex" : "Rey()";
             case 8: return "Rl(" + num(d, true) + ")";
             case 9: return "M(" + num(d, false) + ",1,2,3," + num(d, false) + ",5)";
             case 10: return "[" + num(d, false) + " 0 1; 0, " + num(d, false) + ", 2; 0 0 1]";
@@ -289,17 +289,18 @@ TEST(Expr, PropertyNormalizeRoundTrip) {
 }
 
 TEST(Expr, ErrorsNameTheColumnAndWhatWasExpected) {
-    expect_error("T(1 2)", 5, "expected ',' or ')' in the arguments of T(tx, ty)");
-    expect_error("T(1,", 5, "expected a number in the arguments of T(tx, ty), but the text ended");
-    expect_error("T(3,1) S(2,2", 13, "expected ',' or ')' in the arguments of S(s), S(sx, sy) or S(sx, sy, cx, cy)");
-    expect_error("Q(1)", 1, "unknown transform 'Q'; known: T, R, S, H, Hx, Hy, Rx, Ry, Rl, M, I, inv");
+    expect_error("T(1 2)", 5, "expected ',' or ')' in the arguments of T(tx, ty) or T(x, y, z)");
+    expect_error("T(1,", 5, "expected a number in the arguments of T(tx, ty) or T(x, y, z), but the text ended");
+    expect_error("T(3,1) S(2,2", 13, "expected ',' or ')' in the arguments of S(s), S(sx, sy), S(sx, sy, sz) or S(sx, sy, cx, cy)");
+    expect_error("P(1)", 1, "unknown transform 'P'; known: T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I (2D); T, S, Rx, Ry, Rz, R, Q, Euler, Rv (3D); inv");
     expect_error("T(1,1) rot(30)", 8, "did you mean R?");
     expect_error("r(30)", 1, "did you mean R? (names are case-sensitive)");
-    expect_error("T(1)", 1, "T (translation) takes 2 arguments: write T(tx, ty); got 1 argument");
-    expect_error("R(1, 2)", 1, "R (rotation) takes 1 or 3 arguments: write R(deg) or R(deg, cx, cy); got 2 arguments");
-    expect_error("S()", 1, "S (scale) takes 1, 2 or 4 arguments");
+    expect_error("T(1)", 1, "T (translation) takes 2 or 3 arguments: write T(tx, ty) or T(x, y, z); got 1 argument");
+    expect_error("R(1, 2)", 1, "R (rotation) takes 1, 3, 4 or 7 arguments: write R(deg), R(deg, cx, cy), R(deg, kx, ky, kz) or R(deg, kx, ky, kz, px, py, pz); got 2 arguments");
+    expect_error("S()", 1, "S (scale) takes 1, 2, 3 or 4 arguments");
     expect_error("M(1,2,3)", 1, "takes 6 or 9 arguments");
-    expect_error("Rx(1)", 1, "Rx (reflection across the x axis) takes no arguments: write Rx; got 1 argument");
+    expect_error("Rex(1)", 1, "Rex (reflection across the x axis) takes no arguments: write Rex; got 1 argument");
+    expect_error("Rx", 3, "expected '(' after Rx: write Rx(deg) (the 3D rotation); the reflection across the x axis is Rex");
     expect_error("T", 2, "expected '(' after T: write T(tx, ty)");
     expect_error("", 1, "empty expression");
     expect_error("   ", 4, "empty expression");
@@ -312,7 +313,7 @@ TEST(Expr, ErrorsNameTheColumnAndWhatWasExpected) {
     expect_error("T(1,2) $", 8, "unexpected character '$'");
     expect_error("R(2pi)", 4, "(to multiply, write '*', as in 2*pi)");
     expect_error("T(1,x)", 5, "unknown name 'x' in a number; known: pi, sqrt");
-    expect_error("T(1,T)", 5, "expected a number in the arguments of T(tx, ty), but 'T' is a transform");
+    expect_error("T(1,T)", 5, "expected a number in the arguments of T(tx, ty) or T(x, y, z), but 'T' is a transform");
     expect_error("T(1, sqrt 2)", 11, "expected '(' after sqrt");
     expect_error("T(1, sin(1, 2))", 11, "sin takes 1 argument");
     expect_error("T(1, atan2(1))", 13, "expected ',' in the argument of atan2(y, x)");

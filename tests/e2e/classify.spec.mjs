@@ -42,7 +42,7 @@ labTest('a typed projective matrix falls in projective only: parallel lines not 
   lab.expectNoErrors();
 });
 
-labTest('a reflection is flagged and orientation is not preserved', '#fig=classify&m=Ry', async ({ page, lab }) => {
+labTest('a reflection is flagged and orientation is not preserved', '#fig=classify&m=Rey', async ({ page, lab }) => {
   assert.match(await page.locator('.class-name').innerText(), /^Rigid, with a reflection/);
   assert.equal(await prop(page, 'orientation'), 'no');
   lab.expectNoErrors();

@@ -99,9 +99,9 @@ figTest('bad typed input says what and where, and keeps the last good state', '#
   lab.expectNoErrors();
 });
 
-figTest('picture mode shows the transform without its name or matrix', '#fig=linearity&mode=picture&m=Ry', async ({ page, lab }) => {
+figTest('picture mode shows the transform without its name or matrix', '#fig=linearity&mode=picture&m=Rey', async ({ page, lab }) => {
   const text = await page.locator('#view').innerText();
-  assert.doesNotMatch(text, /Ry|reflect|−x|-x|\[/i);
+  assert.doesNotMatch(text, /Rey|reflect|−x|-x|\[/i);
   assert.equal(await page.locator('.lin-picture .me-cell, .lin-picture input').count(), 0);
   const label = await page.locator('.lin-picture canvas').getAttribute('aria-label');
   assert.match(label, /\(1, 0\), \(1, 1\), \(0, 1\) go to \(0, 0\), \(-1, 0\), \(-1, 1\), \(0, 1\)/);

@@ -9,7 +9,7 @@ import { waitText, typeMatrix, press, feedback } from './worksheet-util.mjs';
 const CANVAS = '.ref-panel canvas';
 
 figTest('default: across the y axis (x′ = −x), det = −1, orientation reversed, p′ = (−1.5, 0.5)', '#fig=reflect', async ({ page, lab }) => {
-  assert.equal(await page.getByLabel('the y axis (Ry: x′ = −x)').isChecked(), true);
+  assert.equal(await page.getByLabel('the y axis (Rey: x′ = −x)').isChecked(), true);
   assert.match(await page.locator('.ref-det').innerText(), /^det = -1 < 0$/);
   assert.match(await page.locator('.ref-orient').innerText(), /Orientation is reversed/);
   assert.match(await page.locator('.ref-point').innerText(), /p = \(1\.5, 0\.5\) ↦ p′ = \(-1\.5, 0\.5\)/);
@@ -20,7 +20,7 @@ figTest('default: across the y axis (x′ = −x), det = −1, orientation rever
 });
 
 figTest('keyboard: the x axis by radio, then the line at 45° typed; p′ follows, det stays −1', '#fig=reflect', async ({ page, lab }) => {
-  const x = page.getByLabel('the x axis (Rx)');
+  const x = page.getByLabel('the x axis (Rex)');
   await x.focus();
   await page.keyboard.press('Space');
   await waitText(page.locator('.ref-point'), /p′ = \(1\.5, -0\.5\)/);

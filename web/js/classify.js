@@ -13,7 +13,7 @@ import { evalTransform, classify } from './core.js';
 
 const DEFAULT_M = 'R(30) S(2,1)';
 const PRESETS = [
-  ['I', 'identity'], ['T(2,1) R(30)', 'rigid'], ['Ry', 'reflection'], ['T(1,0) R(45) S(1.5)', 'similarity'],
+  ['I', 'identity'], ['T(2,1) R(30)', 'rigid'], ['Rey', 'reflection'], ['T(1,0) R(45) S(1.5)', 'similarity'],
   ['H(0.5,0)', 'linear (shear)'], ['T(1,1) S(2,1)', 'affine'], ['[1 0 0; 0 1 0; 0.5 0 1]', 'projective'], ['S(0,1)', 'singular'],
 ];
 // Properties listed in the readout, in this order; each is ✓ when the core says it is preserved.

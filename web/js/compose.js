@@ -20,7 +20,7 @@ const HUE = { a: '#2457c5', b: '#d0612a' };
 
 // The letter naming a matrix: the constructor of a single-call expression (S(2,2) -> S), else the fallback.
 function letterOf(expression, fallback) {
-  const m = /^\s*(Hx|Hy|Rx|Ry|Rl|[TRSHMI])\s*\([^()]*\)\s*$/.exec(expression || '');
+  const m = /^\s*(Hx|Hy|Rex|Rey|Rl|[TRSHMI])\s*\([^()]*\)\s*$/.exec(expression || '');
   return m ? m[1][0] : fallback;
 }
 

@@ -17,7 +17,7 @@ const PRESETS = [
   ['T(2,1) R(30) S(1.5,1)', 'scale, rotate, translate'],
   ['R(30)', 'rotation: M⁻¹ = Mᵀ'],
   ['H(1,0)', 'shear'],
-  ['Ry', 'reflection'],
+  ['Rey', 'reflection'],
   ['S(0,1)', 'scale x by 0 (singular)'],
   ['S(0)', 'scale by 0 (singular)'],
   ['[1 0 0; 0 1 0; 0.3 0.2 1]', 'projective'],

@@ -23,7 +23,7 @@ export const NAMED_EXAMPLES = [
   { expr: 'T(1,1)', name: 'T(1,1): translate' },
   { expr: 'S(0.5)', name: 'S(0.5): scale' },
   { expr: 'S(0.5,1)', name: 'S(0.5,1): non-uniform scale' },
-  { expr: 'Ry', name: 'x′ = −x: reflect' },
+  { expr: 'Rey', name: 'x′ = −x: reflect' },
   { expr: 'T(5,0)', name: 'x′ = x + 5: translate' },
   { expr: 'H(0.5,0)', name: 'x′ = x + 0.5y: shear' },
 ];

@@ -1,4 +1,4 @@
-// reflect.js — the "Reflect" figure: reflections across the x axis (Rx), the y axis (Ry: the lecture's
+// reflect.js — the "Reflect" figure: reflections across the x axis (Rex), the y axis (Rey: the lecture's
 // x′ = −x) and the line through the origin at an angle (Rl(θ)). The letter F and a draggable point p with
 // their mirror images, the mirror line, the matrix, det = −1 and the orientation: a turn arrow that goes
 // counter-clockwise before comes out clockwise after.
@@ -18,8 +18,8 @@ import { createDragPoints, DRAG_LIMITS } from './drag-points.js';
 
 export const REFLECT_LIMITS = Object.freeze({ ANGLE_MAX_ABS: 360 });   // the line's angle within ±this (degrees)
 const ACROSS = {
-  x: { expr: () => 'Rx', words: 'the x axis' },
-  y: { expr: () => 'Ry', words: 'the y axis (x′ = −x)' },
+  x: { expr: () => 'Rex', words: 'the x axis' },
+  y: { expr: () => 'Rey', words: 'the y axis (x′ = −x)' },
   line: { expr: (deg) => `Rl(${formatNumber(deg)})`, words: 'the line at an angle' },
 };
 const C = { before: '#5c6675', after: '#d0612a', line: '#8a5cc7', p: '#2457c5', ink: '#3b4350' };
@@ -62,8 +62,8 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     <div class="lin-layout">
       <div class="side">
         <fieldset class="ref-across"><legend>Reflect across</legend>
-          <label><input type="radio" name="ref-across" value="x"> the x axis (Rx)</label>
-          <label><input type="radio" name="ref-across" value="y"> the y axis (Ry: x′ = −x)</label>
+          <label><input type="radio" name="ref-across" value="x"> the x axis (Rex)</label>
+          <label><input type="radio" name="ref-across" value="y"> the y axis (Rey: x′ = −x)</label>
           <label><input type="radio" name="ref-across" value="line"> the line at angle θ (Rl(θ))</label>
         </fieldset>
         <div class="ref-angle">
@@ -127,7 +127,7 @@ export function mount(container, { core, params = new URLSearchParams() } = {}) 
     last = { expr, det: cls.det, reflection: cls.reflection, p, image: pq, matrix: M };
     root.dataset.det = formatNumber(cls.det);
     $('.ref-title').textContent = `Across ${across === 'line' ? `the line at θ = ${formatNumber(angle)}°` : ACROSS[across].words}: ${expr}`;
-    $('.ref-math').innerHTML = matrixToMathML(M, { label: 'M' });   // (a label 'Ry' would read as R·y)
+    $('.ref-math').innerHTML = matrixToMathML(M, { label: 'M' });   // (a label 'Rey' would read as R·y)
     $('.ref-det').textContent = `det = ${formatNumber(cls.det)}${cls.det < 0 ? ' < 0' : ''}`;
     $('.ref-orient').textContent = cls.reflection
       ? 'Orientation is reversed: the counter-clockwise turn arrow comes out clockwise, F reads backwards.'

@@ -36,7 +36,7 @@ using Answer = std::variant<std::monostate, TransformAnswer, InverseAnswer, Solv
 //   numbers:    the answer is a matrix of numbers and arithmetic (1/2, sqrt(2)/2, cos(45)); an
 //               expression such as T(3,1) S(2,2) is refused — the step asks for the computation
 //   expression: any expression, except what `forbid` lists (or only what `allow` lists)
-// Items of forbid/allow: a transform name (T, R, S, H, Hx, Hy, Rx, Ry, Rl, M, I), "inv", "power" (any
+// Items of forbid/allow: a transform name (T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I), "inv", "power" (any
 // E^n), "negative_power" (E^-n), "centre" (R or S about a point), "matrix" (a [..] literal).
 struct AnswerPolicy {
     enum Mode { Numbers, Expression } mode = Expression;

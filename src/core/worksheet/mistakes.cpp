@@ -86,7 +86,7 @@ Expr inverse_primitive(const Expr& f) {
         g.args[0] = negated(f.args[0]);                          // about the same centre
     } else if (n == "S" && (c == 1 || c == 2 || c == 4)) {
         for (std::size_t k = 0; k < std::min<std::size_t>(c, 2); ++k) g.args[k] = reciprocal(f.args[k]);
-    } else if (n == "Rx" || n == "Ry" || n == "Rl" || n == "I") {
+    } else if (n == "Rex" || n == "Rey" || n == "Rl" || n == "I") {
         // a reflection undoes itself
     } else {
         return inverse_node(f);
@@ -217,8 +217,8 @@ std::string describe_factor(const Expr& f) {
     if (name == "H" && a.size() == 2) return "shears by (" + a[0] + ", " + a[1] + ")";
     if (name == "Hx" && a.size() == 1) return "shears x by " + a[0];
     if (name == "Hy" && a.size() == 1) return "shears y by " + a[0];
-    if (name == "Rx") return "reflects across the x axis";
-    if (name == "Ry") return "reflects across the y axis";
+    if (name == "Rex") return "reflects across the x axis";
+    if (name == "Rey") return "reflects across the y axis";
     if (name == "Rl" && a.size() == 1) return "reflects across the line at " + a[0] + deg;
     return "applies " + print(f);
 }
@@ -231,7 +231,7 @@ std::string noun_factor(const Expr& f) {
     if (n == "S") return "the scale " + p;
     if (n == "R") return "the rotation " + p;
     if (n == "H" || n == "Hx" || n == "Hy") return "the shear " + p;
-    if (n == "Rx" || n == "Ry" || n == "Rl") return "the reflection " + p;
+    if (n == "Rex" || n == "Rey" || n == "Rl") return "the reflection " + p;
     return p;
 }
 

@@ -8,9 +8,9 @@
 namespace tl::ws {
 
 const std::vector<std::string>& policy_items() {
-    static const std::vector<std::string> items = {"T", "R",  "S", "H",   "Hx",    "Hy",    "Rx",
-                                                   "Ry", "Rl", "M", "I",  "inv",   "power", "negative_power",
-                                                   "centre", "matrix"};
+    static const std::vector<std::string> items = {"T", "R",  "S", "H",   "Hx",    "Hy",    "Rex",
+                                                   "Rey", "Rl", "M", "I",  "inv",   "power", "negative_power",
+                                                   "centre", "matrix", "Rx", "Ry", "Rz", "Q", "Euler", "Rv"};
     return items;
 }
 

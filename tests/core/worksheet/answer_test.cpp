@@ -33,8 +33,8 @@ TEST(Answer, EachFormIsItsOwnAlternative) {
 
 TEST(Answer, PolicyItemsAreTheLanguagesNamesAndTheShortcutKinds) {
     const auto& items = policy_items();
-    for (const char* name : {"T", "R", "S", "H", "Hx", "Hy", "Rx", "Ry", "Rl", "M", "I", "inv", "power", "negative_power",
-                             "centre", "matrix"})
+    for (const char* name : {"T", "R", "S", "H", "Hx", "Hy", "Rex", "Rey", "Rl", "M", "I", "inv", "power", "negative_power",
+                             "centre", "matrix", "Rx", "Ry", "Rz", "Q", "Euler", "Rv"})
         EXPECT_NE(std::find(items.begin(), items.end(), name), items.end()) << name;
-    EXPECT_EQ(items.size(), 16u);
+    EXPECT_EQ(items.size(), 22u);
 }

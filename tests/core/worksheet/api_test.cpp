@@ -22,6 +22,9 @@
 //                 the corner (1, 0), so neither checks the matrix of step 1: 120 + 120 lines replaced by
 //                 54 + 48 (the reference, its listed and applicable built-in mistakes, identity and bad
 //                 input at 0 and 2 attempts).
+//   every sheet   the unreadable answer "Q(1)" (96 bad-expr lines): Q is now the 3D quaternion Q(w, x, y, z),
+//                 so the message is its argument count instead of "unknown transform 'Q'"; re-recorded (still
+//                 an input error at column 1, nothing else in the verdict changed).
 //   composition   new step 7 (CS184's R(45)·T(1,0): where does (1, 0) go?): 42 lines added (the reference
 //                 as decimals and as sqrt(2), the reversed order, the point taken as a direction, the
 //                 origin at 0 and 2 attempts, bad input).

@@ -67,7 +67,7 @@ TEST(MistakeRewrites, InversePrimitivesAreWhatAStudentWrites) {
     EXPECT_EQ(print(inverse_primitive(parse("R(30)"))), "R(-30)");
     EXPECT_EQ(print(inverse_primitive(parse("S(2, 0.5)"))), "S(1/2, 2)");
     EXPECT_EQ(print(inverse_primitive(parse("S(-2, 1)"))), "S(-(1/2), 1)");
-    EXPECT_EQ(print(inverse_primitive(parse("Rx"))), "Rx");
+    EXPECT_EQ(print(inverse_primitive(parse("Rex"))), "Rex");
     EXPECT_EQ(print(inverse_primitive(parse("H(1, 2)"))), "inv(H(1, 2))");  // no primitive spelling
     for (const char* f : {"T(3,-1)", "R(30, 1, 2)", "S(2, 0.5)", "S(-2, 3, 1, 1)", "Hx(2)", "Hy(-1)", "Rl(20)", "H(1,2)"})
         EXPECT_TRUE(same_matrix(eval(inverse_primitive(parse(f))), *inverse(eval(f)))) << f;
