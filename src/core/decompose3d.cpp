@@ -141,13 +141,16 @@ Result<Decomposition3> decompose(const Mat4& m) {
     }
     if (!finite3(d.polar_s) || !finite3(d.polar_r) || !std::isfinite(d.scale_factors[0]))
         return R::fail(Errc::Range, too_large);
+    d.rotation = log_map(d.reflection ? d.polar_r * -1.0 : d.polar_r);
     d.polar_r = no_negative_zero3(d.polar_r);
     d.polar_s = no_negative_zero3(d.polar_s);
     d.svd_u = no_negative_zero3(d.svd_u);
     d.svd_v = no_negative_zero3(d.svd_v);
     for (double& f : d.scale_factors) f = f == 0 ? 0.0 : f;
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 3; ++i) {
         if (d.translation[i] == 0) d.translation[i] = 0.0;
+        if (d.rotation.axis[i] == 0) d.rotation.axis[i] = 0.0;
+    }
     return d;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 
+#include "rotation/expmap.hpp"
 #include "transform3d.hpp"
 
 namespace tl {
@@ -12,6 +13,9 @@ struct Decomposition3 {
     // S symmetric positive semi-definite (the stretch, in the frame of its eigenvectors)
     Mat3 polar_r{1.0}, polar_s{1.0};
     bool reflection = false;                           // det A < 0: R is a reflection (a singular A gets a rotation R)
+    // R's rotation as angle and axis (the log map): R itself, or -R when R is a reflection (then R is that
+    // rotation followed by the point reflection through the origin, -I)
+    AxisAngle rotation;
     // the scale factors: the singular values of A, sigma1 >= sigma2 >= sigma3 >= 0 (the eigenvalues of S)
     std::array<double, 3> scale_factors{1, 1, 1};
     // A = U diag(scale_factors) V^T with U, V orthogonal (V's columns are the directions stretched by

@@ -57,7 +57,9 @@ Result<json> decomposition_report(const Mat4& m) {
     if (!r) return Result<json>(r.err());
     const Decomposition3& d = *r;
     json j;
-    j["polar"] = {{"R", matrix3_rows_json(d.polar_r)}, {"S", matrix3_rows_json(d.polar_s)}, {"reflection", d.reflection}};
+    j["polar"] = {{"R", matrix3_rows_json(d.polar_r)}, {"S", matrix3_rows_json(d.polar_s)}, {"reflection", d.reflection},
+                  {"rotation_deg", no_negative_zero(d.rotation.angle_deg)},
+                  {"axis", {no_negative_zero(d.rotation.axis.x), no_negative_zero(d.rotation.axis.y), no_negative_zero(d.rotation.axis.z)}}};
     j["scale_factors"] = {no_negative_zero(d.scale_factors[0]), no_negative_zero(d.scale_factors[1]),
                           no_negative_zero(d.scale_factors[2])};
     j["svd"] = {{"U", matrix3_rows_json(d.svd_u)}, {"V", matrix3_rows_json(d.svd_v)}};

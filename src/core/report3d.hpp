@@ -7,7 +7,8 @@
 //                          "rcond": r, "rank": n}          the scale-free measures of transform3d.hpp §5 (rank 0..4)
 //       "det" is null when |det| is beyond double precision; "det_overflows" is then true (the only null).
 //   classify_report(M) = transform_report + "is_rigid", "is_similarity", "is_affine", "is_linear", "tol"
-//   decomposition_report(M) = {"polar": {"R": 3 rows, "S": 3 rows, "reflection": bool},
+//   decomposition_report(M) = {"polar": {"R": 3 rows, "S": 3 rows, "reflection": bool, "rotation_deg": a,
+//                                        "axis": [x, y, z]},     R's rotation (of -R when R is a reflection)
 //                              "scale_factors": [s1, s2, s3], "svd": {"U": 3 rows, "V": 3 rows},
 //                              "translation": [x, y, z]}  or the error of decompose()
 // Numbers are doubles; -0 is written as 0; no NaN or infinity is ever written.

@@ -47,6 +47,8 @@ TEST(Decompose3d, ScaleThenRotate) {
     EXPECT_LE(diff3(d->polar_s, linear_part(scale3(1, 2, 3))), 1e-15);
     EXPECT_FALSE(d->reflection);
     EXPECT_EQ(d->translation, Vec3(4, 5, 6));
+    EXPECT_NEAR(d->rotation.angle_deg, 30, 1e-12);  // R's angle and axis
+    EXPECT_NEAR(d->rotation.axis.z, 1, 1e-15);
     // U diag V^T is A too
     Mat3 sig(0.0);
     for (int i = 0; i < 3; ++i) set(sig, i, i, d->scale_factors[i]);
@@ -60,12 +62,16 @@ TEST(Decompose3d, ReflectionIsFlagged) {
     EXPECT_TRUE(d->reflection);
     EXPECT_NEAR(det3(d->polar_r), -1.0, 1e-14);
     expect_valid(*d, linear_part(m), 1e-15);
+    // -R is the rotation named: Rodrigues of (angle, axis) gives it back
+    EXPECT_LE(diff3(rodrigues(Angle::deg(d->rotation.angle_deg), d->rotation.axis), d->polar_r * -1.0), 1e-14);
     auto j = decomposition_report(m);
     ASSERT_TRUE(j);
     EXPECT_EQ((*j)["polar"]["reflection"], true);
     ASSERT_EQ((*j)["polar"]["R"].size(), 3u);
     ASSERT_EQ((*j)["scale_factors"].size(), 3u);
     EXPECT_NEAR((*j)["scale_factors"][0].get<double>(), 2, 1e-15);
+    ASSERT_EQ((*j)["polar"]["axis"].size(), 3u);
+    EXPECT_NEAR((*j)["polar"]["rotation_deg"].get<double>(), d->rotation.angle_deg, 0);
 }
 
 TEST(Decompose3d, RandomMapsRecomposeAndAreScaleFree) {
@@ -80,6 +86,8 @@ TEST(Decompose3d, RandomMapsRecomposeAndAreScaleFree) {
         ASSERT_TRUE(d);
         expect_valid(*d, a, 1e-14);
         EXPECT_EQ(d->reflection, det3(a) < 0);
+        const Mat3 rot = rodrigues(Angle::deg(d->rotation.angle_deg), d->rotation.axis);
+        EXPECT_LE(diff3(rot, d->polar_r * (d->reflection ? -1.0 : 1.0)), 1e-12) << n;
         for (double k : {1e-200, 1e200, -3.0}) {
             auto dk = decompose(m * k);  // divided by m33 first: the same decomposition
             ASSERT_TRUE(dk) << k;
