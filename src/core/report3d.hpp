@@ -10,7 +10,8 @@
 //   image_report(M, input) = {"input": [x,y,z,w], "homogeneous": [x',y',z',w'], "at_infinity": bool,
 //                             "point": [x,y,z] | null, "direction": [dx,dy,dz] | null}   as in 2D: one of them null
 //       Errors: the image (0, 0, 0, 0) (Errc::Singular), an image beyond double precision (Errc::Range).
-//   decomposition_report(M) = {"polar": {"R": 3 rows, "S": 3 rows, "reflection": bool},
+//   decomposition_report(M) = {"polar": {"R": 3 rows, "S": 3 rows, "reflection": bool, "rotation_deg": a,
+//                                        "axis": [x, y, z]},     R's rotation (of -R when R is a reflection)
 //                              "scale_factors": [s1, s2, s3], "svd": {"U": 3 rows, "V": 3 rows},
 //                              "translation": [x, y, z]}  or the error of decompose()
 // Numbers are doubles; -0 is written as 0; no NaN or infinity is ever written.
