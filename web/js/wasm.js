@@ -22,14 +22,15 @@ let modulePromise = null;
 
 const CLEANUP = new Set(['delete', 'destroy']);
 
-function guard(raw) {
+// wasm3d.js guards the 3D module with this too, passing its own `drop` (forget the instance) and `load`.
+export function guard(raw, drop = () => { modulePromise = null; }, load = loadCore) {
   const state = { dead: false };
   const trapped = (err) => {
     if (!state.dead && isCoreTrap(err)) {
       state.dead = true;
-      modulePromise = null;   // nobody gets this instance any more
+      drop();   // nobody gets this instance any more
       // the recovery (snapshot, fresh module, view mounted again) is fetched only when a trap happens
-      import('./core-recovery.js').then((m) => m.recoverFromTrap(err, loadCore));
+      import('./core-recovery.js').then((m) => m.recoverFromTrap(err, load));
     }
     return err;
   };
@@ -76,7 +77,7 @@ function guard(raw) {
 // The embind module (core bindings and the renderer); the 2D core's numbers are read through core.js.
 export function loadCore() {
   if (!modulePromise) {
-    const p = createTransformlab().then(guard);
+    const p = createTransformlab().then((raw) => guard(raw));
     p.catch(() => { if (modulePromise === p) modulePromise = null; });   // a failed load is tried again next time
     modulePromise = p;
   }
