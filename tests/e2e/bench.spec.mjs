@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { labTest } from './harness.mjs';
 
-labTest('bench.html reports chaos-game throughput, preview fps and cube fps', '', async ({ page, lab }) => {
+labTest('bench.html reports chaos-game throughput, preview fps, cube fps and the rotations figure while dragged', '', async ({ page, lab }) => {
   // wait for the end, but stop at once on a page error (a broken module never sets benchDone)
   const t0 = Date.now();
   while (!(await page.evaluate(() => window.benchDone === true))) {
@@ -17,7 +17,7 @@ labTest('bench.html reports chaos-game throughput, preview fps and cube fps', ''
   const r = await page.evaluate(() => window.benchResult);
   assert.equal(r.error, undefined, `the benchmark failed: ${r.error}`);
   for (const k of ['wasm_one_walker_mpts', 'wasm_engine_mpts', 'wasm_engine_single_mpts', 'preview_fps', 'preview_frame_ms',
-    'cubes_fps', 'engine_vs_one_walker']) {
+    'cubes_fps', 'engine_vs_one_walker', 'rotate3d_drag_fps', 'rotate3d_step_ms']) {
     assert.equal(typeof r[k], 'number', k);
     assert.ok(Number.isFinite(r[k]) && r[k] > 0, `${k} = ${r[k]}`);
   }

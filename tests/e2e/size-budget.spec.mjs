@@ -1,7 +1,9 @@
 // size-budget.spec.mjs — the download budget: the wasm module plus every JS module the 2D figures
 // (compose, invert, classify) load stays under 320 KiB gzipped (zlib level 9, as tools/bench-site.mjs
 // measures it). The files are the ones Chromium actually fetched for each figure (resource timing),
-// so a new import anywhere in their module graph counts. The IFS labs' totals are printed beside it.
+// so a new import anywhere in their module graph counts. The IFS labs' and the 3D figures' totals are
+// printed beside it. The 3D module (transformlab3d.wasm, its loader wasm3d.js and the Plot3D wrapper) is
+// never part of the 2D figures' download.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -18,6 +20,8 @@ const BUDGET = 320 * 1024;
 // Parts of those figures fetched only when asked for (a third factor, the decompositions panel, a
 // singular M, the recovery after a trap in the core): none of them is in the figures' first download.
 const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js', 'core-recovery.js'];
+// The 3D half: fetched only when a 3D view (or 3D worksheet) opens.
+const ONLY_3D = ['transformlab3d.wasm', 'transformlab3d.mjs', 'wasm3d.js', 'plot3d.js', 'core3d.js'];
 
 // The wasm and JS files a fresh page fetched for `hash` (site-relative paths).
 async function loadedFiles(lab, hash) {
@@ -51,6 +55,7 @@ labTest('the wasm + JS of the 2D figures stays under 320 KiB gzipped', '', async
   assert.ok(files.includes('transformlab.wasm'), `the module was fetched: ${files.join(', ')}`);
   assert.ok(files.some((f) => f.endsWith('compose.js')), `the figure modules were fetched: ${files.join(', ')}`);
   for (const lazy of LAZY) assert.ok(!files.some((f) => f.endsWith(lazy)), `${lazy} is fetched only when needed: ${files.join(', ')}`);
+  for (const f3 of ONLY_3D) assert.ok(!files.some((f) => f.endsWith(f3)), `${f3} is not fetched by the 2D figures: ${files.join(', ')}`);
   const t = gzipTotal(files);
   console.log(`2D figures: ${files.length} files, ${kib(t.raw)} raw, ${kib(t.gz)} gzipped (budget ${kib(BUDGET)})`);
   assert.ok(t.gz < BUDGET, `${kib(t.gz)} gzipped is over the ${kib(BUDGET)} budget: ${files.join(', ')}`);
@@ -59,5 +64,10 @@ labTest('the wasm + JS of the 2D figures stays under 320 KiB gzipped', '', async
     const s = gzipTotal(f);
     console.log(`#fig=${fig}: ${f.length} files, ${kib(s.raw)} raw, ${kib(s.gz)} gzipped`);
   }
+  // the 3D figure: both modules (the router's 2D core reads typed numbers) and the 3D files
+  const r3 = await loadedFiles(lab, '#fig=rotate3d');
+  assert.ok(r3.includes('transformlab3d.wasm'), `#fig=rotate3d fetched the 3D module: ${r3.join(', ')}`);
+  const s3 = gzipTotal(r3), only3 = gzipTotal(r3.filter((f) => !files.includes(f)));
+  console.log(`#fig=rotate3d: ${r3.length} files, ${kib(s3.raw)} raw, ${kib(s3.gz)} gzipped (${kib(only3.gz)} of it not in the 2D figures' download)`);
   lab.expectNoErrors();
 });

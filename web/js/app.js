@@ -20,6 +20,7 @@ const FIGURES = {
   reflect: './reflect.js',
   vectors: './vectors.js',
   solve: './solve.js',
+  rotate3d: './rotate3d.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

@@ -10,6 +10,10 @@
 //   cubes_count, cubes_triangles, cubes_build_ms               Menger level 4 as one mesh of its visible faces
 //   cubes_fps, cubes_sent_triangles                            orbiting at the full level (800×600)
 //   cubes_moving_fps, cubes_moving_sent_triangles              orbiting while the camera moves (level 3 mesh)
+//   rotate3d_drag_fps        the Rotations in 3D figure (#fig=rotate3d, 1000 px wide) while its object is dragged:
+//                            frames drawn per second, one pointer move per frame (each: the core turns R and
+//                            reports every representation, the fields and the 3D view are redrawn)
+//   rotate3d_step_ms         one such step (an arrow key on the view: turn, report, fields, draw), median
 import { loadCore } from './wasm.js';
 import { loadLibrary, findEntry } from './ifs-library.js';
 import { fromCore } from './core-json.js';
@@ -156,6 +160,38 @@ async function run() {
   res.cubes_moving_fps = movingOrbit.fps;
   res.cubes_moving_sent_triangles = movingOrbit.sent;
   lab3.delete();
+
+  // ---- the Rotations in 3D figure: dragging the object (one pointer move per frame), then single steps
+  state.textContent = 'Running… Rotations in 3D, dragging the object';
+  const host = document.getElementById('bench-rotate3d');
+  const fig = await (await import('./rotate3d.js')).mount(host, { core, params: new URLSearchParams('e=30,20,10') });
+  const canvas = host.querySelector('.rot3-panel canvas');
+  const frames = () => Number(canvas.parentElement.dataset.frames || 0);
+  const box = canvas.getBoundingClientRect();
+  const at = (x, y) => ({ clientX: x, clientY: y, pointerId: 7, pointerType: 'mouse', isPrimary: true, bubbles: true });
+  let px = box.left + box.width / 2, py = box.top + box.height / 2;
+  canvas.dispatchEvent(new PointerEvent('pointerdown', at(px, py)));
+  await nextFrame();
+  const DRAG_FRAMES = 60;
+  const f0 = frames(), d0 = performance.now();
+  for (let f = 0; f < DRAG_FRAMES; f++) {
+    px += 3;
+    py += f % 20 < 10 ? 1 : -1;
+    canvas.dispatchEvent(new PointerEvent('pointermove', at(px, py)));
+    await nextFrame();
+  }
+  await nextFrame();
+  res.rotate3d_drag_fps = (frames() - f0) / ((performance.now() - d0) / 1000);
+  canvas.dispatchEvent(new PointerEvent('pointerup', at(px, py)));
+  const steps = [];
+  for (let k = 0; k < 30; k++) {
+    const t0 = performance.now();
+    canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true }));
+    steps.push(performance.now() - t0);
+    if (k % 5 === 4) await nextFrame();
+  }
+  res.rotate3d_step_ms = median(steps);
+  fig.unmount();
   return res;
 }
 
@@ -179,6 +215,8 @@ const LABELS = {
   cubes_sent_triangles: ['triangles sent per frame (faces towards the eye)', ''],
   cubes_moving_fps: ['Menger level 4 while the camera moves (level 3 mesh)', 'frames/s'],
   cubes_moving_sent_triangles: ['triangles sent per frame while moving', ''],
+  rotate3d_drag_fps: ['Rotations in 3D: dragging the object', 'frames/s'],
+  rotate3d_step_ms: ['Rotations in 3D: one turn step (core, fields, draw)', 'ms'],
   points_per_run: ['points per timed run on this thread', ''],
   points_per_workers_run: ['points per timed run over all workers', ''],
   histogram: ['histogram', ''],

@@ -45,6 +45,7 @@ export const FIGURE_PARAMS = Object.freeze({
   reflect: ['across', 'angle', 'p'],
   vectors: ['a', 'at', 'b', 'bt', 'op', 'k'],
   solve: ['mode', 'from', 'to', 'mark'],
+  rotate3d: ['order', 'e', 'q'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

@@ -17,6 +17,7 @@ export function mount(container) {
         <li><a href="#fig=compose&amp;chain=R(45);T(1,0);S(2,1)"><strong>Chain</strong> — more than two factors, the running product right to left</a></li>
         <li><a href="#fig=classify&amp;m=R(45)%20S(1,2)%20R(-45)&amp;decomp=svd"><strong>Decompositions</strong> — SVD, polar and eigenvectors on the unit circle</a></li>
         <li><a href="#fig=solve"><strong>Solve</strong> — the matrix that maps 3 or 4 points to their images</a></li>
+        <li><a href="#fig=rotate3d"><strong>Rotations in 3D</strong> — Euler angles, gimbal lock, axis–angle and quaternions</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>
         <li><a href="#ws=index"><strong>Worksheets</strong> — checked exercises that name your mistake</a></li>

@@ -22,7 +22,7 @@ let modulePromise = null;
 
 const CLEANUP = new Set(['delete', 'destroy']);
 
-// wasm3d.js guards the 3D module with this too, passing its own `drop` (forget the instance) and `load`.
+// wasm3d.js: the 3D module's own drop (forget it) and load
 export function guard(raw, drop = () => { modulePromise = null; }, load = loadCore) {
   const state = { dead: false };
   const trapped = (err) => {
@@ -77,7 +77,7 @@ export function guard(raw, drop = () => { modulePromise = null; }, load = loadCo
 // The embind module (core bindings and the renderer); the 2D core's numbers are read through core.js.
 export function loadCore() {
   if (!modulePromise) {
-    const p = createTransformlab().then((raw) => guard(raw));
+    const p = createTransformlab().then(guard);
     p.catch(() => { if (modulePromise === p) modulePromise = null; });   // a failed load is tried again next time
     modulePromise = p;
   }
