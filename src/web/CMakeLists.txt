@@ -19,11 +19,6 @@ file(GLOB TL_WEB_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 file(GLOB TL_WEB3D_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/3d/*.cpp")
 list(APPEND TL_WEB3D_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/gl_util.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/bindings_core.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/bindings_worksheet.cpp")
-# INTEGRATION (remove once rot-core and t3d-core are merged): the rotation bindings need the rotation core
-# (src/core/rotation/*.cpp) and transform3d.cpp; until both are in the tree the 3D module is built without them.
-if(NOT EXISTS "${CMAKE_SOURCE_DIR}/src/core/rotation/rotation_report.cpp" OR NOT EXISTS "${CMAKE_SOURCE_DIR}/src/core/transform3d.cpp")
-  list(REMOVE_ITEM TL_WEB3D_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/3d/bindings_rotation.cpp")
-endif()
 add_executable(transformlab_wasm ${TL_WEB_SOURCES} "${TL_SHADER_HEADER}")
 set_target_properties(transformlab_wasm PROPERTIES OUTPUT_NAME transformlab SUFFIX ".mjs")
 add_executable(transformlab3d_wasm ${TL_WEB3D_SOURCES} "${TL_SHADER_HEADER}")
