@@ -258,3 +258,43 @@ figTest('Plot3D: add* refuse bad input, project/unproject agree, the scene survi
   assert.deepEqual(r.view, { yaw: 0, pitch: 0, distance: 4, fovy: 45, ortho: false, target: [0, 0, 0] });
   lab.expectNoErrors();
 });
+
+// The rotation bindings the other 3D figures use (core3d.js): answers from the core, errors as data.
+figTest('core3d: slerp, Rodrigues terms, matrix -> Euler by order name; bad arguments answered with errors', '#fig=rotate3d', async ({ page, lab }) => {
+  await page.waitForSelector(CANVAS);
+  const r = await page.evaluate(async () => {
+    const { loadCore3d } = await import('./js/wasm3d.js');
+    const c3 = await import('./js/core3d.js');
+    const core3d = await loadCore3d();
+    const s = Math.SQRT1_2;
+    return {
+      half: c3.slerp(core3d, [1, 0, 0, 0], [s, 0, 0, s], 0.5),
+      badT: c3.slerp(core3d, [1, 0, 0, 0], [s, 0, 0, s], 2),
+      zeroQ: c3.slerp(core3d, [0, 0, 0, 0], [1, 0, 0, 0], 0.5),
+      terms: c3.rodriguesTerms(core3d, 90, [0, 0, 2]),
+      zeroAxis: c3.rodriguesTerms(core3d, 90, [0, 0, 0]),
+      euler: c3.toEuler(core3d, [[0, -1, 0], [1, 0, 0], [0, 0, 1]], 'zyx'),   // Rz(90): extrinsic zyx turns about z first
+      badOrder: c3.toEuler(core3d, [[1, 0, 0], [0, 1, 0], [0, 0, 1]], 'XyZ'),
+      notRotation: c3.toEuler(core3d, [[2, 0, 0], [0, 2, 0], [0, 0, 2]], 'XYZ'),
+      orders: c3.eulerOrders(core3d),
+      vector: c3.fromRotationVector(core3d, [0, 90, 0]),
+    };
+  });
+  const near = (a, b) => a.every((x, i) => Math.abs(x - b[i]) < 1e-12);
+  assert.ok(r.half.ok && near(r.half.quaternion, [Math.cos(Math.PI / 8), 0, 0, Math.sin(Math.PI / 8)]), JSON.stringify(r.half));
+  assert.ok(Math.abs(r.half.angleBetween - 90) < 1e-9);
+  assert.equal(r.badT.ok, false);
+  assert.equal(r.zeroQ.ok, false);
+  assert.match(r.zeroQ.error, /\(0, 0, 0, 0\)/);
+  assert.ok(r.terms.ok && near(r.terms.axis, [0, 0, 1]) && near(r.terms.matrix.flat(), [0, -1, 0, 1, 0, 0, 0, 0, 1]), JSON.stringify(r.terms));
+  assert.ok(near(r.terms.axisTerm.flat(), [0, 0, 0, 0, 0, 0, 0, 0, 1]) && near(r.terms.crossTerm.flat(), [0, -1, 0, 1, 0, 0, 0, 0, 0]));
+  assert.equal(r.zeroAxis.ok, false);
+  assert.ok(r.euler.ok && r.euler.order === 'zyx' && near(r.euler.angles, [90, 0, 0]) && !r.euler.locked, JSON.stringify(r.euler));
+  assert.equal(r.badOrder.ok, false);
+  assert.match(r.badOrder.error, /XYZ.*xyz/);
+  assert.equal(r.notRotation.ok, false);
+  assert.equal(r.orders.length, 24);
+  assert.equal(r.orders[0], 'XYZ');
+  assert.ok(r.vector.ok && Math.abs(r.vector.matrix[0][2] - 1) < 1e-12, JSON.stringify(r.vector.matrix));
+  lab.expectNoErrors();
+});
