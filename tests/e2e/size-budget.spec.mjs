@@ -64,9 +64,10 @@ labTest('the wasm + JS of the 2D figures stays under 320 KiB gzipped', '', async
     const s = gzipTotal(f);
     console.log(`#fig=${fig}: ${f.length} files, ${kib(s.raw)} raw, ${kib(s.gz)} gzipped`);
   }
-  // the 3D figure: both modules (the router's 2D core reads typed numbers) and the 3D files
+  // the 3D figure: the 3D module alone (app.js CORE3D_ONLY: the 2D module is not fetched for it)
   const r3 = await loadedFiles(lab, '#fig=rotate3d');
   assert.ok(r3.includes('transformlab3d.wasm'), `#fig=rotate3d fetched the 3D module: ${r3.join(', ')}`);
+  assert.ok(!r3.includes('transformlab.wasm'), `#fig=rotate3d does not fetch the 2D module: ${r3.join(', ')}`);
   const s3 = gzipTotal(r3), only3 = gzipTotal(r3.filter((f) => !files.includes(f)));
   console.log(`#fig=rotate3d: ${r3.length} files, ${kib(s3.raw)} raw, ${kib(s3.gz)} gzipped (${kib(only3.gz)} of it not in the 2D figures' download)`);
   lab.expectNoErrors();

@@ -22,6 +22,8 @@ const FIGURES = {
   solve: './solve.js',
   rotate3d: './rotate3d.js',
 };
+// run on wasm3d.js alone: no 2D module (core = null)
+const CORE3D_ONLY = new Set(['rotate3d']);
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 
@@ -91,7 +93,7 @@ async function mountHash() {
   else if (kind === 'worksheet') modulePath = WORKSHEETS;
   showMessage(decoded.problems.map((p) => p.message).join(' '));
   try {
-    const [core, mod] = await Promise.all([loadCore(), import(modulePath)]);
+    const [core, mod] = await Promise.all([kind === 'figure' && CORE3D_ONLY.has(name) ? null : loadCore(), import(modulePath)]);
     if (current && current.unmount) current.unmount();
     current = null;
     view.replaceChildren();

@@ -164,7 +164,7 @@ async function run() {
   // ---- the Rotations in 3D figure: dragging the object (one pointer move per frame), then single steps
   state.textContent = 'Running… Rotations in 3D, dragging the object';
   const host = document.getElementById('bench-rotate3d');
-  const fig = await (await import('./rotate3d.js')).mount(host, { core, params: new URLSearchParams('e=30,20,10') });
+  const fig = await (await import('./rotate3d.js')).mount(host, { params: new URLSearchParams('e=30,20,10') });
   const canvas = host.querySelector('.rot3-panel canvas');
   const frames = () => Number(canvas.parentElement.dataset.frames || 0);
   const box = canvas.getBoundingClientRect();

@@ -10,8 +10,10 @@
 //   #fig=rotate3d&order=XYZ&e=30,20,10     order: one of the 12 orders, upper case intrinsic, lower case
 //                                          extrinsic (default XYZ); e: the three angles in degrees
 //   #fig=rotate3d&q=0.92,0.38,0,0          q: a quaternion w, x, y, z (normalized; wins over e)
-// Numbers are formatted by display.js; typed numbers are read by the 2D core (evalNumber: "90", "45/2").
-// mount(container, { core, params }) -> { unmount(), state() }
+// Numbers are formatted by display.js; typed numbers are read by the core's expression language (evalNumber
+// of core.js on the 3D module, which has the same bindings: "90", "45/2"). The router does not fetch the 2D
+// module for this figure (app.js CORE3D_ONLY): the `core` it passes is null.
+// mount(container, { params }) -> { unmount(), state() }
 import { loadCore3d } from './wasm3d.js';
 import { createPlot3d, colour, model4 } from './plot3d.js';
 import { fromEuler, fromMatrix, fromQuaternion, fromAxisAngle, fromRotationVector, turn } from './core3d.js';
@@ -47,8 +49,9 @@ function numbers(text, n) {
   return v.every(Number.isFinite) ? v : null;
 }
 
-export async function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { params = new URLSearchParams() } = {}) {
   const core3d = await loadCore3d();
+  const core = core3d;   // evalNumber (bindings_core.cpp is in both modules)
   const problems = [];
   let letters = 'XYZ', intrinsic = true;
   if (params.has('order')) {
