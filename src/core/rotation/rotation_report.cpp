@@ -9,6 +9,7 @@
 
 #include "../display.hpp"
 #include "../report2d.hpp"
+#include "detail.hpp"
 #include "euler.hpp"
 #include "expmap.hpp"
 #include "quaternion.hpp"
@@ -28,29 +29,29 @@ double det3x3(const Mat3& a) {
 json triple(double a, double b, double c) { return json{no_negative_zero(a), no_negative_zero(b), no_negative_zero(c)}; }
 
 // Why an orthonormality check failed, in words: a uniform scale by s, a collapse, or the columns' lengths
-// and angles.
+// and angles. Column lengths without squaring the entries (no overflow or underflow), the rest on the
+// columns made unit length.
 std::string not_orthonormal_text(const Mat3& l, double tol) {
-    const Mat3 g = glm::transpose(l) * l;   // the Gram matrix of the columns
-    const double s2 = (g[0][0] + g[1][1] + g[2][2]) / 3.0;
-    double off = 0;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) off = std::max(off, std::fabs(g[j][i] - (i == j ? s2 : 0.0)));
-    if (s2 > 0 && off <= 2 * tol * s2) return "it scales by " + display_short(std::sqrt(s2));
-    const double d = det3x3(l);
-    if (d == 0 || std::fabs(d) <= tol * std::pow(std::max(s2, 0.0), 1.5))
-        return "det = 0: it collapses space (a rotation keeps every length)";
-    const double len[3] = {std::sqrt(g[0][0]), std::sqrt(g[1][1]), std::sqrt(g[2][2])};
-    const double big = std::max(len[0], std::max(len[1], len[2]));
-    bool unit = true, perpendicular = true;
+    double len[3];
+    Mat3 u(0.0);   // the columns made unit length
+    for (int c = 0; c < 3; ++c) {
+        len[c] = rotation_detail::safe_norm(l[c]);
+        if (len[c] > 0) u[c] = l[c] / len[c];
+    }
+    // collapsing: the det of the unit columns (|det| <= 1, 1 for perpendicular columns) is 0
+    if (!(std::fabs(det3x3(u)) > tol)) return "det = 0: it collapses space (a rotation keeps every length)";
+    bool perpendicular = true, equal = true, unit = true;
     for (int i = 0; i < 3; ++i) {
+        if (std::fabs(len[i] - len[0]) > tol * len[0]) equal = false;
         if (std::fabs(len[i] - 1) > tol) unit = false;
         for (int j = i + 1; j < 3; ++j)
-            if (std::fabs(g[j][i]) > 2 * tol * len[i] * len[j]) perpendicular = false;
+            if (std::fabs(glm::dot(u[i], u[j])) > 2 * tol) perpendicular = false;
     }
+    if (perpendicular && equal) return "it scales by " + display_short(len[0]);
     std::string t = "its columns ";
     if (!unit)
-        t += "have lengths " + display_short(len[0], big) + ", " + display_short(len[1], big) + ", " +
-             display_short(len[2], big) + (perpendicular ? "" : " and ");
+        t += "have lengths " + display_short(len[0]) + ", " + display_short(len[1]) + ", " + display_short(len[2]) +
+             (perpendicular ? "" : " and ");
     if (!perpendicular) t += "are not perpendicular";
     return t + " (a rotation's columns are perpendicular unit vectors)";
 }
