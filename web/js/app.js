@@ -20,6 +20,9 @@ const FIGURES = {
   reflect: './reflect.js',
   vectors: './vectors.js',
   solve: './solve.js',
+  rodrigues: './rodrigues.js',
+  slerp: './slerp.js',
+  hierarchy: './hierarchy.js',
 };
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';

@@ -45,6 +45,9 @@ export const FIGURE_PARAMS = Object.freeze({
   reflect: ['across', 'angle', 'p'],
   vectors: ['a', 'at', 'b', 'bt', 'op', 'k'],
   solve: ['mode', 'from', 'to', 'mark'],
+  rodrigues: ['k', 'a', 'v'],
+  slerp: ['from', 'to', 't', 'flip', 'order'],
+  hierarchy: ['pose', 'preset', 'step', 'flat'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

@@ -17,6 +17,9 @@ export function mount(container) {
         <li><a href="#fig=compose&amp;chain=R(45);T(1,0);S(2,1)"><strong>Chain</strong> — more than two factors, the running product right to left</a></li>
         <li><a href="#fig=classify&amp;m=R(45)%20S(1,2)%20R(-45)&amp;decomp=svd"><strong>Decompositions</strong> — SVD, polar and eigenvectors on the unit circle</a></li>
         <li><a href="#fig=solve"><strong>Solve</strong> — the matrix that maps 3 or 4 points to their images</a></li>
+        <li><a href="#fig=rodrigues"><strong>Rodrigues</strong> — a turn about any axis as three terms acting on v</a></li>
+        <li><a href="#fig=slerp"><strong>Interpolating rotations</strong> — Euler angles, matrix lerp and slerp; q and −q</a></li>
+        <li><a href="#fig=hierarchy"><strong>Hierarchy</strong> — a skeleton drawn with a matrix stack, step by step</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>
         <li><a href="#ws=index"><strong>Worksheets</strong> — checked exercises that name your mistake</a></li>
