@@ -48,7 +48,7 @@ struct End {
     EulerAngles euler{0, 0, 0};
     Mat3 m{1.0};
 };
-Result<End> read_end(const json& j, const EulerOrder& order, const std::string& field) {
+Result<End> read_end(const json& j, const EulerOrder& order) {
     auto numbers = [&](const json& a, size_t n, std::array<double, 4>& out) {
         if (!a.is_array() || a.size() != n) return false;
         for (size_t i = 0; i < n; ++i) {
@@ -61,10 +61,10 @@ Result<End> read_end(const json& j, const EulerOrder& order, const std::string& 
     End e;
     std::array<double, 4> v{0, 0, 0, 0};
     if (j.is_object() && j.contains("euler")) {
-        if (!numbers(j["euler"], 3, v)) return Result<End>::fail(field + ": Euler angles are three numbers (degrees)");
+        if (!numbers(j["euler"], 3, v)) return Result<End>::fail("Euler angles are three numbers (degrees)");
         for (int i = 0; i < 3; ++i)
             if (std::abs(v[i]) > kFigureAngleMaxAbs)
-                return Result<End>::fail(Errc::Range, field + ": each Euler angle must be within ±" +
+                return Result<End>::fail(Errc::Range, "each Euler angle must be within ±" +
                                                           std::to_string(static_cast<int>(kFigureAngleMaxAbs)) + " degrees");
         e.euler = {v[0], v[1], v[2]};
         e.m = euler_to_matrix(order, e.euler);
@@ -72,17 +72,17 @@ Result<End> read_end(const json& j, const EulerOrder& order, const std::string& 
         return e;
     }
     if (j.is_object() && j.contains("quat")) {
-        if (!numbers(j["quat"], 4, v)) return Result<End>::fail(field + ": a quaternion is four numbers w, x, y, z");
+        if (!numbers(j["quat"], 4, v)) return Result<End>::fail("a quaternion is four numbers w, x, y, z");
         for (double x : v)
-            if (std::abs(x) > kFigureVectorMaxAbs) return Result<End>::fail(Errc::Range, field + ": " + within_text("w, x, y, z", kFigureVectorMaxAbs));
+            if (std::abs(x) > kFigureVectorMaxAbs) return Result<End>::fail(Errc::Range, within_text("w, x, y, z", kFigureVectorMaxAbs));
         auto n = normalize(Quat{v[0], v[1], v[2], v[3]});
-        if (!n) return Result<End>::fail(n.code(), field + ": " + n.error());
+        if (!n) return Result<End>::fail(n.code(), n.error());
         e.q = *n;
         e.m = to_matrix(e.q);
         e.euler = matrix_to_euler(e.m, order).angles;
         return e;
     }
-    return Result<End>::fail(field + ": give {\"euler\": [a, b, c]} or {\"quat\": [w, x, y, z]}");
+    return Result<End>::fail("give {\"euler\": [a, b, c]} or {\"quat\": [w, x, y, z]}");
 }
 json end_json(const End& e) { return {{"quat", quat_json(e.q)}, {"euler", vec_json(Vec3(e.euler[0], e.euler[1], e.euler[2]))}, {"matrix", rows_json(e.m)}}; }
 
@@ -98,11 +98,11 @@ double kept_arc(const Quat& a, const Quat& b) { return 2 * std::acos(std::clamp(
 }  // namespace
 
 json rodrigues_figure(Vec3 k, double alpha_deg, Vec3 v) {
-    if (!finite_within(k, kFigureVectorMaxAbs)) return field_error(Errc::Range, "k", "the axis k: " + within_text("kx, ky, kz", kFigureVectorMaxAbs));
+    if (!finite_within(k, kFigureVectorMaxAbs)) return field_error(Errc::Range, "k", within_text("kx, ky, kz", kFigureVectorMaxAbs));
     if (!std::isfinite(alpha_deg) || std::abs(alpha_deg) > kFigureAngleMaxAbs)
-        return field_error(Errc::Range, "alpha", "the angle α must be a finite number of degrees within ±" +
+        return field_error(Errc::Range, "alpha", "α must be a finite number of degrees within ±" +
                                                      std::to_string(static_cast<int>(kFigureAngleMaxAbs)));
-    if (!finite_within(v, kFigureVectorMaxAbs)) return field_error(Errc::Range, "v", "the vector v: " + within_text("vx, vy, vz", kFigureVectorMaxAbs));
+    if (!finite_within(v, kFigureVectorMaxAbs)) return field_error(Errc::Range, "v", within_text("vx, vy, vz", kFigureVectorMaxAbs));
     auto unit = unit_axis(k);
     if (!unit) return field_error(unit.code(), "k", unit.error());
     const Vec3 u = *unit;
@@ -138,9 +138,9 @@ json slerp_figure(const std::string& request) {
     if (!oj.is_string()) return field_error(Errc::Invalid, "order", "the Euler order is text such as XYZ or zyx");
     auto order = parse_euler_order(oj.get<std::string>());
     if (!order) return field_error(order.code(), "order", order.error());
-    auto a = read_end(in.contains("from") ? in["from"] : json(), *order, "from");
+    auto a = read_end(in.contains("from") ? in["from"] : json(), *order);
     if (!a) return field_error(a.code(), "from", a.error());
-    auto b = read_end(in.contains("to") ? in["to"] : json(), *order, "to");
+    auto b = read_end(in.contains("to") ? in["to"] : json(), *order);
     if (!b) return field_error(b.code(), "to", b.error());
     const json tj = in.contains("t") ? in["t"] : json(0.0);
     if (!tj.is_number() || !std::isfinite(tj.get<double>()) || tj.get<double>() < 0 || tj.get<double>() > 1)
