@@ -7,6 +7,7 @@ import { figTest, stats, snap, diff } from './figures_util.mjs';
 import { waitText } from './worksheet-util.mjs';
 
 const CANVAS = '.figure-hierarchy canvas';
+const squash = async (loc) => (await loc.innerText()).replace(/\s+/g, '');
 const data = (page, key) => page.locator('.figure-hierarchy').getAttribute(`data-${key}`);
 
 figTest('the whole skeleton: 14 parts drawn, the stack empty at the end', '#fig=hierarchy', async ({ page, lab }) => {
@@ -27,7 +28,7 @@ figTest('Step / Back with the keyboard: the line is highlighted, push deepens th
   await stepButton.focus();
   await page.keyboard.press('Enter');          // translate 0 10 0
   await waitText(page.locator('.hi-program li[aria-current="step"]'), /^translate 0 10 0$/);
-  assert.match((await page.locator('.hi-stack li.hi-top').innerText()).replace(/\s+/g, ' '), /1 0 0 0 0 1 0 10 0 0 1 0 0 0 0 1/);
+  assert.ok((await squash(page.locator('.hi-stack li.hi-top'))).endsWith('[10000101000100001]'), await squash(page.locator('.hi-stack li.hi-top')));
   await page.keyboard.press('Enter');          // draw torso
   await waitText(page.locator('.hi-program li[aria-current="step"]'), /^draw torso$/);
   assert.equal(await data(page, 'drawn'), '1');
@@ -64,7 +65,7 @@ figTest('a joint slider turns the limb; one transform per part: the shoulder mov
 figTest('RPI scene graph: T(1, 0.5, 0)·S(2) equals the sphere\'s matrix from the stack', '#fig=hierarchy', async ({ page, lab }) => {
   await page.getByLabel('Scene').selectOption('rpi');
   await waitText(page.locator('.hi-equal'), /They are equal/);
-  assert.match((await page.locator('.hi-rpi').innerText()).replace(/\s+/g, ' '), /2 0 0 1 0 2 0 0\.5 0 0 2 0 0 0 0 1/);
+  assert.ok((await squash(page.locator('.hi-rpi'))).includes('[200102000.500200001]'), await squash(page.locator('.hi-rpi')));
   assert.equal(await data(page, 'drawn'), '1');
   const s = await stats(page, CANVAS);
   assert.ok(s.nonBackground > 0.02, 'the sphere is drawn');

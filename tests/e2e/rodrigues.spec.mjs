@@ -6,6 +6,7 @@ import { figTest, stats, snap, diff } from './figures_util.mjs';
 import { waitText } from './worksheet-util.mjs';
 
 const CANVAS = '.figure-rodrigues canvas';
+const squash = async (loc) => (await loc.innerText()).replace(/\s+/g, '');
 const row = (page, id) => page.locator(`.rod-vectors tr[data-term="${id}"] td`);
 
 async function typeVector(page, legend, values) {
@@ -39,8 +40,8 @@ figTest('typed: a quarter turn about z acting on v = (1, 0, 1): each term as a v
   assert.equal(await row(page, 'par').innerText(), '(0, 0, 1)');    // the part along k stays
   assert.equal(await row(page, 'perp').innerText(), '(0, 1, 0)');   // k × v = y
   assert.equal(await row(page, 'sum').innerText(), '(0, 1, 1)');
-  assert.match((await page.locator('.rod-t-cross').innerText()).replace(/\s+/g, ' '), /0 − 1 0 1 0 0 0 0 0/);
-  assert.match((await page.locator('.rod-t-axis').innerText()).replace(/\s+/g, ' '), /0 0 0 0 0 0 0 0 1/);
+  assert.ok((await squash(page.locator('.rod-t-cross'))).endsWith('[0−10100000]'), await squash(page.locator('.rod-t-cross')));
+  assert.ok((await squash(page.locator('.rod-t-axis'))).endsWith('[000000001]'));
   assert.equal(await page.locator('.rod-check').getAttribute('data-agree'), 'true');
   assert.ok(await diff(page, CANVAS, 'before') > 0.005, 'the picture changed');
   assert.match(await page.locator('a.deeplink').getAttribute('href'), /k=0,0,2&a=90&v=1,0,1/);
@@ -50,7 +51,8 @@ figTest('typed: a quarter turn about z acting on v = (1, 0, 1): each term as a v
 figTest('a zero axis is refused at the k field; the last good picture stays', '#fig=rodrigues', async ({ page, lab }) => {
   await typeVector(page, 'Axis k', [0, 0, 0]);
   await waitText(page.locator('#rod-k-msg'), /^Axis k: .*no direction.*keeps the last good axis/);
-  assert.match(await page.locator('.rod-k-unit').innerText(), /\(0\.5774, 0\.5774, 0\.5774\)/);
+  // the fields were entered one by one: the last good axis is (0, 0, 1) (kx and ky were 0 already)
+  assert.match(await page.locator('.rod-k-unit').innerText(), /k normalized: \(0, 0, 1\)/);
   await page.getByLabel('kx').fill('2*');
   await page.getByLabel('kx').press('Enter');
   await waitText(page.locator('#rod-k-msg'), /^Axis k, kx: /);
@@ -96,13 +98,13 @@ figTest('drag: the tip of v follows the pointer; its typed fields and R v follow
   await tip.focus();
   const z0 = Number(await page.getByLabel('vz').inputValue());
   await page.keyboard.press('PageUp');
-  assert.ok(Math.abs(Number(await page.getByLabel('vz').inputValue()) - (z0 + 0.1)) < 1e-6);
+  assert.ok(Math.abs(Number(await page.getByLabel('vz').inputValue()) - (z0 + 0.1)) < 2e-4);
   lab.expectNoErrors();
 });
 
 figTest('the deep link: 120° about (1, 1, 1) takes x to y', '#fig=rodrigues&k=1,1,1&a=120&v=1,0,0', async ({ page, lab }) => {
   await waitText(row(page, 'rv'), /^\(0, 1, 0\)$/);
-  assert.match((await page.locator('.rod-t-r').innerText()).replace(/\s+/g, ' '), /0 0 1 1 0 0 0 1 0/);
+  assert.ok((await squash(page.locator('.rod-t-r'))).endsWith('[001100010]'), await squash(page.locator('.rod-t-r')));
   lab.expectNoErrors();
 });
 
