@@ -5,6 +5,7 @@
 // evalNumber, and small display-geometry helpers (rays against spheres and planes for the drags).
 import { evalNumber } from './core.js';
 import { formatNumber, formatCoordinate } from './display.js';
+import { createPlot3d, model4 } from './plot3d.js';
 
 export const FIG3D_LIMITS = Object.freeze({
   VIEW_KEY_STEP: 10,     // degrees the view turns per arrow key on the canvas
@@ -45,12 +46,8 @@ export function call3d(m3, name, ...args) {
   return { ok: true, j };
 }
 
-// Column vectors, rows of a 3x3 (as the core prints them) -> the 16 numbers Plot3D takes (4 rows).
-export function model16(rows = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], t = [0, 0, 0], s = 1) {
-  const [a, b, c] = rows;
-  return [a[0] * s, a[1] * s, a[2] * s, t[0], b[0] * s, b[1] * s, b[2] * s, t[1], c[0] * s, c[1] * s, c[2] * s, t[2], 0, 0, 0, 1];
-}
-export const hex = (h, a = 1) => [parseInt(h.slice(1, 3), 16) / 255, parseInt(h.slice(3, 5), 16) / 255, parseInt(h.slice(5, 7), 16) / 255, a];
+// Colours and model matrices as plot3d.js makes them (one spelling for all 3D figures).
+export { colour, model4 } from './plot3d.js';
 
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const add = (a, b, s = 1) => [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]];
@@ -71,32 +68,34 @@ export function rayPlane(ray, p, n) {
   return add(ray.origin, ray.direction, s);
 }
 
-// One Plot3D on a canvas in `slot`, with an orbit view. draw(p) fills the scene; redraw() renders.
-// Returns { plot, canvas, layer (for handles), redraw(), view: {yaw, pitch, dist}, destroy() } or throws
-// with the renderer's message.
-let canvasCount = 0;
+// One Plot3D (plot3d.js createPlot3d) in `slot`, with an orbit view: drag the background, or the arrow keys
+// on the focused canvas. draw(p) fills the scene and may return labels [{ at, text, className }];
+// now() draws at once, redraw() at the next frame; onView() runs after each drawing (to place handles).
+// Returns { plot, canvas, layer (for handles), view: {yaw, pitch, dist}, now, redraw, project, ray, destroy }.
 export function createView3d(slot, m3, { label, yaw = 30, pitch = 20, dist = 4.2, fovy = 40, target = [0, 0, 0], draw, onView } = {}) {
   const wrap = el('div', 'f3-canvas-wrap');
-  const canvas = el('canvas', 'f3-canvas');
-  canvas.id = `f3-canvas-${++canvasCount}`;
+  slot.append(wrap);
+  const p3 = createPlot3d(wrap, m3, { label, className: 'f3-plot' });
+  const canvas = p3.canvas;
   canvas.tabIndex = 0;
-  canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-label', label);
   canvas.setAttribute('aria-roledescription', 'turnable 3D view: arrow keys turn it');
   const layer = el('div', 'dp-layer');
-  wrap.append(canvas, layer);
-  slot.append(wrap);
-  const plot = new m3.Plot3D(`#${canvas.id}`);
-  if (!plot.ok()) { const e = plot.error(); plot.delete(); throw new Error(`the 3D view could not start: ${e}`); }
+  p3.element.append(layer);
+  const plot = p3.gl;
   const view = { yaw, pitch, dist };
-  plot.setTarget(...target);
-  const apply = () => plot.setView(view.yaw, view.pitch, view.dist, fovy, false);
+  if (plot) plot.setTarget(...target);
   let frame = 0;
+  const now = () => {
+    if (!plot) return;
+    plot.setView(view.yaw, view.pitch, view.dist, fovy, false);
+    plot.setBackground(1, 1, 1);
+    p3.draw((p) => draw(p));
+    if (onView) onView();
+  };
   const redraw = () => {
     if (frame) return;
     frame = requestAnimationFrame(() => { frame = 0; now(); });
   };
-  const now = () => { apply(); plot.clear(); plot.setBackground(1, 1, 1); draw(plot); plot.render(); if (onView) onView(); };
   const turn = (dy, dp) => { view.yaw = (view.yaw + dy + 360) % 360; view.pitch = Math.max(-85, Math.min(85, view.pitch + dp)); now(); };
   let drag = null;
   canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
@@ -115,14 +114,15 @@ export function createView3d(slot, m3, { label, yaw = 30, pitch = 20, dist = 4.2
     e.preventDefault();
     turn(...k);
   });
+  // createPlot3d redraws on a size change; the handles are placed again then too
   const ro = new ResizeObserver(() => redraw());
   ro.observe(canvas);
   return {
     plot, canvas, layer, view, redraw, now,
-    // a handle at world point p: [px, py] within the canvas, or null behind the eye
-    project: (p) => { const r = plot.project(p[0], p[1], p[2]); return r[2] < 0 ? null : r; },
-    ray: (clientX, clientY) => { const b = canvas.getBoundingClientRect(); return plot.unproject(clientX - b.left, clientY - b.top); },
-    destroy() { ro.disconnect(); if (frame) cancelAnimationFrame(frame); plot.delete(); wrap.remove(); },
+    // a world point -> [px, py, depth] within the canvas, or null behind the eye
+    project: (p) => { const r = p3.project(p[0], p[1], p[2]); return r[2] < 0 || r[2] > 1 ? null : r; },
+    ray: (clientX, clientY) => { const b = canvas.getBoundingClientRect(); return p3.unproject(clientX - b.left, clientY - b.top); },
+    destroy() { ro.disconnect(); if (frame) cancelAnimationFrame(frame); p3.destroy(); wrap.remove(); },
   };
 }
 
@@ -245,21 +245,6 @@ export function createNumberControl(core, box, { id, label, min, max, step, valu
   return { set, get: () => v, range, text };
 }
 
-// Labels over the canvas at world points: [{ p, text, color }].
-export function placeLabels(v3, box, items) {
-  box.replaceChildren();
-  for (const it of items) {
-    const r = v3.project(it.p);
-    if (!r) continue;
-    const s = el('span', 'f3-label', it.text);
-    s.style.left = `${r[0]}px`;
-    s.style.top = `${r[1]}px`;
-    if (it.color) s.style.color = it.color;
-    s.setAttribute('aria-hidden', 'true');
-    box.append(s);
-  }
-}
-
 // The world axes and a unit sphere drawn as three great circles.
 export function addAxesAndSphere(p, { axes = 1.5, sphere = 1, at = [0, 0, 0] } = {}) {
   const [x, y, z] = at;
@@ -267,8 +252,8 @@ export function addAxesAndSphere(p, { axes = 1.5, sphere = 1, at = [0, 0, 0] } =
   p.addArrow(x, y, z, x, y + axes, z, 1.5, 0.2, 0.6, 0.25, 0.9);
   p.addArrow(x, y, z, x, y, z + axes, 1.5, 0.2, 0.35, 0.85, 0.9);
   if (sphere) {
-    p.addRing(model16([[1, 0, 0], [0, 1, 0], [0, 0, 1]], at), sphere, 1, 0.6, 0.64, 0.7, 0.6);
-    p.addRing(model16([[0, 0, 1], [1, 0, 0], [0, 1, 0]], at), sphere, 1, 0.6, 0.64, 0.7, 0.6);
-    p.addRing(model16([[0, 1, 0], [0, 0, 1], [1, 0, 0]], at), sphere, 1, 0.6, 0.64, 0.7, 0.6);
+    p.addRing(model4([[1, 0, 0], [0, 1, 0], [0, 0, 1]], at), sphere, 1, 0.6, 0.64, 0.7, 0.6);
+    p.addRing(model4([[0, 0, 1], [1, 0, 0], [0, 1, 0]], at), sphere, 1, 0.6, 0.64, 0.7, 0.6);
+    p.addRing(model4([[0, 1, 0], [0, 0, 1], [1, 0, 0]], at), sphere, 1, 0.6, 0.64, 0.7, 0.6);
   }
 }

@@ -13,7 +13,7 @@
 // mount(container, { core, params }) -> { unmount(), state() }
 import { evalNumber } from './core.js';
 import { matrixToMathML } from './mathml.js';
-import { el, num, linkCss, load3d, call3d, createView3d, model16, hex } from './fig3d-util.js';
+import { el, num, linkCss, load3d, call3d, createView3d, model4, colour } from './fig3d-util.js';
 
 export const HIERARCHY_LIMITS = Object.freeze({ JOINT_MAX_ABS: 180 });   // a joint slider's range (degrees)
 // Display geometry only: each part's shape in its own coordinates (the joint at the origin, hanging along −y).
@@ -45,7 +45,7 @@ const JOINT_WORDS = { head: 'head (turns about y)', shoulder_l: 'left shoulder',
 function partModel(M, shape) {
   const L = [0, 1, 2].map((r) => [0, 1, 2].map((c) => M[r][0] * shape.rows[0][c] + M[r][1] * shape.rows[1][c] + M[r][2] * shape.rows[2][c]));
   const t = [0, 1, 2].map((r) => M[r][0] * shape.t[0] + M[r][1] * shape.t[1] + M[r][2] * shape.t[2] + M[r][3]);
-  return model16(L, t);
+  return model4(L, t);
 }
 
 export async function mount(container, { core, params = new URLSearchParams() } = {}) {
@@ -143,7 +143,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     const current = step > 0 ? last.steps[step - 1] : null;
     for (const d of drawnSoFar()) {
       const justDrawn = current && current.line === d.line;
-      const c = hex(COLORS[d.part] || '#5c6675', 1);
+      const c = colour(COLORS[d.part] || '#5c6675', 1);
       if (justDrawn) c.splice(0, 3, ...c.slice(0, 3).map((x) => Math.min(1, x * 0.7 + 0.35)));
       for (const shape of SHAPES[d.part] || SHAPES.box) p.addMesh(shape.mesh, partModel(d.matrix, shape), ...c, true);
     }

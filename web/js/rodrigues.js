@@ -12,7 +12,7 @@ import { evalNumber } from './core.js';
 import { matrixToMathML } from './mathml.js';
 import {
   el, vecText, num, linkCss, load3d, call3d, createView3d, createHandle, createVectorField, createNumberControl,
-  placeLabels, addAxesAndSphere, raySphere, rayPlane, model16, hex, FIG3D_LIMITS,
+  addAxesAndSphere, raySphere, rayPlane, model4, colour, FIG3D_LIMITS,
 } from './fig3d-util.js';
 
 export const RODRIGUES_LIMITS = Object.freeze({ ANGLE_MAX_ABS: 360 });   // α typed or linked within ±this (degrees)
@@ -81,10 +81,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   const kField = createVectorField(core, $('.rod-k'), { id: 'rod-k', label: 'Axis k', names: ['kx', 'ky', 'kz'], value: k, onChange: (x) => { k = x; update(); } });
   createNumberControl(core, $('.rod-alpha'), { id: 'rod-alpha', label: 'α (degrees)', min: -RODRIGUES_LIMITS.ANGLE_MAX_ABS, max: RODRIGUES_LIMITS.ANGLE_MAX_ABS, step: 1, value: alpha, unit: '°', onChange: (x) => { alpha = x; update(); } });
   const vField = createVectorField(core, $('.rod-v'), { id: 'rod-v', label: 'Vector v', names: ['vx', 'vy', 'vz'], value: v, onChange: (x) => { v = x; update(); } });
-  const labels = el('div', 'f3-labels');
 
   const v3 = createView3d($('.f3-slot'), m3, { label: 'The axis k, the vector v, the three terms tip to tail and R v', draw: (p) => draw(p), onView: () => place() });
-  v3.layer.append(labels);
   const kHandle = createHandle(v3, {
     name: 'tip of the axis k: drag it on the sphere, or arrow keys turn it', color: C.k,
     onDrag: (ray) => { k = raySphere(ray, 1); kField.set(k); update(); },
@@ -120,7 +118,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   function draw(p) {
     if (!last) return;
     const j = last;
-    const rgba = (c, a = 1) => hex(c, a);
+    const rgba = (c, a = 1) => colour(c, a);
     const reach = Math.max(1.5, Math.hypot(...j.v) * 1.2);
     addAxesAndSphere(p, { axes: reach });
     const u = j.k;
@@ -129,7 +127,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     // the circle v travels around k: centre (k·v) k, radius |v − (k·v) k|
     const c = u.map((x) => x * j.k_dot_v);
     const rad = Math.hypot(j.v[0] - c[0], j.v[1] - c[1], j.v[2] - c[2]);
-    if (rad > 1e-6) p.addRing(model16(frameAbout(u), c), rad, 1.5, ...rgba(C.circle, 0.9));
+    if (rad > 1e-6) p.addRing(model4(frameAbout(u), c), rad, 1.5, ...rgba(C.circle, 0.9));
     p.addArrow(0, 0, 0, ...j.v, 3, ...rgba(C.v));
     const a1 = j.cos_v, a2 = [a1[0] + j.axis_v[0], a1[1] + j.axis_v[1], a1[2] + j.axis_v[2]];
     p.addArrow(0, 0, 0, ...a1, 3, ...rgba(C.cos));
@@ -137,16 +135,16 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     p.addArrow(...a2, ...j.vec_sum, 3, ...rgba(C.perp));
     p.addArrow(0, 0, 0, ...j.Rv, 4, ...rgba(C.rv));
     p.addPoint(...j.Rv, 9, ...rgba(C.rv));
+    return [
+      { at: u.map((x) => x * 1.12), text: 'k', className: 'f3-lab-k' },
+      { at: j.v, text: 'v', className: 'f3-lab-v' },
+      { at: j.Rv, text: 'R v', className: 'f3-lab-rv' },
+    ];
   }
   function place() {
     if (!last) return;
     kHandle.place(last.k);
     vHandle.place(last.v);
-    placeLabels(v3, labels, [
-      { p: last.k.map((x) => x * 1.12), text: 'k', color: C.k },
-      { p: last.v, text: 'v', color: C.v },
-      { p: last.Rv, text: 'R v', color: C.rv },
-    ]);
   }
 
   function update() {

@@ -10,7 +10,7 @@
 // mount(container, { core, params }) -> { unmount(), state() }
 import { evalNumber } from './core.js';
 import { matrixToMathML } from './mathml.js';
-import { el, vecText, num, linkCss, load3d, call3d, createView3d, createNumberControl, placeLabels, addAxesAndSphere, model16, hex, FIG3D_LIMITS } from './fig3d-util.js';
+import { el, vecText, num, linkCss, load3d, call3d, createView3d, createNumberControl, addAxesAndSphere, model4, colour, FIG3D_LIMITS } from './fig3d-util.js';
 
 export const SLERP_LIMITS = Object.freeze({ PLAY_SECONDS: 4 });   // one pass of t from 0 to 1 while playing
 const ORDERS = ['XYZ', 'ZYX', 'ZXZ', 'xyz'];
@@ -142,10 +142,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     playing = requestAnimationFrame(tick);
   });
 
-  const labels = el('div', 'f3-labels');
-  const v3 = createView3d($('.f3-slot'), m3, { label: 'Three copies: Euler-angle interpolation, matrix lerp and slerp', yaw: 20, pitch: 18, dist: 9.5, fovy: 40, draw: (p) => draw(p), onView: () => place() });
-  v3.layer.append(labels);
-  v3.canvas.parentElement.classList.add('f3-wide');
+  const v3 = createView3d($('.f3-slot'), m3, { label: 'Three copies: Euler-angle interpolation, matrix lerp and slerp', yaw: 20, pitch: 18, dist: 9.5, fovy: 40, draw: (p) => draw(p) });
+  root.querySelector('.f3-canvas-wrap').classList.add('f3-wide');
 
   function draw(p) {
     if (!last) return;
@@ -154,19 +152,17 @@ export async function mount(container, { core, params = new URLSearchParams() } 
       const c = [m.x, 0, 0];
       addAxesAndSphere(p, { axes: 1.3, at: c });
       const rows = m.id === 'euler' ? j.euler.matrix : m.id === 'mlerp' ? j.mlerp.matrix : j.slerp_long.matrix;
-      p.addMesh('plane', model16(rows, c, 0.8), ...hex(m.color, 1), true);
+      p.addMesh('plane', model4(rows, c, 0.8), ...colour(m.color, 1), true);
       const path = m.id === 'slerp' ? j.paths.slerp_long : j.paths[m.id];
-      p.addLines(path.flatMap((q) => [q[0] + m.x, q[1], q[2]]), ...hex(m.color), 3);
+      p.addLines(path.flatMap((q) => [q[0] + m.x, q[1], q[2]]), ...colour(m.color), 3);
       if (m.id === 'slerp' && !j.short_way) p.addLines(j.paths.slerp.flatMap((q) => [q[0] + m.x, q[1], q[2]]), 0.45, 0.5, 0.58, 0.8, 1.5);
       const tip = rows.map((r) => r[axis]);
-      p.addPoint(tip[0] + m.x, tip[1], tip[2], 10, ...hex(m.color));
+      p.addPoint(tip[0] + m.x, tip[1], tip[2], 10, ...colour(m.color));
       const s = path[0], e = path[path.length - 1];
       p.addPoint(s[0] + m.x, s[1], s[2], 7, 0.36, 0.4, 0.46, 1);
       p.addPoint(e[0] + m.x, e[1], e[2], 7, 0.1, 0.1, 0.1, 1);
     }
-  }
-  function place() {
-    placeLabels(v3, labels, METHODS.map((m) => ({ p: [m.x - 0.8, 1.55, 0], text: m.name, color: m.color })));
+    return METHODS.map((m) => ({ at: [m.x - 0.9, 1.6, 0], text: m.name, className: `f3-lab-${m.id}` }));
   }
 
   function update() {
