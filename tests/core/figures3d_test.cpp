@@ -100,7 +100,7 @@ TEST(Figures3d, SlerpTheOtherQuaternionGoesTheLongWay) {
     EXPECT_NEAR(j["angle"].get<double>(), 90, 1e-9);       // the same two orientations
     EXPECT_NEAR(j["arc_kept"].get<double>(), 270, 1e-9);   // keeping -q: three quarters round
     expect_rows(j["slerp"]["matrix"], {h, -h, 0, h, h, 0, 0, 0, 1}, 1e-12);          // slerp still short
-    expect_rows(j["slerp_long"]["matrix"], {-h, -h, 0, h, -h, 0, 0, 0, 1}, 1e-12);   // Rz(135): the long way halfway
+    expect_rows(j["slerp_long"]["matrix"], {-h, h, 0, -h, -h, 0, 0, 0, 1}, 1e-12);   // Rz(-135): halfway the long way round
 }
 
 TEST(Figures3d, SlerpEulerDiffersFromSlerpWhenTwoAnglesMove) {

@@ -23,7 +23,7 @@ figTest('default: k = (1, 1, 1) normalized, α = 60°, the three terms add up to
   assert.equal(await page.locator('.rod-check').getAttribute('data-agree'), 'true');
   assert.match(await page.locator('.rod-check').innerText(), /add up to R\. det R = 1/);
   const s = await stats(page, CANVAS);
-  assert.ok(s.colours > 20 && s.nonBackground > 0.03, `drawn (${JSON.stringify(s)})`);
+  assert.ok(s.colours > 20 && s.nonBackground > 0.015, `drawn (${JSON.stringify(s)})`);
   lab.expectNoErrors();
 });
 

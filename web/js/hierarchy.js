@@ -19,7 +19,7 @@ export const HIERARCHY_LIMITS = Object.freeze({ JOINT_MAX_ABS: 180 });   // a jo
 // Display geometry only: each part's shape in its own coordinates (the joint at the origin, hanging along −y).
 const BOX = (cx, cy, cz, sx, sy, sz) => ({ mesh: 'box', rows: [[sx, 0, 0], [0, sy, 0], [0, 0, sz]], t: [cx, cy, cz] });
 const SHAPES = {
-  torso: [BOX(0, -0.5, 0, 3.6, 7, 1.6)],
+  torso: [BOX(0, -0.5, 0, 2.8, 7, 1.6)],
   head: [{ mesh: 'sphere', rows: [[1.5, 0, 0], [0, 1.6, 0], [0, 0, 1.4]], t: [0, 0.4, 0] }, BOX(0, 0.4, 1.4, 0.5, 0.5, 0.6)],
   upper_arm: [BOX(0, -1.5, 0, 0.9, 3, 0.9)],
   lower_arm: [BOX(0, -1.5, 0, 0.8, 3, 0.8)],
@@ -118,7 +118,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
 
   let last = null, step = 0;
   const joints = $('.hi-joints');
-  for (const name of Object.keys(pose)) {
+  const jointOrder = [...Object.keys(JOINT_WORDS).filter((k) => k in pose), ...Object.keys(pose).filter((k) => !(k in JOINT_WORDS))];
+  for (const name of jointOrder) {
     const id = `hi-j-${name}`;
     const w = el('div', 'f3-number');
     w.innerHTML = `<label for="${id}">${JOINT_WORDS[name] || name} (${name}), degrees: <output for="${id}">${num(pose[name])}</output></label>

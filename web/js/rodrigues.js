@@ -82,7 +82,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   createNumberControl(core, $('.rod-alpha'), { id: 'rod-alpha', label: 'α (degrees)', min: -RODRIGUES_LIMITS.ANGLE_MAX_ABS, max: RODRIGUES_LIMITS.ANGLE_MAX_ABS, step: 1, value: alpha, unit: '°', onChange: (x) => { alpha = x; update(); } });
   const vField = createVectorField(core, $('.rod-v'), { id: 'rod-v', label: 'Vector v', names: ['vx', 'vy', 'vz'], value: v, onChange: (x) => { v = x; update(); } });
 
-  const v3 = createView3d($('.f3-slot'), m3, { label: 'The axis k, the vector v, the three terms tip to tail and R v', draw: (p) => draw(p), onView: () => place() });
+  const v3 = createView3d($('.f3-slot'), m3, { label: 'The axis k, the vector v, the three terms tip to tail and R v', dist: 3.8, draw: (p) => draw(p), onView: () => place() });
   const kHandle = createHandle(v3, {
     name: 'tip of the axis k: drag it on the sphere, or arrow keys turn it', color: C.k,
     onDrag: (ray) => { k = raySphere(ray, 1); kField.set(k); update(); },

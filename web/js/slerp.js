@@ -64,22 +64,23 @@ export async function mount(container, { core, params = new URLSearchParams() } 
         the sign you chose can go the long way round.</p>
     </header>
     <div class="f3-controls sl-ends">
-      <label for="sl-preset">Preset</label>
-      <select id="sl-preset"><option value="">(typed)</option>${PRESETS.map((p) => `<option value="${p.id}">${p.name}</option>`).join('')}</select>
-      <label for="sl-order">Euler order</label>
-      <select id="sl-order">${ORDERS.map((o) => `<option>${o}</option>`).join('')}</select>
-      <label for="sl-from">From (3 Euler angles or a quaternion w, x, y, z)</label>
-      <input id="sl-from" class="dp-input sl-end" type="text" autocomplete="off" spellcheck="false" aria-describedby="sl-end-msg">
-      <label for="sl-to">To</label>
-      <input id="sl-to" class="dp-input sl-end" type="text" autocomplete="off" spellcheck="false" aria-describedby="sl-end-msg">
+      <div class="f3-field"><label for="sl-preset">Preset</label>
+        <select id="sl-preset"><option value="">(typed)</option>${PRESETS.map((p) => `<option value="${p.id}">${p.name}</option>`).join('')}</select></div>
+      <div class="f3-field"><label for="sl-order">Euler order</label>
+        <select id="sl-order">${ORDERS.map((o) => `<option>${o}</option>`).join('')}</select></div>
+      <div class="f3-field"><label for="sl-from">From</label>
+        <input id="sl-from" class="dp-input sl-end" type="text" autocomplete="off" spellcheck="false" aria-describedby="sl-end-hint sl-end-msg"></div>
+      <div class="f3-field"><label for="sl-to">To</label>
+        <input id="sl-to" class="dp-input sl-end" type="text" autocomplete="off" spellcheck="false" aria-describedby="sl-end-hint sl-end-msg"></div>
+      <p id="sl-end-hint" class="f3-note">Three Euler angles in degrees (a, b, c in the order chosen), or a quaternion w, x, y, z.</p>
       <p id="sl-end-msg" class="dp-message" role="alert" hidden></p>
     </div>
     <div class="f3-controls sl-time">
       <div class="sl-t"></div>
       <button type="button" class="sl-play" aria-pressed="false">Play</button>
-      <label><input type="checkbox" class="sl-flip"> use −q₂ (the same end orientation, the other quaternion)</label>
-      <label for="sl-axis">Traced body axis</label>
-      <select id="sl-axis">${AXIS_NAMES.map((a, i) => `<option value="${i}">${a}</option>`).join('')}</select>
+      <label class="f3-check-label"><input type="checkbox" class="sl-flip"> use −q₂ (the same end orientation, the other quaternion)</label>
+      <div class="f3-field"><label for="sl-axis">Traced body axis</label>
+        <select id="sl-axis">${AXIS_NAMES.map((a, i) => `<option value="${i}">${a}</option>`).join('')}</select></div>
     </div>
     <p class="sl-problem dp-message" role="status" hidden></p>
     <figure class="panel f3-panel sl-panel"><figcaption><h2 class="sl-caption">The three interpolations at t</h2></figcaption>
@@ -95,6 +96,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   let last = null;
   const fromIn = $('#sl-from'), toIn = $('#sl-to'), endMsg = $('#sl-end-msg');
   fromIn.value = fromText; toIn.value = toText;
+  const preset0 = PRESETS.find((p) => p.from === fromText && p.to === toText);
+  $('#sl-preset').value = preset0 ? preset0.id : '';
   $('#sl-order').value = order;
   $('.sl-flip').checked = flip;
   const tControl = createNumberControl(core, $('.sl-t'), { id: 'sl-t', label: 't', min: 0, max: 1, step: 0.01, value: t, onChange: (x) => { t = x; update(); } });
@@ -142,7 +145,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     playing = requestAnimationFrame(tick);
   });
 
-  const v3 = createView3d($('.f3-slot'), m3, { label: 'Three copies: Euler-angle interpolation, matrix lerp and slerp', yaw: 20, pitch: 18, dist: 9.5, fovy: 40, draw: (p) => draw(p) });
+  const v3 = createView3d($('.f3-slot'), m3, { label: 'Three copies: Euler-angle interpolation, matrix lerp and slerp', yaw: 20, pitch: 18, dist: 7, fovy: 40, draw: (p) => draw(p) });
   root.querySelector('.f3-canvas-wrap').classList.add('f3-wide');
 
   function draw(p) {
