@@ -65,7 +65,7 @@ figTest('a joint slider turns the limb; one transform per part: the shoulder mov
 figTest('RPI scene graph: T(1, 0.5, 0)·S(2) equals the sphere\'s matrix from the stack', '#fig=hierarchy', async ({ page, lab }) => {
   await page.getByLabel('Scene', { exact: true }).selectOption('rpi');
   await waitText(page.locator('.hi-equal'), /They are equal/);
-  assert.ok((await squash(page.locator('.hi-rpi'))).includes('[200102000.500200001]'), await squash(page.locator('.hi-rpi')));
+  assert.ok((await squash(page.locator('.hi-rpi'))).includes('[20010200.500200001]'), await squash(page.locator('.hi-rpi')));
   assert.equal(await data(page, 'drawn'), '1');
   const s = await stats(page, CANVAS);
   assert.ok(s.nonBackground > 0.02, 'the sphere is drawn');
