@@ -36,7 +36,7 @@ const SHAPES = {
 };
 const COLORS = { torso: '#5c6675', head: '#d0a15c', upper_arm: '#2457c5', lower_arm: '#4f7fe0', hand: '#8a5cc7', upper_leg: '#1e8a4c',
   leg: '#1e8a4c', lower_leg: '#3fae6a', foot: '#7c5a2a', sphere: '#d0612a', box: '#5c6675', cube: '#5c6675', cylinder: '#2457c5', cone: '#c02a5a' };
-const VIEWS = { skeleton: { target: [0, 7, 0], dist: 34, yaw: 25, pitch: 10 }, rpi: { target: [1, 0.5, 0], dist: 10, yaw: 30, pitch: 20 } };
+const VIEWS = { skeleton: { target: [0, 7, 0], dist: 29, yaw: 25, pitch: 10 }, rpi: { target: [1, 0.5, 0], dist: 10, yaw: 30, pitch: 20 } };
 const PRESET_NAMES = { skeleton: 'CS184 skeleton', rpi: 'RPI scene graph: Translate 1 0.5 0, Scale 2 2 2, Sphere' };
 const JOINT_WORDS = { head: 'head (turns about y)', shoulder_l: 'left shoulder', elbow_l: 'left elbow', wrist_l: 'left wrist', shoulder_r: 'right shoulder',
   elbow_r: 'right elbow', wrist_r: 'right wrist', hip_l: 'left hip', knee_l: 'left knee', ankle_l: 'left ankle', hip_r: 'right hip', knee_r: 'right knee', ankle_r: 'right ankle' };
