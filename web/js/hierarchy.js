@@ -96,7 +96,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
           <button type="button" class="hi-run">Run</button>
         </div>
         <p class="hi-where f3-note" aria-live="polite"></p>
-        <ol class="hi-program" aria-label="The program, one statement per line"></ol>
+        <ol class="hi-program" tabindex="0" aria-label="The program, one statement per line"></ol>
       </div>
       <figure class="panel f3-panel"><figcaption><h2 class="hi-caption">The scene</h2></figcaption>
         <div class="f3-slot"></div><p class="caption hi-note" aria-live="polite"></p></figure>
