@@ -72,7 +72,8 @@ export function rayPlane(ray, p, n) {
 // on the focused canvas. draw(p) fills the scene and may return labels [{ at, text, className }];
 // now() draws at once, redraw() at the next frame; onView() runs after each drawing (to place handles).
 // Returns { plot, canvas, layer (for handles), view: {yaw, pitch, dist}, now, redraw, project, ray, destroy }.
-export function createView3d(slot, m3, { label, yaw = 30, pitch = 20, dist = 4.2, fovy = 40, target = [0, 0, 0], draw, onView } = {}) {
+// fitHalfWidth (optional): the distance grows on a narrow canvas so that ±fitHalfWidth about the target fits across.
+export function createView3d(slot, m3, { label, yaw = 30, pitch = 20, dist = 4.2, fovy = 40, target = [0, 0, 0], draw, onView, fitHalfWidth = 0 } = {}) {
   const wrap = el('div', 'f3-canvas-wrap');
   slot.append(wrap);
   const p3 = createPlot3d(wrap, m3, { label, className: 'f3-plot' });
@@ -87,7 +88,9 @@ export function createView3d(slot, m3, { label, yaw = 30, pitch = 20, dist = 4.2
   let frame = 0;
   const now = () => {
     if (!plot) return;
-    plot.setView(view.yaw, view.pitch, view.dist, fovy, false);
+    const aspect = canvas.clientWidth / Math.max(1, canvas.clientHeight);
+    const fit = fitHalfWidth && aspect > 0 ? fitHalfWidth / (Math.tan((fovy * Math.PI) / 360) * aspect) : 0;
+    plot.setView(view.yaw, view.pitch, Math.max(view.dist, fit), fovy, false);
     plot.setBackground(1, 1, 1);
     p3.draw((p) => draw(p));
     if (onView) onView();

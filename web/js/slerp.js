@@ -145,7 +145,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     playing = requestAnimationFrame(tick);
   });
 
-  const v3 = createView3d($('.f3-slot'), m3, { label: 'Three copies: Euler-angle interpolation, matrix lerp and slerp', yaw: 20, pitch: 18, dist: 10.5, fovy: 26, draw: (p) => draw(p) });
+  const v3 = createView3d($('.f3-slot'), m3, { label: 'Three copies: Euler-angle interpolation, matrix lerp and slerp', yaw: 20, pitch: 18, dist: 9, fovy: 26, fitHalfWidth: 4.4, draw: (p) => draw(p) });
   root.querySelector('.f3-canvas-wrap').classList.add('f3-wide');
 
   function draw(p) {
