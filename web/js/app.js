@@ -21,6 +21,9 @@ const FIGURES = {
   vectors: './vectors.js',
   solve: './solve.js',
   rotate3d: './rotate3d.js',
+  rodrigues: './rodrigues.js',
+  slerp: './slerp.js',
+  hierarchy: './hierarchy.js',
 };
 // run on wasm3d.js alone: no 2D module (core = null)
 const CORE3D_ONLY = new Set(['rotate3d']);
