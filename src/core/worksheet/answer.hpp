@@ -6,9 +6,11 @@
 // so nothing downstream reads expression text again. reference_answer (reference.hpp) is a visit
 // over this variant.
 //
-// Room for the 3D kinds (4x4 transform, quaternion, Euler angles, axis-angle, camera parameters): each
-// becomes one more alternative of Answer and one more case in reference_answer and the checker.
+// The 3D kinds (quaternion, Euler angles, axis-angle / rotation vector, a rotation's angle) are the last
+// alternatives of Answer; their reference and checker live in the 3D engine (space3d.hpp), which the 2D
+// wasm module does not link.
 #pragma once
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -28,9 +30,19 @@ struct ClassAnswer {                                            // "classify" / 
 };
 struct ChoiceAnswer { std::vector<std::string> correct; };      // "correct": option ids (a concept question)
 struct IfsAnswer { std::vector<Expr> maps; };                   // "maps": the target IFS
+// The 3D kinds (a "space": "3d" sheet; checked by the 3D engine, space3d.hpp):
+struct QuaternionAnswer {                                       // "quaternion": the unit quaternion of
+    Expr of;                                                    // `of`'s rotation; or "slerp": [of, to]
+    std::optional<Expr> slerp_to;                               // with "t": the slerp at t (shorter arc)
+    NumExpr t;
+};
+struct EulerAnswer { Expr of; std::string order; };             // "euler" + "order" ("XYZ" intrinsic, "xyz" extrinsic)
+struct AxisAngleAnswer { Expr of; bool rotation_vector = false; };  // "axis_angle" | "rotation_vector"
+struct AngleOfAnswer { Expr of; };                              // "angle_of": the rotation angle (0..180 degrees)
 
 using Answer = std::variant<std::monostate, TransformAnswer, InverseAnswer, SolveAnswer, ImageAnswer,
-                            ClassAnswer, ChoiceAnswer, IfsAnswer>;
+                            ClassAnswer, ChoiceAnswer, IfsAnswer, QuaternionAnswer, EulerAnswer, AxisAngleAnswer,
+                            AngleOfAnswer>;
 
 // What a student may use in an answer (checked by the core, policy.hpp).
 //   numbers:    the answer is a matrix of numbers and arithmetic (1/2, sqrt(2)/2, cos(45)); an

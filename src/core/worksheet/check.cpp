@@ -18,6 +18,7 @@
 #include "worksheet/mistakes.hpp"
 #include "worksheet/reference.hpp"
 #include "worksheet/render.hpp"
+#include "worksheet/space3d.hpp"
 
 namespace tl::ws {
 using nlohmann::json;
@@ -335,6 +336,10 @@ Verdict check(const Worksheet& ws, std::uint32_t variant, int step_index, const 
     if (step_index < 0 || step_index >= static_cast<int>(ws.steps.size()))
         return failed_verdict("no step " + std::to_string(step_index) + " (0-based) in worksheet " + ws.id);
     if (!answer.is_object()) return failed_verdict("the answer must be a JSON object");
+    if (ws.space3d) {
+        if (!engine3d()) return failed_verdict(kNot3dMessage);
+        return engine3d()->check(ws, variant, step_index, answer, attempts);
+    }
     const Step& step = ws.steps[step_index];
     auto params = variant_params(ws, variant);
     if (!params) return failed_verdict(params.error());
@@ -352,7 +357,11 @@ Verdict check(const Worksheet& ws, std::uint32_t variant, int step_index, const 
             case StepKind::Point: v = check_point(step, *ref, *params, answer); break;
             case StepKind::Choice: v = check_choice(step, *ref, *params, answer); break;
             case StepKind::Ifs: v = check_ifs(step, *ref, answer); break;
-            case StepKind::Explore: break;
+            case StepKind::Explore:
+            case StepKind::Quaternion:
+            case StepKind::Euler:
+            case StepKind::AxisAngle:
+            case StepKind::Number: break;   // 3D sheets only (above)
         }
     }
     if (v.ok) finish(v, ws, step, attempts);

@@ -17,6 +17,7 @@
 #include "worksheet/mistakes.hpp"
 #include "worksheet/policy.hpp"
 #include "worksheet/render.hpp"
+#include "worksheet/space3d.hpp"
 
 namespace tl::ws {
 using nlohmann::json;
@@ -31,13 +32,18 @@ std::string kind_name(StepKind k) {
         case StepKind::Choice: return "choice";
         case StepKind::Manipulate: return "manipulate";
         case StepKind::Ifs: return "ifs";
+        case StepKind::Quaternion: return "quaternion";
+        case StepKind::Euler: return "euler";
+        case StepKind::AxisAngle: return "axis_angle";
+        case StepKind::Number: return "number";
     }
     return "explore";
 }
 
 bool parse_kind(const std::string& s, StepKind& out) {
     for (StepKind k : {StepKind::Explore, StepKind::Matrix, StepKind::Expression, StepKind::Point, StepKind::Choice,
-                       StepKind::Manipulate, StepKind::Ifs})
+                       StepKind::Manipulate, StepKind::Ifs, StepKind::Quaternion, StepKind::Euler,
+                       StepKind::AxisAngle, StepKind::Number})
         if (kind_name(k) == s) { out = k; return true; }
     return false;
 }
@@ -198,6 +204,7 @@ struct Reader {
     const std::string& text;
     std::vector<Problem>& problems;
     ParseOptions slots;              // the worksheet's parameter names (set once "params" is read)
+    bool space3d = false;            // "space": "3d": every expression must be a 3D (or "either") tree
     LineIndex lines{text};           // every pointer's line, scanned once
 
     int line(const std::string& ptr) const {
@@ -289,6 +296,8 @@ struct Reader {
     bool parse_expr(const std::string& text, const std::string& ptr, std::optional<Expr>& out) {
         auto e = parse_transform(text, slots);
         if (!e) { fail(ptr, "\"" + text + "\": " + e.error()); return false; }
+        if (space3d && engine3d())
+            if (auto why = engine3d()->dimension_problem(*e)) { fail(ptr, "\"" + text + "\": " + *why); return false; }
         out = std::move(*e);
         return true;
     }
@@ -395,6 +404,19 @@ void read_params(Reader& rd, const json& doc, Worksheet& ws) {
     }
 }
 
+// An Euler order as euler.hpp reads it (three of x/y/z, one case, neighbours different): the schema
+// check here needs no rotation code.
+bool valid_euler_order(const std::string& o) {
+    if (o.size() != 3) return false;
+    const bool upper = o[0] >= 'A' && o[0] <= 'Z';
+    for (std::size_t k = 0; k < 3; ++k) {
+        const char c = upper ? o[k] : static_cast<char>(o[k] - 'a' + 'A');
+        if (c != 'X' && c != 'Y' && c != 'Z') return false;
+        if (k > 0 && o[k] == o[k - 1]) return false;
+    }
+    return true;
+}
+
 void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
     st.answer_line = rd.line(ptr);
     if (a.is_string()) {
@@ -403,12 +425,30 @@ void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
         return;
     }
     if (!a.is_object()) { rd.fail(ptr, "\"answer\" must be an object such as {\"expr\": \"T(tx,ty) S(sx,sy)\"}"); return; }
-    rd.unknown_keys(a, ptr, {"expr", "inverse", "solve", "apply", "to", "classify", "preserves", "invertible", "correct",
-                             "factors", "maps"});
+    if (rd.space3d)
+        rd.unknown_keys(a, ptr, {"expr", "inverse", "apply", "to", "correct", "factors", "quaternion", "slerp", "t", "euler", "order",
+                                 "axis_angle", "rotation_vector", "angle_of"});
+    else
+        rd.unknown_keys(a, ptr, {"expr", "inverse", "solve", "apply", "to", "classify", "preserves", "invertible", "correct",
+                                 "factors", "maps"});
     int forms = 0;
     std::string form;
     for (const char* k : {"expr", "inverse", "solve", "apply", "classify", "preserves", "invertible", "correct", "maps"})
         if (a.contains(k)) { ++forms; form = k; }
+    if (rd.space3d) {
+        for (const char* k : {"quaternion", "slerp", "euler", "axis_angle", "rotation_vector", "angle_of"})
+            if (a.contains(k)) { ++forms; form = k; }
+        if (forms == 0) {
+            rd.fail(ptr, "\"answer\" needs one of expr, inverse, apply, correct, quaternion, slerp, euler, axis_angle, "
+                         "rotation_vector, angle_of");
+            return;
+        }
+        if (forms > 1) {
+            rd.fail(ptr, "\"answer\" must have exactly one of expr, inverse, apply, correct, quaternion, slerp, euler, axis_angle, "
+                         "rotation_vector, angle_of");
+            return;
+        }
+    }
     if (forms == 0) {
         rd.fail(ptr, "\"answer\" needs one of expr, inverse, solve, apply, classify, preserves, invertible, correct, maps");
         return;
@@ -453,10 +493,44 @@ void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
     } else if (form == "apply") {
         ImageAnswer im;
         if (rd.get_expr(a, "apply", ptr, e, true)) im.by = std::move(*e);
-        if (!a.contains("to")) rd.fail(ptr, "\"apply\" needs \"to\": the point [x, y] (or [x, y, w])");
+        if (!a.contains("to"))
+            rd.fail(ptr, rd.space3d ? "\"apply\" needs \"to\": the point [x, y, z] (or [x, y, z, w])"
+                                    : "\"apply\" needs \"to\": the point [x, y] (or [x, y, w])");
+        else if (rd.space3d) rd.get_coords(a["to"], ptr + "/to", im.to, 3, 4);
         else rd.get_coords(a["to"], ptr + "/to", im.to, 2, 3);
         st.answer = std::move(im);
+    } else if (form == "quaternion") {
+        if (rd.get_expr(a, "quaternion", ptr, e, true)) st.answer = QuaternionAnswer{std::move(*e), std::nullopt, NumExpr{}};
+    } else if (form == "slerp") {
+        const json& pair = a["slerp"];
+        QuaternionAnswer q;
+        std::optional<Expr> b;
+        if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string()) {
+            rd.fail(ptr + "/slerp", "\"slerp\" must be two rotations [\"A\", \"B\"] (with \"t\")");
+        } else if (rd.parse_expr(pair[0].get<std::string>(), ptr + "/slerp/0", e) &&
+                   rd.parse_expr(pair[1].get<std::string>(), ptr + "/slerp/1", b)) {
+            q.of = std::move(*e);
+            q.slerp_to = std::move(*b);
+            if (!a.contains("t")) rd.fail(ptr, "\"slerp\" needs \"t\": where between the two rotations (0..1)");
+            else rd.get_num(a["t"], ptr + "/t", q.t);
+            st.answer = std::move(q);
+        }
+    } else if (form == "euler") {
+        EulerAnswer eu;
+        if (rd.get_expr(a, "euler", ptr, e, true)) eu.of = std::move(*e);
+        if (!rd.get_string(a, "order", ptr, eu.order, true)) {
+        } else if (!valid_euler_order(eu.order)) {
+            rd.fail(ptr + "/order", "\"order\" is three axis letters, two neighbours never equal, all upper case "
+                                    "(intrinsic, \"XYZ\") or all lower case (extrinsic, \"xyz\"), not \"" + eu.order + "\"");
+        }
+        st.answer = std::move(eu);
+    } else if (form == "axis_angle" || form == "rotation_vector") {
+        if (rd.get_expr(a, form, ptr, e, true)) st.answer = AxisAngleAnswer{std::move(*e), form == "rotation_vector"};
+    } else if (form == "angle_of") {
+        if (rd.get_expr(a, "angle_of", ptr, e, true)) st.answer = AngleOfAnswer{std::move(*e)};
     }
+    if (form != "slerp" && a.contains("t")) rd.fail(ptr + "/t", "\"t\" belongs with \"slerp\"");
+    if (form != "euler" && a.contains("order")) rd.fail(ptr + "/order", "\"order\" belongs with \"euler\"");
     if (form != "apply" && a.contains("to")) rd.fail(ptr + "/to", "\"to\" belongs with \"apply\"");
     std::vector<std::string> factor_texts;
     if (rd.get_strings(a, "factors", ptr, factor_texts))
@@ -473,8 +547,15 @@ void read_answer(Reader& rd, const json& a, const std::string& ptr, Step& st) {
     switch (st.kind) {
         case StepKind::Matrix:
         case StepKind::Expression:
-        case StepKind::Manipulate: need({"expr", "inverse", "solve"}); break;
+        case StepKind::Manipulate:
+            if (rd.space3d) need({"expr", "inverse"});
+            else need({"expr", "inverse", "solve"});
+            break;
         case StepKind::Point: need({"apply"}); break;
+        case StepKind::Quaternion: need({"quaternion", "slerp"}); break;
+        case StepKind::Euler: need({"euler"}); break;
+        case StepKind::AxisAngle: need({"axis_angle", "rotation_vector"}); break;
+        case StepKind::Number: need({"angle_of"}); break;
         case StepKind::Choice: need({"classify", "preserves", "invertible", "correct"}); break;
         case StepKind::Ifs: need({"maps"}); break;
         case StepKind::Explore: break;
@@ -529,6 +610,11 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
                              "shortcuts"});
     std::string kind;
     if (!rd.get_string(s, "kind", ptr, kind, true)) return;
+    const bool kind3d = kind == "quaternion" || kind == "euler" || kind == "axis_angle" || kind == "number";
+    if (kind3d && !ws.space3d) {
+        rd.fail(ptr + "/kind", "a " + kind + " step belongs to a 3D worksheet (\"space\": \"3d\")");
+        return;
+    }
     if (!parse_kind(kind, st.kind)) {
         rd.fail(ptr + "/kind", "unknown step kind \"" + kind +
                                    "\" (explore, matrix, expression, point, choice, manipulate, ifs)");
@@ -546,8 +632,15 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
     rd.get_bool(s, "projective", ptr, st.projective);
     rd.get_bool(s, "multiple", ptr, st.multiple);
     rd.get_bool(s, "homogeneous", ptr, st.homogeneous);
-    if (rd.get_int(s, "size", ptr, st.size, 3, 4) && st.size == 4)
-        rd.fail(ptr + "/size", "4x4 matrix steps are reserved for the 3D worksheets and not supported yet");
+    if (ws.space3d) {
+        st.size = 4;
+        if (s.contains("size") && st.kind != StepKind::Matrix && st.kind != StepKind::Expression &&
+            st.kind != StepKind::Manipulate)
+            rd.fail(ptr + "/size", "\"size\" applies to matrix, expression and manipulate steps");
+        rd.get_int(s, "size", ptr, st.size, 3, 4);
+    } else if (rd.get_int(s, "size", ptr, st.size, 3, 4) && st.size == 4) {
+        rd.fail(ptr + "/size", "4x4 matrix steps belong to a 3D worksheet (\"space\": \"3d\")");
+    }
     rd.get_number(s, "threshold", ptr, st.threshold);
     if (st.threshold <= 0 || st.threshold > 1) rd.fail(ptr + "/threshold", "\"threshold\" must be in (0, 1]");
     rd.get_int(s, "min_maps", ptr, st.min_maps, 1, 16);
@@ -569,7 +662,7 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
                     else rd.parse_expr(it->get<std::string>(), fp, e);
                 } else if (it.key() == "mark") {
                     std::vector<NumExpr> c;
-                    rd.get_coords(*it, fp, c, 2, 2);
+                    rd.get_coords(*it, fp, c, ws.space3d ? 3 : 2, ws.space3d ? 3 : 2);
                 }
             }
         }
@@ -679,15 +772,21 @@ void read_step(Reader& rd, const json& s, std::size_t index, Worksheet& ws) {
                 }
                 bool builtin = false;
                 for (const auto& b : mistake_ids()) builtin = builtin || b == mk.id;
+                if (ws.space3d)
+                    for (const auto& b : mistake_ids_3d()) builtin = builtin || b == mk.id;
                 if (!builtin && (!mk.answer || mk.message.empty())) {
                     std::string list;
                     for (const auto& b : mistake_ids()) list += (list.empty() ? "" : ", ") + b;
+                    if (ws.space3d)
+                        for (const auto& b : mistake_ids_3d()) list += ", " + b;
                     rd.fail(mptr, "unknown mistake \"" + mk.id + "\": use a built-in id (" + list +
                                       ") or give \"answer\" and \"message\" for your own");
                     continue;
                 }
                 bool matrix_like = st.kind == StepKind::Matrix || st.kind == StepKind::Expression ||
-                                   st.kind == StepKind::Manipulate || st.kind == StepKind::Point;
+                                   st.kind == StepKind::Manipulate || st.kind == StepKind::Point ||
+                                   st.kind == StepKind::Quaternion || st.kind == StepKind::Euler ||
+                                   st.kind == StepKind::AxisAngle || st.kind == StepKind::Number;
                 if (!matrix_like) {
                     rd.fail(mptr, "\"mistakes\" apply to matrix, expression, manipulate and point steps "
                                   "(choice steps use an option's \"feedback\")");
@@ -730,7 +829,15 @@ Loaded load_worksheet(const std::string& json_text) {
     if (!doc.is_object()) { rd.fail("", "a worksheet must be a JSON object {\"id\": …, \"steps\": […]}"); return out; }
     Worksheet& ws = out.ws;
     rd.unknown_keys(doc, "", {"schema", "id", "title", "section", "intro", "hint_after", "solution_after", "params",
-                              "constraints", "steps", "lecture_numbers"});
+                              "constraints", "steps", "lecture_numbers", "space"});
+    if (doc.contains("space")) {
+        std::string space;
+        if (rd.get_string(doc, "space", "", space, true)) {
+            if (space == "3d") ws.space3d = true;
+            else if (space != "2d") rd.fail("/space", "\"space\" is \"2d\" (the default) or \"3d\", not \"" + space + "\"");
+        }
+    }
+    rd.space3d = ws.space3d;
     if (doc.contains("schema")) {
         if (!doc["schema"].is_number_integer() || doc["schema"].get<long long>() != 1)
             rd.fail("/schema", "\"schema\" must be 1 (the only version so far)");

@@ -26,7 +26,8 @@
 namespace tl::ws {
 
 // ---- 1. Model --------------------------------------------------------------------------------
-enum class StepKind { Explore, Matrix, Expression, Point, Choice, Manipulate, Ifs };
+enum class StepKind { Explore, Matrix, Expression, Point, Choice, Manipulate, Ifs,
+                      Quaternion, Euler, AxisAngle, Number };   // the last four: 3D sheets only
 std::string kind_name(StepKind k);                    // "explore", "matrix", …
 bool parse_kind(const std::string& s, StepKind& out);  // false when unknown
 
@@ -69,8 +70,8 @@ struct Step {
     std::vector<std::string> accept; // answer forms: "matrix", "expression" (matrix/expression/manipulate steps)
     bool projective = false;         // up-to-scale equality
     bool multiple = false;           // choice: several options may be right
-    bool homogeneous = false;        // point: the student gives (x, y, w)
-    int size = 3;                    // matrix size (3; 4 reserved)
+    bool homogeneous = false;        // point: the student gives (x, y, w) (3D: x, y, z, w)
+    int size = 3;                    // matrix size: 3 (2D; in 3D the linear part) or 4 (3D, the default there)
     Tolerance tol;                   // per step (defaults by kind)
     std::vector<ChoiceOption> options;
     std::vector<Mistake> mistakes;   // expected mistakes (validated: each must be diagnosed as itself)
@@ -88,6 +89,7 @@ struct Worksheet {
     int hint_after = 2;              // offer hints after this many wrong attempts
     int solution_after = 3;          // offer the worked solution after this many
     bool lecture_numbers = false;    // variant 1 really is the slides' own numbers (the player says so)
+    bool space3d = false;            // "space": "3d": every expression is 3D (checked by the 3D engine, space3d.hpp)
     std::vector<ParamSpec> params;
     std::vector<Constraint> constraints;
     std::vector<Step> steps;

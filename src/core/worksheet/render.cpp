@@ -13,6 +13,7 @@
 #include "expr.hpp"
 #include "worksheet/policy.hpp"
 #include "worksheet/reference.hpp"
+#include "worksheet/space3d.hpp"
 
 namespace tl::ws {
 using nlohmann::json;
@@ -64,7 +65,7 @@ std::string mathml_matrix(const std::vector<std::vector<double>>& rows) {
     return s + "</mtable><mo>]</mo></mrow></math>";
 }
 
-json render_text(const std::string& text, const Params& params, std::string* error) {
+json render_text(const std::string& text, const Params& params, std::string* error, bool space3d) {
     ParseOptions slots;
     for (const auto& kv : params) slots.params.push_back(kv.first);
     json segs = json::array();
@@ -101,6 +102,15 @@ json render_text(const std::string& text, const Params& params, std::string* err
             segs.push_back({{"text", body}});
         } else if (is_expr) {
             segs.push_back({{"text", print(*sub)}, {"code", true}});
+        } else if (space3d) {
+            auto rows = engine3d() ? engine3d()->matrix_rows(*sub)
+                                   : Result<std::vector<std::vector<double>>>::fail(Errc::Invalid, kNot3dMessage);
+            if (!rows) {
+                if (error && error->empty()) *error = "{{matrix:" + body + "}}: " + rows.error();
+                segs.push_back({{"text", body}});
+            } else {
+                segs.push_back({{"matrix", *rows}, {"mathml", mathml_matrix(*rows)}, {"text", plain_matrix(*rows)}});
+            }
         } else {
             auto m = evaluate(*sub);
             if (!m) {
@@ -166,6 +176,8 @@ json error_json(const std::string& msg) { return {{"ok", false}, {"errors", json
 }  // namespace
 
 json instantiate(const Worksheet& ws, std::uint32_t variant) {
+    if (ws.space3d && !engine3d()) return error_json(kNot3dMessage);
+    const bool s3 = ws.space3d;
     auto params = variant_params(ws, variant);
     if (!params) return error_json(params.error());
     const Params& p = *params;
@@ -178,7 +190,8 @@ json instantiate(const Worksheet& ws, std::uint32_t variant) {
     out["params"] = json::object();
     for (const auto& kv : p) out["params"][kv.first] = kv.second;
     std::string err;
-    out["intro"] = render_text(ws.intro, p, &err);
+    out["intro"] = render_text(ws.intro, p, &err, s3);
+    if (s3) out["space"] = "3d";
     out["hint_after"] = ws.hint_after;
     out["solution_after"] = ws.solution_after;
     out["lecture_numbers"] = ws.lecture_numbers;
@@ -189,14 +202,19 @@ json instantiate(const Worksheet& ws, std::uint32_t variant) {
         j["index"] = k;
         j["id"] = s.id;
         j["kind"] = kind_name(s.kind);
-        j["title"] = plain_of(render_text(s.title, p, &err));
-        j["prompt"] = render_text(s.prompt, p, &err);
+        j["title"] = plain_of(render_text(s.title, p, &err, s3));
+        j["prompt"] = render_text(s.prompt, p, &err, s3);
         j["prompt_text"] = plain_of(j["prompt"]);
         j["hints"] = s.hints.size();
         if (!s.figure.is_null()) j["figure"] = substitute_figure(s.figure, p, &err);
         if (!s.tries.empty()) {
             j["tries"] = json::array();
-            for (const auto& t : s.tries) j["tries"].push_back(plain_of(render_text(t, p, &err)));
+            for (const auto& t : s.tries) j["tries"].push_back(plain_of(render_text(t, p, &err, s3)));
+        }
+        if (s3 && s.kind != StepKind::Choice && s.kind != StepKind::Explore) {
+            engine3d()->step_fields(s, p, j, err);
+            out["steps"].push_back(j);
+            continue;
         }
         switch (s.kind) {
             case StepKind::Matrix:
@@ -228,7 +246,7 @@ json instantiate(const Worksheet& ws, std::uint32_t variant) {
                 j["multiple"] = s.multiple;
                 j["options"] = json::array();
                 for (const auto& op : s.options) {
-                    json seg = render_text(op.label, p, &err);
+                    json seg = render_text(op.label, p, &err, s3);
                     j["options"].push_back({{"id", op.id}, {"label", seg}, {"label_text", plain_of(seg)}});
                 }
                 break;
@@ -246,7 +264,11 @@ json instantiate(const Worksheet& ws, std::uint32_t variant) {
                     }
                 break;
             }
-            case StepKind::Explore: break;
+            case StepKind::Explore:
+            case StepKind::Quaternion:
+            case StepKind::Euler:
+            case StepKind::AxisAngle:
+            case StepKind::Number: break;
         }
         out["steps"].push_back(j);
     }
@@ -257,12 +279,13 @@ json instantiate(const Worksheet& ws, std::uint32_t variant) {
 json hints(const Worksheet& ws, std::uint32_t variant, int step) {
     if (step < 0 || step >= static_cast<int>(ws.steps.size()))
         return {{"ok", false}, {"error", "no step " + std::to_string(step) + " (0-based) in " + ws.id}};
+    if (ws.space3d && !engine3d()) return {{"ok", false}, {"error", kNot3dMessage}};
     auto params = variant_params(ws, variant);
     if (!params) return {{"ok", false}, {"error", params.error()}};
     json h = json::array(), segs = json::array();
     std::string err;
     for (const auto& t : ws.steps[step].hints) {
-        json s = render_text(t, *params, &err);
+        json s = render_text(t, *params, &err, ws.space3d);
         segs.push_back(s);
         h.push_back(plain_of(s));
     }

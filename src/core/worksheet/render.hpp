@@ -45,8 +45,10 @@ namespace tl::ws {
 // Whether a figure's member holds a transform expression (substituted) rather than a name or a flag.
 bool is_figure_expression(const std::string& figure, const std::string& key);
 
-// A rendered text: segments of plain text and matrices.
-nlohmann::json render_text(const std::string& text, const Params& params, std::string* error = nullptr);
+// A rendered text: segments of plain text and matrices. space3d: {{matrix: EXPR}} is a 3D expression
+// (its 4x4 matrix, through the 3D engine: space3d.hpp; an error when it is not installed).
+nlohmann::json render_text(const std::string& text, const Params& params, std::string* error = nullptr,
+                           bool space3d = false);
 std::string mathml_matrix(const std::vector<std::vector<double>>& rows);  // <math><mrow><mo>[</mo><mtable>…
 std::vector<std::vector<double>> matrix_rows(const Mat3& m);               // rows as printed
 

@@ -9,6 +9,7 @@
 #include "worksheet/mistakes.hpp"
 #include "worksheet/reference.hpp"
 #include "worksheet/render.hpp"
+#include "worksheet/space3d.hpp"
 
 namespace tl::ws {
 using nlohmann::json;
@@ -53,6 +54,7 @@ json product_steps(const Mat3& left, const Mat3& right, const std::string& left_
 json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
     if (step_index < 0 || step_index >= static_cast<int>(ws.steps.size()))
         return fail("no step " + std::to_string(step_index) + " (0-based) in worksheet " + ws.id);
+    if (ws.space3d) return engine3d() ? engine3d()->solution(ws, variant, step_index) : fail(kNot3dMessage);
     const Step& step = ws.steps[step_index];
     auto params = variant_params(ws, variant);
     if (!params) return fail(params.error());
@@ -147,7 +149,11 @@ json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
             out["answer"] = {{"maps", maps}};
             break;
         }
-        case StepKind::Explore: break;
+        case StepKind::Explore:
+        case StepKind::Quaternion:
+        case StepKind::Euler:
+        case StepKind::AxisAngle:
+        case StepKind::Number: break;   // 3D sheets: the 3D engine (above)
     }
     return out;
 }

@@ -1,5 +1,6 @@
 // validate.cpp — deep checks of a worksheet over its variants (see validate.hpp).
 #include "worksheet/validate.hpp"
+#include "worksheet/space3d.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,6 +82,10 @@ void check_texts(const Step& st, const Params& p, std::uint32_t v, const std::st
 }  // namespace
 
 std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& json_text, int variants) {
+    if (ws.space3d) {
+        if (engine3d()) return engine3d()->validate(ws, json_text, variants);
+        return {Problem{1, kNot3dMessage, {}, ""}};
+    }
     Problems out;
     const LineIndex lines(json_text);   // one scan; line_of() per problem would rescan the text each time
     const int params_line = lines.line("/params");
@@ -202,7 +207,11 @@ std::vector<Problem> validate_worksheet(const Worksheet& ws, const std::string& 
                     else expect_correct({{"maps", maps}}, "maps");
                     break;
                 }
-                case StepKind::Explore: break;
+                case StepKind::Explore:
+                case StepKind::Quaternion:
+                case StepKind::Euler:
+                case StepKind::AxisAngle:
+                case StepKind::Number: break;   // 3D sheets: the 3D engine
             }
             // every listed mistake is diagnosed as itself
             for (const auto& mk : st.mistakes) {

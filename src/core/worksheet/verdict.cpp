@@ -45,6 +45,7 @@ json to_json(const Verdict& v) {
     r["wrong_cells"] = json::array();
     for (const auto& c : v.wrong_cells) r["wrong_cells"].push_back({c[0], c[1]});
     if (v.wrong_coords) r["wrong_coords"] = *v.wrong_coords;
+    if (v.wrong_values) r["wrong_values"] = *v.wrong_values;
     if (v.wrong_options) r["wrong_options"] = *v.wrong_options;
     if (v.missing) r["missing"] = *v.missing;
     r["diagnosis"] = nullptr;

@@ -22,7 +22,11 @@
 // status: "correct" | "wrong" | "refused" (the step does not take that kind of answer; not a wrong
 // attempt) | "input_error" (cannot be read: "input_error": true, "column" when about a column) | "done"
 // (explore). Point steps add "wrong_coords", choice steps "wrong_options" (+ "missing"), IFS steps
-// "map_errors" and "overlap". Errors (bad step index, unreadable answer JSON): {"ok": false, "error": "…"}.
+// "map_errors" and "overlap". 3D steps (space3d.hpp): forms "quaternion" | "euler" | "axis_angle" |
+// "rotation_vector" | "number", "value": {"quaternion": [w,x,y,z]} | {"euler": [a,b,c], "order": "XYZ"} |
+// {"axis": [x,y,z], "angle": deg} | {"rotation_vector": […]} | {"number": deg}, "wrong_values": [k…] (the
+// list's wrong cells; empty for Euler angles, where any equivalent triple is right), "cell_errors" with
+// "col" = the cell's index and a message naming the cell ("w: column 2: division by zero"). Errors (bad step index, unreadable answer JSON): {"ok": false, "error": "…"}.
 #pragma once
 #include <array>
 #include <optional>
@@ -45,7 +49,9 @@ struct Verdict {
     std::string headline, detail;    // the message: "Not yet" + "2 cells are wrong (marked)."
     std::vector<CellError> cell_errors;          // cells that cannot be read
     std::vector<std::array<int, 2>> wrong_cells; // (row, col) of wrong cells
-    std::optional<std::vector<int>> wrong_coords;            // point steps: wrong coordinates (0 x, 1 y, 2 w)
+    std::optional<std::vector<int>> wrong_coords;            // point steps: wrong coordinates (0 x, 1 y, 2 w; 3D: x y z w)
+    std::optional<std::vector<int>> wrong_values;            // 3D quaternion / axis_angle / number steps: the wrong cells
+                                                             // (0-based; a quaternion's against the nearer of q, −q)
     std::optional<std::vector<std::string>> wrong_options;   // choice steps
     std::optional<int> missing;                               // multiple choice: right options not chosen
     std::optional<Diagnosis> diagnosis;          // the mistake shown
