@@ -54,8 +54,12 @@ Result<Mat4> eval3(const Expr& e, const Params& params, Expr* substituted) {
 std::optional<std::string> dimension_problem(const Expr& e) {
     // The two kinds of tree a 3D sheet takes, measured on trees whose kind is known: I is "either",
     // Rx(90) is 3D (so this reads no enumerator names of Dim).
-    static const Result<Dim> either = dimension(*parse_transform("I"));
-    static const Result<Dim> three = dimension(*parse_transform("Rx(90)"));
+    auto measured = [](const char* text) {
+        auto t = parse_transform(text);
+        return t ? dimension(*t) : Result<Dim>(t.err());
+    };
+    static const Result<Dim> either = measured("I");
+    static const Result<Dim> three = measured("Rx(90)");
     auto d = dimension(e);
     if (!d) return d.error();
     if ((either && *d == *either) || (three && *d == *three)) return std::nullopt;
@@ -698,7 +702,7 @@ std::vector<QCand> quaternion_candidates(const Ref3& ref, const Step& step, cons
         out.push_back({{"slerp_long", "That is the long way round",
                         "q and \xE2\x88\x92q are the same rotation: when dot(a, b) < 0, flip b before interpolating so slerp takes "
                         "the shorter arc."},
-                       slerp_long(ref.qa, ref.qb, ref.t), false});
+                       slerp_long(ref.qa, ref.qb, ref.t)});
     if (!ref.slerp && ref.factors.size() >= 2) {
         Mat4 rev(1.0);
         for (auto it = ref.factor_matrices.rbegin(); it != ref.factor_matrices.rend(); ++it) rev = rev * *it;
@@ -918,11 +922,9 @@ Verdict check3d(const Worksheet& ws, std::uint32_t variant, int step_index, cons
         v.headline = "Done";
     } else if (step.kind == StepKind::Choice) {
         // a concept question: the 2D checker's rules (no expression is evaluated)
-        Worksheet plain;
-        plain.steps = {step};
-        plain.hint_after = ws.hint_after;
-        plain.solution_after = ws.solution_after;
-        return check(plain, 1, 0, answer, attempts);
+        Worksheet plain = ws;
+        plain.space3d = false;
+        return check(plain, variant, step_index, answer, attempts);
     } else {
         auto ref = reference3d(step, *params);
         if (!ref) return failed_verdict("this step's answer cannot be computed: " + ref.error());
@@ -1033,6 +1035,7 @@ Result<json> mistaken_answer3d(const std::string& id, const Step& step, const Re
         case StepKind::Manipulate: {
             for (const auto& c : matrix_candidates(ref, step, Params{}))
                 if (c.d.id == id) {
+                    if (same_flat(flat(c.m, step.size), flat(ref.matrix, step.size))) return na("it gives the answer itself here");
                     const bool cells = std::find(step.accept.begin(), step.accept.end(), "matrix") != step.accept.end();
                     if (cells) return json{{"cells", grid(c.m, step.size)}};
                     return na("the step takes expressions only");

@@ -6,6 +6,7 @@
 #include "worksheet/engine3d.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "worksheet/check.hpp"
 #include "worksheet/policy.hpp"
