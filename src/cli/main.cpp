@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "io.hpp"
+#include "worksheet/space3d.hpp"
 
 int& tl::cli::exit_code() {
     static int code = 0;
@@ -10,6 +11,7 @@ int& tl::cli::exit_code() {
 }
 
 int main(int argc, char** argv) {
+    tl::ws::install_3d();   // the 3D worksheet engine ("space": "3d" sheets)
     CLI::App app{"transformlab — 2D/3D transforms, IFS fractals and worksheets (native tool)"};
     app.require_subcommand(1);
     tl::cli::register_transform_commands(app);

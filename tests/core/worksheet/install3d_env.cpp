@@ -1,0 +1,14 @@
+// install3d_env.cpp — the worksheet tests run with the 3D engine installed (as the CLI and the 3D wasm
+// module do): a GoogleTest global environment calls install_3d() before any test. model3d_test.cpp
+// uninstalls it for the tests of a program without it.
+#include <gtest/gtest.h>
+
+#include "worksheet/space3d.hpp"
+
+namespace {
+class Install3d : public ::testing::Environment {
+public:
+    void SetUp() override { tl::ws::install_3d(); }
+};
+[[maybe_unused]] ::testing::Environment* const kInstall3d = ::testing::AddGlobalTestEnvironment(new Install3d);
+}  // namespace
