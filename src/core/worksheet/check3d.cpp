@@ -20,7 +20,7 @@
 #include "rotation/rotation_report.hpp"
 #include "worksheet/check.hpp"
 #include "worksheet/compare.hpp"
-#include "worksheet/lang3d.hpp"
+#include "expr.hpp"
 #include "worksheet/mistakes.hpp"
 #include "worksheet/policy.hpp"
 #include "worksheet/render.hpp"
@@ -52,17 +52,9 @@ Result<Mat4> eval3(const Expr& e, const Params& params, Expr* substituted) {
 }
 
 std::optional<std::string> dimension_problem(const Expr& e) {
-    // The two kinds of tree a 3D sheet takes, measured on trees whose kind is known: I is "either",
-    // Rx(90) is 3D (so this reads no enumerator names of Dim).
-    auto measured = [](const char* text) {
-        auto t = parse_transform(text);
-        return t ? dimension(*t) : Result<Dim>(t.err());
-    };
-    static const Result<Dim> either = measured("I");
-    static const Result<Dim> three = measured("Rx(90)");
     auto d = dimension(e);
     if (!d) return d.error();
-    if ((either && *d == *either) || (three && *d == *three)) return std::nullopt;
+    if (*d != Dim::Two) return std::nullopt;   // 3D, or "either" (S(2), I)
     return std::string("a 2D transform in a 3D worksheet (\"space\": \"3d\"): write the 3D one, e.g. Rz(a) for "
                        "R(a), T(x, y, z) for T(x, y), S(sx, sy, sz) for S(sx, sy)");
 }

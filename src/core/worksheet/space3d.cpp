@@ -4,7 +4,7 @@
 #include "worksheet/space3d.hpp"
 
 #include "worksheet/engine3d.hpp"
-#include "worksheet/lang3d.hpp"
+#include "expr.hpp"
 #include "worksheet/policy.hpp"
 
 namespace tl::ws {
