@@ -13,6 +13,7 @@ constexpr int kError = 1;
 void register_transform_commands(CLI::App& app);   // eval, invert, apply, classify, solve   (cmd_transform.cpp)
 void register_ifs_commands(CLI::App& app);         // render, ifs-info, bench                (cmd_ifs.cpp)
 void register_worksheet_commands(CLI::App& app);   // validate                               (cmd_worksheet.cpp)
+void register_rotation_commands(CLI::App& app);    // rotation                               (cmd_rotation.cpp)
 
 // Set by a subcommand's callback; main returns it.
 int& exit_code();
