@@ -172,3 +172,22 @@ TEST(ExpMap, NoNaNFromMatricesALittleOffARotation) {
     EXPECT_EQ(max_diff(exp_map(Vec3(1e-320, 0, 0)), exp_map(Vec3(1e-320, 0, 0))), 0.0);
     EXPECT_TRUE(std::isfinite(at(exp_map(Vec3(1e300, 1e300, 0)), 0, 0)));
 }
+
+// One rotation, two spellings: the exponential map and Euler's coordinate rotations agree with the 4x4
+// engine's Rodrigues and Rx/Ry/Rz (transform3d.hpp).
+#include "rotation/euler.hpp"
+#include "transform3d.hpp"
+
+TEST(ExpMap, AgreesWithTheFourByFourEngine) {
+    RandomRotations rr(25);
+    for (int n = 0; n < kSamples; ++n) {
+        const Vec3 k = rr.unit_vector();
+        const double deg = n % 4 == 0 ? 15.0 * (n % 25) : rr.uniform(-360, 360);
+        // (Angle::deg(d).degrees() is d within a few ulps: 1e-15 apart at 300 degrees)
+        ASSERT_LT(max_diff(exp_map(k * deg), rodrigues(Angle::deg(deg), k)), 5e-15) << deg;
+        const Mat3 axes[3] = {linear_part(rotate_x(Angle::deg(deg))), linear_part(rotate_y(Angle::deg(deg))),
+                              linear_part(rotate_z(Angle::deg(deg)))};
+        for (int a = 0; a < 3; ++a)
+            ASSERT_LT(max_diff(euler_to_matrix(EulerOrder{{a, (a + 1) % 3, a}, true}, {deg, 0, 0}), axes[a]), 1e-15) << deg;
+    }
+}
