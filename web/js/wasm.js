@@ -22,14 +22,15 @@ let modulePromise = null;
 
 const CLEANUP = new Set(['delete', 'destroy']);
 
-function guard(raw) {
+// wasm3d.js: the 3D module's own drop (forget it) and load
+export function guard(raw, drop = () => { modulePromise = null; }, load = loadCore) {
   const state = { dead: false };
   const trapped = (err) => {
     if (!state.dead && isCoreTrap(err)) {
       state.dead = true;
-      modulePromise = null;   // nobody gets this instance any more
+      drop();   // nobody gets this instance any more
       // the recovery (snapshot, fresh module, view mounted again) is fetched only when a trap happens
-      import('./core-recovery.js').then((m) => m.recoverFromTrap(err, loadCore));
+      import('./core-recovery.js').then((m) => m.recoverFromTrap(err, load));
     }
     return err;
   };
