@@ -14,10 +14,6 @@
 #include "rotation/quaternion.hpp"
 #include "rotation/rotation_report.hpp"
 
-namespace tl {
-Result<Mat4> eval_transform3d(const std::string& text);   // expr.hpp: a whole 3D transform expression (4x4)
-}
-
 namespace {
 
 void bad(const std::string& msg) {
