@@ -12,7 +12,9 @@ export const INDEX_URL = 'worksheets/index.json';
 export const ID_RE = /^[a-z0-9-]+$/;
 
 // ---- 1. The index file ---------------------------------------------------------------------------------
-// worksheets/index.json: {"worksheets": [{"id": "composition", "file": "composition.json"}, …]}
+// worksheets/index.json: {"worksheets": [{"id": "composition", "file": "composition.json"}, …]}; an entry
+// with "space": "3d" is a 3D sheet (checked by the 3D module, which the list does not load: it shows the
+// entry's own title, section and steps)
 export async function loadIndex() {
   const text = await fetchText(INDEX_URL);
   let doc;
@@ -20,7 +22,10 @@ export async function loadIndex() {
   const list = Array.isArray(doc) ? doc : doc && doc.worksheets;
   if (!Array.isArray(list)) throw new Error(`${INDEX_URL} has no "worksheets" list`);
   return list.filter((w) => w && typeof w.id === 'string' && ID_RE.test(w.id))
-    .map((w) => ({ id: w.id, file: typeof w.file === 'string' ? w.file : `${w.id}.json` }));
+    .map((w) => ({ id: w.id, file: typeof w.file === 'string' ? w.file : `${w.id}.json`,
+      space: w.space === '3d' ? '3d' : '2d',
+      title: typeof w.title === 'string' ? w.title : w.id, section: typeof w.section === 'string' ? w.section : '',
+      steps: Number.isInteger(w.steps) && w.steps > 0 ? w.steps : 0 }));
 }
 
 // ---- 2. The page -------------------------------------------------------------------------------------------
@@ -36,10 +41,12 @@ export async function mountList(root, core, embed) {
   }
   const list = h('ol', { class: 'ws-index' });
   root.append(list);
-  const texts = await Promise.all(index.map((w) => fetchText(`worksheets/${w.file}`).catch((e) => ({ fetchError: e.message }))));
+  const texts = await Promise.all(index.map((w) => (w.space === '3d' ? null
+    : fetchText(`worksheets/${w.file}`).catch((e) => ({ fetchError: e.message })))));
   index.forEach((w, i) => {
     const t = texts[i];
-    const info = typeof t === 'string' ? parseJson(core.wsLoad(t)) : { ok: false, error: t.fetchError };
+    const info = w.space === '3d' ? { ok: true, title: w.title, section: w.section, steps: w.steps }
+      : typeof t === 'string' ? parseJson(core.wsLoad(t)) : { ok: false, error: t.fetchError };
     const rec = progress.loadProgress(w.id);
     const li = h('li', { class: 'ws-index-item' });
     if (!info.ok) {

@@ -14,6 +14,9 @@
 //                worked solution; ifs-preview.js the seeded IFS picture
 //   list.js      the list of worksheets and the progress import; progress.js storage; print.js the paper
 //                version; embed.js the iframe messages; figures.js the figures a step may name; dom.js helpers
+//   space3d.js   a sheet with "space": "3d" (index.json says so per entry, else the sheet's text): its
+//                wsLoad/wsInstantiate/wsCheck/wsHints/wsSolution go to the 3D module (transformlab3d) and
+//                its rotation answers (answers/rotation.js) are fetched with it; a 2D sheet never loads either
 //
 // Section index
 //   1. Imports
@@ -64,10 +67,33 @@ export async function mount(container, { core, params, embed = false, student = 
       h('p', {}, h('a', { href: '#ws=index', text: 'Open the list of worksheets' }))));
     return { unmount() { root.remove(); } };
   }
-  const player = new Player(root, { core, id, text, params, embed, student, index });
+  // the module that checks the sheet: the 2D core, or for a 3D sheet the 3D module (fetched only then)
+  let wsCore = core;
+  let answers = null;
+  if (sheetSpace(entry, text) === '3d') {
+    try {
+      const m = await import('./space3d.js');
+      [wsCore, answers] = await Promise.all([m.loadWorksheetCore3d(), m.answers3d()]);
+    } catch (e) {
+      root.append(h('div', { class: 'ws-problem', role: 'alert' },
+        h('h1', { text: 'Worksheet could not be loaded' }),
+        h('p', { text: `Worksheet “${id}” is 3D and the 3D module could not be loaded: ${e.message}.` }),
+        h('p', {}, h('a', { href: '#ws=index', text: 'Open the list of worksheets' }))));
+      notifyResize();
+      return { unmount() { root.remove(); } };
+    }
+  }
+  const player = new Player(root, { core, wsCore, answers, id, text, params, embed, student, index });
   player.start();
   notifyResize();
   return { unmount() { player.destroy(); root.remove(); } };
+}
+
+// "3d" when index.json's entry says so, else when the sheet's own top-level "space" does ("2d" otherwise:
+// a sheet that is not JSON goes to the 2D core, which names the problem).
+function sheetSpace(entry, text) {
+  if (entry && entry.space) return entry.space;
+  try { const doc = JSON.parse(text); return doc && doc.space === '3d' ? '3d' : '2d'; } catch (e) { return '2d'; }
 }
 
 // ---- 3. One worksheet ------------------------------------------------------------------------------
@@ -75,8 +101,11 @@ export async function mount(container, { core, params, embed = false, student = 
 const NARROW = '(max-width: 800px)';
 
 class Player {
-  constructor(root, { core, id, text, params, embed, student = false, index }) {
-    Object.assign(this, { root, core, id, text, embed, student, index });
+  // core: the 2D module (figures, number cells); wsCore: the module that checks this sheet (core, or the
+  // 3D module for a 3D sheet); answers: the extra answer kinds of a 3D sheet ({kind: module}) or null
+  constructor(root, { core, wsCore = core, answers = null, id, text, params, embed, student = false, index }) {
+    Object.assign(this, { root, core, wsCore, answers, id, text, embed, student, index });
+    this.space = answers ? '3d' : '2d';
     this.params = params;
     this.view = null;              // the StepView of the step shown
     this.disposers = [];
@@ -89,7 +118,7 @@ class Player {
 
   // Read the link, the stored progress and the worksheet; show the step or a clear message.
   start() {
-    const loaded = parseJson(this.core.wsLoad(this.text));
+    const loaded = parseJson(this.wsCore.wsLoad(this.text));
     if (!loaded.ok) {
       this.root.append(h('div', { class: 'ws-problem', role: 'alert' },
         h('h1', { text: 'This worksheet file has problems' }),
@@ -146,7 +175,7 @@ class Player {
   }
 
   instantiate(seed) {
-    const res = parseJson(this.core.wsInstantiate(this.text, seed));
+    const res = parseJson(this.wsCore.wsInstantiate(this.text, seed));
     if (!res.ok) { this.instError = coreError(res); return false; }
     this.ws = res;
     this.count = res.steps.length;
@@ -157,12 +186,12 @@ class Player {
 
   // The core's hints and worked solution of step i in this variant (asked once per variant).
   hintsFor(i) {
-    if (!this.hintCache.has(i)) this.hintCache.set(i, parseJson(this.core.wsHints(this.text, this.rec.seed, i)));
+    if (!this.hintCache.has(i)) this.hintCache.set(i, parseJson(this.wsCore.wsHints(this.text, this.rec.seed, i)));
     return this.hintCache.get(i);
   }
 
   solutionFor(i) {
-    if (!this.solutionCache.has(i)) this.solutionCache.set(i, parseJson(this.core.wsSolution(this.text, this.rec.seed, i)));
+    if (!this.solutionCache.has(i)) this.solutionCache.set(i, parseJson(this.wsCore.wsSolution(this.text, this.rec.seed, i)));
     return this.solutionCache.get(i);
   }
 

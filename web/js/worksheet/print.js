@@ -81,7 +81,8 @@ function answerSpace(st, renderSegments) {
       box.append(el('p', 'wsp-label', 'Your expression:'), lines(1), el('p', 'wsp-label', 'Its matrix:'), emptyGrid(st.size || 3));
       break;
     case 'point': {
-      const p = el('p', 'wsp-point', st.homogeneous ? '(  ________ ,  ________ ,  ________ )' : '(  ________ ,  ________ )');
+      const n = (st.dims || 2) + (st.homogeneous && !st.dims ? 1 : 0);
+      const p = el('p', 'wsp-point', `(${Array(Math.max(2, n)).fill('  ________ ').join(',')})`);
       box.append(el('p', 'wsp-label', 'The image point:'), p, el('p', 'wsp-label', 'Your work:'), lines(2));
       break;
     }
@@ -96,6 +97,18 @@ function answerSpace(st, renderSegments) {
       box.append(el('p', 'wsp-label', st.multiple ? 'Tick every answer that is right:' : 'Tick one:'), ul, el('p', 'wsp-label', 'Why?'), lines(2));
       break;
     }
+    case 'quaternion':
+      box.append(el('p', 'wsp-label', 'Your quaternion, scalar first:'), el('p', 'wsp-point', 'w = ______ ,  x = ______ ,  y = ______ ,  z = ______'), el('p', 'wsp-label', 'Your work:'), lines(2));
+      break;
+    case 'euler':
+      box.append(el('p', 'wsp-label', `Your angles in degrees${st.order ? ` (order ${st.order})` : ''}:`), el('p', 'wsp-point', 'a = ______ °,  b = ______ °,  c = ______ °'), el('p', 'wsp-label', 'Your work:'), lines(2));
+      break;
+    case 'axis_angle':
+      box.append(el('p', 'wsp-label', 'Your axis and angle:'), el('p', 'wsp-point', 'k = (  ______ ,  ______ ,  ______ ),  θ = ______ °'), el('p', 'wsp-label', 'Your work:'), lines(2));
+      break;
+    case 'number':
+      box.append(el('p', 'wsp-label', 'Your answer:'), lines(1), el('p', 'wsp-label', 'Your work:'), lines(2));
+      break;
     case 'ifs': {
       box.append(el('p', 'wsp-label', `Your maps (${st.min_maps || 1}${st.max_maps && st.max_maps !== st.min_maps ? `–${st.max_maps}` : ''}):`), lines(Math.max(3, st.min_maps || 3)));
       break;

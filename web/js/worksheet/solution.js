@@ -19,6 +19,13 @@ export function renderSolution(box, res) {
   }
   if (ans.expression) box.append(h('p', {}, 'As an expression: ', h('code', { text: ans.expression })));
   if (ans.point) box.append(h('p', {}, 'The image point: ', h('span', { class: 'ws-math', html: pointToMathML(ans.point, {}) })));
+  // the rotation answers of a 3D sheet (quaternion scalar first, Euler angles in the step's order, axis-angle)
+  if (Array.isArray(ans.quaternion)) box.append(h('p', {}, 'The unit quaternion (w, x, y, z), scalar first: ', h('span', { class: 'ws-math', html: pointToMathML(ans.quaternion, { label: 'q' }) }), ' (or −q: the same rotation)'));
+  if (Array.isArray(ans.angles)) box.append(h('p', {}, `The angles (a, b, c) in degrees${ans.order ? `, order ${ans.order}` : ''}: `, h('span', { class: 'ws-math', html: pointToMathML(ans.angles, {}) })));
+  if (Array.isArray(ans.axis)) box.append(h('p', {}, 'The axis: ', h('span', { class: 'ws-math', html: pointToMathML(ans.axis, { label: 'k' }) }), ans.angle !== undefined ? `, the angle: ${formatValue(ans.angle)}°` : ''));
+  else if (typeof ans.angle === 'number') box.append(h('p', { text: `The angle: ${formatValue(ans.angle)}°` }));
+  if (Array.isArray(ans.rotation_vector)) box.append(h('p', {}, 'The rotation vector θ k (degrees): ', h('span', { class: 'ws-math', html: pointToMathML(ans.rotation_vector, {}) })));
+  if (typeof ans.number === 'number') box.append(h('p', { text: `The answer: ${formatValue(ans.number)}` }));
   if (ans.choice) box.append(h('p', { text: `The right answer${ans.choice.length > 1 ? 's' : ''}: ${(ans.labels || ans.choice).join(', ')}` }));
   if (ans.maps) { const ul = h('ul'); ans.maps.forEach((m) => ul.append(h('li', {}, h('code', { text: typeof m === 'string' ? m : JSON.stringify(m) })))); box.append(ul); }
   if (res.summary) box.append(h('p', { text: res.summary }));

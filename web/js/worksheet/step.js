@@ -82,9 +82,9 @@ export class StepView {
 
     // the answer form
     const form = h('form', { class: 'ws-answer', 'aria-label': `Your answer to step ${i + 1}`, novalidate: true });
-    const kind = ANSWERS[st.kind];
+    const kind = (p.answers && p.answers[st.kind]) || ANSWERS[st.kind];
     this.answer = kind ? kind.build(form, {
-      step: st, saved: s.answer || {}, core: p.core, index: i,
+      step: st, saved: s.answer || {}, core: p.core, index: i, space: p.space,
       check: () => this.check(), scheduleSave: () => p.scheduleSave(), figure: () => this.figureHandle,
     }) : NO_ANSWER;
     const actions = h('div', { class: 'ws-actions' });
@@ -213,7 +213,7 @@ export class StepView {
     const wrongBefore = Math.max(0, s.attempts - (s.correct ? 1 : 0));
     const payload = Object.assign({}, answer);
     delete payload.form;
-    const res = parseJson(p.core.wsCheck(p.text, p.rec.seed, i, JSON.stringify(payload), wrongBefore));
+    const res = parseJson(p.wsCore.wsCheck(p.text, p.rec.seed, i, JSON.stringify(payload), wrongBefore));
     if (!res.ok) { this.say([`This answer could not be checked: ${coreError(res)}`], 'bad'); return; }
     const v = readVerdict(res);
     // a saved `correct` (from storage or an imported file) is only trusted when the core agrees again

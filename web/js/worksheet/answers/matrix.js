@@ -9,18 +9,22 @@ import { createMatrixEditor } from '../../matrix-editor.js';
 
 // ---- 1. The input -------------------------------------------------------------------------------------
 // ctx: { step, saved, core, index (0-based step), check() }
-export function build(form, { step: st, saved, core, index, check }) {
-  const size = st.size || 3;
+// space '3d': the 4x4 homogeneous matrix by default, or the 3x3 rotation matrix (size 3, no homogeneous row)
+export function build(form, { step: st, saved, core, index, check, space = '2d' }) {
+  const is3d = space === '3d';
+  const size = st.size || (is3d ? 4 : 3);
   const accept = Array.isArray(st.accept) && st.accept.length ? st.accept : [st.kind === 'expression' ? 'expression' : 'matrix'];
   const forms = accept.filter((f) => f === 'matrix' || f === 'expression');
   let formNow = saved.form && forms.includes(saved.form) ? saved.form : forms[0];
   const matrixBox = h('div', { class: 'ws-matrix-answer' });
   const exprId = `ws-expr-${index}`;
   const exprInput = h('input', { type: 'text', id: exprId, class: 'ws-expr-input', autocomplete: 'off', spellcheck: 'false',
-    placeholder: 'e.g. T(1,2) R(30)' });
+    placeholder: is3d ? 'e.g. T(1,2,3) Rz(30)' : 'e.g. T(1,2) R(30)' });
   const exprBox = h('div', { class: 'ws-expr-answer' },
     h('label', { for: exprId, text: 'Your answer as a transform expression' }), exprInput,
-    h('p', { class: 'ws-help', text: 'Write primitives such as T(tx,ty), R(degrees), S(sx,sy), H(shx,shy); the rightmost is applied first.' }));
+    h('p', { class: 'ws-help', text: is3d
+      ? 'Write primitives such as T(tx,ty,tz), Rx(degrees), Ry(degrees), Rz(degrees), S(sx,sy,sz); the rightmost is applied first.'
+      : 'Write primitives such as T(tx,ty), R(degrees), S(sx,sy), H(shx,shy); the rightmost is applied first.' }));
   const show = () => { matrixBox.hidden = formNow !== 'matrix'; exprBox.hidden = formNow !== 'expression'; };
   if (forms.length > 1) {
     const group = h('fieldset', { class: 'ws-forms' }, h('legend', { text: 'Answer with' }));
@@ -35,7 +39,8 @@ export function build(form, { step: st, saved, core, index, check }) {
   form.append(matrixBox, exprBox);
   let editor = null;
   if (forms.includes('matrix')) {
-    editor = createMatrixEditor(matrixBox, { core, name: 'Answer', title: 'Your matrix', size, showExpression: false });
+    editor = createMatrixEditor(matrixBox, { core, name: 'Answer', title: is3d && size === 3 ? 'Your rotation matrix (3×3)' : is3d ? 'Your matrix (4×4)' : 'Your matrix',
+      size, showExpression: false, homogeneousRow: !(is3d && size === 3) });
     const cells = Array.isArray(saved.cells) ? saved.cells : null;
     for (let r = 0; r < size; r++) {
       for (let c = 0; c < size; c++) {

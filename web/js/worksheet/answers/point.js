@@ -1,13 +1,14 @@
 // point.js — the answer of a "point" step: the image point's coordinates (x′, y′, and w′ when the
-// step is homogeneous), one text field each.
+// step is homogeneous; in a 3D sheet x′, y′, z′ and w′ when homogeneous), one text field each.
 //
 // Section index
 //   1. build(form, ctx) -> { collect, empty }
 import { h } from '../dom.js';
 
 // ---- 1. The input -------------------------------------------------------------------------------------
-export function build(form, { step: st, saved, index }) {
-  const names = st.homogeneous ? ['x′', 'y′', 'w′'] : ['x′', 'y′'];
+export function build(form, { step: st, saved, index, space = '2d', check }) {
+  const axes = space === '3d' ? ['x′', 'y′', 'z′'] : ['x′', 'y′'];
+  const names = st.homogeneous ? [...axes, 'w′'] : axes;
   const inputs = [];
   const row = h('div', { class: 'ws-point' }, h('span', { class: 'ws-paren', 'aria-hidden': 'true', text: '(' }));
   names.forEach((n, k) => {
@@ -19,6 +20,15 @@ export function build(form, { step: st, saved, index }) {
     row.append(h('span', { class: 'ws-point-cell' }, h('label', { for: id, text: n }), input));
   });
   row.append(h('span', { class: 'ws-paren', 'aria-hidden': 'true', text: ')' }));
+  // 3D: Enter moves to the next coordinate and checks in the last one (a 2D point keeps the form's Enter)
+  if (space === '3d' && check) {
+    row.addEventListener('keydown', (e) => {
+      const k = inputs.indexOf(e.target);
+      if (e.key !== 'Enter' || e.altKey || e.shiftKey || k < 0) return;
+      e.preventDefault();
+      if (e.ctrlKey || e.metaKey || k === inputs.length - 1) check(); else inputs[k + 1].focus();
+    });
+  }
   const from = Array.isArray(st.from) ? `(${st.from.join(', ')})` : 'the point';
   form.append(h('fieldset', { class: 'ws-point-set' }, h('legend', { text: `Where does ${from} go? Its image:` }), row));
   return {
