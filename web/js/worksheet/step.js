@@ -195,6 +195,7 @@ export class StepView {
     this.feedback.className = 'ws-feedback';
     delete this.feedback.dataset.status;
     delete this.feedback.dataset.rule;
+    delete this.feedback.dataset.mistake;
     this.feedback.replaceChildren();
     this.sayToken = (this.sayToken || 0) + 1;  // a fill still waiting for its frame is dropped
     notifyResize();
@@ -239,7 +240,7 @@ export class StepView {
       parts.onSolution = () => this.showSolution(true);
     }
     const { nodes, tone } = feedbackNodes(v, parts);
-    this.say(nodes, tone, { status: v.status, rule: v.refusal && v.refusal.rule });
+    this.say(nodes, tone, { status: v.status, rule: v.refusal && v.refusal.rule, mistake: v.diagnosis && v.diagnosis.id });
     this.staleOnEdit = !v.solved;
     if (v.solved) this.showSolved(res, replay);
     p.renderStepList();
@@ -327,11 +328,14 @@ export class StepView {
 
   // ---- 7. The live region ------------------------------------------------------------------------------------------
   // Clear first, fill on the next frame, so that the same text is announced again.
-  say(nodes, tone = '', { status = '', rule = '' } = {}) {
+  // data-status, data-rule (a refusal's rule) and data-mistake (the diagnosed mistake's id) say on the
+  // region what the core's verdict was, for styling and tests (never read from the message text)
+  say(nodes, tone = '', { status = '', rule = '', mistake = '' } = {}) {
     const fb = this.feedback;
     fb.className = `ws-feedback ${tone ? `ws-${tone}` : ''}`;
     if (status) fb.dataset.status = status; else delete fb.dataset.status;
     if (rule) fb.dataset.rule = rule; else delete fb.dataset.rule;
+    if (mistake) fb.dataset.mistake = String(mistake); else delete fb.dataset.mistake;
     fb.replaceChildren();
     const content = h('div', { class: 'ws-feedback-body' }, ...nodes);
     const token = this.sayToken = (this.sayToken || 0) + 1;
