@@ -9,8 +9,7 @@
 //       digits : decimals shown (trailing zeros trimmed, -0 shown as 0; integers exact).
 //   formatEntry(x, digits = 4)                           -> the string used for one entry (display.js)
 //   labelToMathML(label)                                 -> the inner MathML of a label (no <math>)
-//   pointToMathML([x, y], { label, digits })             -> '(x, y)' as <math> (any number of coordinates:
-//                                                           (x, y, z), (w, x, y, z))
+//   pointToMathML([x, y], { label, digits })             -> '(x, y)' as <math>
 //   escapeXml(text)                                      -> text safe inside markup
 // Every function returns a string for innerHTML; numbers are formatted by display.js (never NaN).
 import { formatEntry, matrixRows } from './display.js';
@@ -68,8 +67,8 @@ export function matrixToMathML(rows, { label = '', digits = 4, display = 'block'
   return `<math display="${display}"><mrow>${lhs}${matrix}</mrow></math>`;
 }
 
-// (x, y) — or (x, y, z), (w, x, y, z) — with an optional label, inline.
-export function pointToMathML(coords, { label = '', digits = 4 } = {}) {
+// (x, y) with an optional label, inline.
+export function pointToMathML([x, y], { label = '', digits = 4 } = {}) {
   const lhs = label ? `${labelToMathML(label)}<mo>=</mo>` : '';
-  return `<math display="inline"><mrow>${lhs}<mo>(</mo>${coords.map((x) => mn(x, digits)).join('<mo>,</mo>')}<mo>)</mo></mrow></math>`;
+  return `<math display="inline"><mrow>${lhs}<mo>(</mo>${mn(x, digits)}<mo>,</mo>${mn(y, digits)}<mo>)</mo></mrow></math>`;
 }

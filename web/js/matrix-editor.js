@@ -14,7 +14,6 @@
 //     showExpression: size === 3, // show the "set from an expression" input
 //     evalExpression: (text) => ({ ok, matrix, error, column }),  // default core.evalTransform (2D only)
 //     readonly: false,            // cells shown but not editable (still focusable, still labelled)
-//     homogeneousRow: true,       // the last row is shaded as the homogeneous row (false: a 3x3 rotation matrix)
 //     maxAbs: 1e12,               // a cell whose |value| is larger gets a "too large" message
 //     onChange(matrix, info) {},  // called ONLY with a fully valid matrix; info = { source: 'cell' |
 //                                 //   'expression' | 'set', expression: text or '' , cell: [r, c] }
@@ -107,7 +106,7 @@ export function createMatrixEditor(container, opts = {}) {
       input.setAttribute('aria-label', `${name}, row ${r + 1}, column ${c + 1}`);
       input.dataset.row = String(r);
       input.dataset.col = String(c);
-      if (r === size - 1 && opts.homogeneousRow !== false) input.classList.add('me-cell-w');   // the homogeneous row, shaded
+      if (r === size - 1) input.classList.add('me-cell-w');   // the homogeneous row, shaded
       grid.appendChild(input);
       cells.push(input);
     }

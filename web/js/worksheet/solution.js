@@ -5,12 +5,13 @@
 //   1. renderSolution(box, res)
 //   2. matrixInner(): a matrix's MathML without its <math> wrapper (to build equations)
 import { h, vh, renderSegments } from './dom.js';
-import { matrixToMathML, pointToMathML, escapeXml } from '../mathml.js';
+import { matrixToMathML, pointToMathML as point2ToMathML, escapeXml } from '../mathml.js';
 import { formatValue } from '../display.js';
 
 // ---- 1. The worked solution ----------------------------------------------------------------------------
 // The worked solution: answer matrix, explanation, each product entry by entry, the point computation.
-export function renderSolution(box, res) {
+// space '3d': a point has three coordinates (and w when homogeneous)
+export function renderSolution(box, res, { space = '2d' } = {}) {
   const ans = res.answer || {};
   if (ans.mathml || ans.matrix) {
     const p = h('div', { class: 'ws-sol-answer' });
@@ -18,7 +19,7 @@ export function renderSolution(box, res) {
     box.append(p);
   }
   if (ans.expression) box.append(h('p', {}, 'As an expression: ', h('code', { text: ans.expression })));
-  if (ans.point) box.append(h('p', {}, 'The image point: ', h('span', { class: 'ws-math', html: pointToMathML(ans.point, {}) })));
+  if (ans.point) box.append(h('p', {}, 'The image point: ', h('span', { class: 'ws-math', html: space === '3d' ? pointToMathML(ans.point, {}) : point2ToMathML(ans.point, {}) })));
   // the rotation answers of a 3D sheet (quaternion scalar first, Euler angles in the step's order, axis-angle)
   if (Array.isArray(ans.quaternion)) box.append(h('p', {}, 'The unit quaternion (w, x, y, z), scalar first: ', h('span', { class: 'ws-math', html: pointToMathML(ans.quaternion, { label: 'q' }) }), ' (or −q: the same rotation)'));
   if (Array.isArray(ans.angles)) box.append(h('p', {}, `The angles (a, b, c) in degrees${ans.order ? `, order ${ans.order}` : ''}: `, h('span', { class: 'ws-math', html: pointToMathML(ans.angles, {}) })));
@@ -72,6 +73,14 @@ export function renderSolution(box, res) {
     fig.append(ol);
     box.append(fig);
   }
+}
+
+// A 3D sheet's tuple — (x, y, z), (x, y, z, w), (w, x, y, z) — inline, with an optional label (mathml.js
+// pointToMathML takes (x, y); this one stays out of the 2D figures' download).
+function pointToMathML(coords, { label = '' } = {}) {
+  const mn = (x) => { const s = formatValue(x); return s.startsWith('-') ? `<mrow><mo form="prefix">−</mo><mn>${escapeXml(s.slice(1))}</mn></mrow>` : `<mn>${escapeXml(s)}</mn>`; };
+  const lhs = label ? `<mi>${escapeXml(label)}</mi><mo>=</mo>` : '';
+  return `<math display="inline"><mrow>${lhs}<mo>(</mo>${coords.map(mn).join('<mo>,</mo>')}<mo>)</mo></mrow></math>`;
 }
 
 // ---- 2. Matrices inside equations -----------------------------------------------------------------------

@@ -320,7 +320,7 @@ export class StepView {
     box.replaceChildren(h('h3', { text: 'Worked solution', tabindex: '-1' }));
     if (!res.ok) { box.append(h('p', { text: `The solution is not available: ${coreError(res)}` })); return; }
     if (byRequest && !s.solution) { s.solution = true; this.p.save(); }
-    renderSolution(box, res);
+    renderSolution(box, res, { space: this.p.space });
     if (this.solutionButton) this.solutionButton.hidden = true;
     if (byRequest) box.firstChild.focus();
     notifyResize();

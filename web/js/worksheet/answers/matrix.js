@@ -40,7 +40,9 @@ export function build(form, { step: st, saved, core, index, check, space = '2d' 
   let editor = null;
   if (forms.includes('matrix')) {
     editor = createMatrixEditor(matrixBox, { core, name: 'Answer', title: is3d && size === 3 ? 'Your rotation matrix (3×3)' : is3d ? 'Your matrix (4×4)' : 'Your matrix',
-      size, showExpression: false, homogeneousRow: !(is3d && size === 3) });
+      size, showExpression: false });
+    // a 3D sheet's 3x3 rotation matrix has no homogeneous row: its last row is not shaded
+    if (is3d && size === 3) for (const c of editor.element.querySelectorAll('.me-cell-w')) c.classList.remove('me-cell-w');
     const cells = Array.isArray(saved.cells) ? saved.cells : null;
     for (let r = 0; r < size; r++) {
       for (let c = 0; c < size; c++) {
