@@ -79,7 +79,7 @@ function list(v, max, field) {
 }
 
 // A saved answer (the forms of answers/*.js: cells|expression, point, choice, maps, matrix; a 3D sheet's
-// quaternion, angles, axis + angle, rotation_vector, number). Throws Bad.
+// quaternion, euler, axis_angle, rotation_vector, number: lists of at most 4 cells). Throws Bad.
 function decodeAnswer(a, field) {
   const L = LIMITS;
   if (!isObj(a)) fail(ERR.BAD_FIELD, field, `${where(field)} must be an object`);
@@ -102,10 +102,8 @@ function decodeAnswer(a, field) {
         }
         return text(c, L.MAX_CELL_CHARS, `${f}.${j}`);
       });
-    } else if (k === 'quaternion' || k === 'angles' || k === 'axis' || k === 'rotation_vector') {
+    } else if (k === 'quaternion' || k === 'euler' || k === 'axis_angle' || k === 'rotation_vector' || k === 'number') {
       out[k] = list(v, 4, f).map((c, j) => text(c, L.MAX_CELL_CHARS, `${f}.${j}`));
-    } else if (k === 'angle' || k === 'number') {
-      out[k] = text(v, L.MAX_CELL_CHARS, f);
     } else if (k === 'choice') {
       out.choice = list(v, L.MAX_LIST, f).map((c, j) => text(c, L.MAX_CELL_CHARS, `${f}.${j}`));
     } else if (k === 'maps') {

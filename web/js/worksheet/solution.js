@@ -22,7 +22,8 @@ export function renderSolution(box, res, { space = '2d' } = {}) {
   if (ans.point) box.append(h('p', {}, 'The image point: ', h('span', { class: 'ws-math', html: space === '3d' ? pointToMathML(ans.point, {}) : point2ToMathML(ans.point, {}) })));
   // the rotation answers of a 3D sheet (quaternion scalar first, Euler angles in the step's order, axis-angle)
   if (Array.isArray(ans.quaternion)) box.append(h('p', {}, 'The unit quaternion (w, x, y, z), scalar first: ', h('span', { class: 'ws-math', html: pointToMathML(ans.quaternion, { label: 'q' }) }), ' (or −q: the same rotation)'));
-  if (Array.isArray(ans.angles)) box.append(h('p', {}, `The angles (a, b, c) in degrees${ans.order ? `, order ${ans.order}` : ''}: `, h('span', { class: 'ws-math', html: pointToMathML(ans.angles, {}) })));
+  if (Array.isArray(ans.euler)) box.append(h('p', {}, `The angles (a, b, c) in degrees${ans.order ? `, order ${ans.order}` : ''}: `, h('span', { class: 'ws-math', html: pointToMathML(ans.euler, {}) })));
+  if (Array.isArray(ans.second)) box.append(h('p', {}, 'Another triple of the same matrix: ', h('span', { class: 'ws-math', html: pointToMathML(ans.second, {}) })));
   if (Array.isArray(ans.axis)) box.append(h('p', {}, 'The axis: ', h('span', { class: 'ws-math', html: pointToMathML(ans.axis, { label: 'k' }) }), ans.angle !== undefined ? `, the angle: ${formatValue(ans.angle)}°` : ''));
   else if (typeof ans.angle === 'number') box.append(h('p', { text: `The angle: ${formatValue(ans.angle)}°` }));
   if (Array.isArray(ans.rotation_vector)) box.append(h('p', {}, 'The rotation vector θ k (degrees): ', h('span', { class: 'ws-math', html: pointToMathML(ans.rotation_vector, {}) })));

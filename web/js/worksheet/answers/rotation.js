@@ -1,10 +1,11 @@
 // rotation.js — the answers of the 3D rotation steps (fetched only for a 3D sheet, by space3d.js): a row of
 // labelled number cells per kind, sent to the core as
 //   quaternion       {"quaternion": [w, x, y, z]}          four cells w x y z — scalar first
-//   euler            {"angles": [a, b, c]}                 three angles in degrees, in the step's order
-//   axis_angle       {"axis": [x, y, z], "angle": a}       the axis (normalized by the core) and degrees
-//                    {"rotation_vector": [x, y, z]}        when the step asks for the rotation vector
-//   number           {"number": a}                         one number (an angle in degrees)
+//   euler            {"euler": [a, b, c]}                  three angles in degrees, in the step's order
+//   axis_angle       {"axis_angle": [x, y, z, angle]}      the axis (normalized by the core) and degrees
+//                    {"rotation_vector": [x, y, z]}        when the step asks for the rotation vector (its
+//                                                          "cells" are three)
+//   number           {"number": [a]}                       one number (an angle in degrees)
 // Every cell is a text field with its own accessible name ("w", "angle a about X, in degrees"); cells take
 // what the matrix cells take (1/2, sqrt(2)/2, cos(45)). Enter moves to the next cell; in the last cell, or
 // with Ctrl+Enter anywhere, it checks. The core marks wrong cells by index (wrong_cells / wrong_coords);
@@ -59,7 +60,7 @@ function cellRow(form, { index, legend, help, cells, saved, check, className }) 
   const mark = (v, res) => {
     clear();
     const list = v.solved ? [] : (Array.isArray(res.wrong_cells) ? res.wrong_cells : Array.isArray(res.wrong_coords) ? res.wrong_coords : []);
-    const wrong = list.map((c) => (Array.isArray(c) ? c[c.length - 1] : c)).filter((k) => Number.isInteger(k) && k >= 0 && k < inputs.length);
+    const wrong = list.map((c) => (Array.isArray(c) ? c[c.length - 1] : c && typeof c === 'object' ? c.col : c)).filter((k) => Number.isInteger(k) && k >= 0 && k < inputs.length);
     for (const k of wrong) { inputs[k].classList.add('ws-cell-wrong'); inputs[k].setAttribute('aria-invalid', 'true'); }
     return wrong.length ? `Wrong: ${wrong.map((k) => cells[k].name).join(', ')}.` : '';
   };
@@ -99,20 +100,21 @@ export const euler = {
     const cells = ['a', 'b', 'c'].map((n, k) => ({ label: known ? `${n} (about ${letters[k]})` : n,
       name: known ? `angle ${n} about ${letters[k]}, in degrees` : `angle ${n}, in degrees`, unit: '°' }));
     const r = cellRow(form, { index, check, cells, className: 'ws-euler',
-      saved: Array.isArray(saved.angles) ? saved.angles : [],
+      saved: Array.isArray(saved.euler) ? saved.euler : [],
       legend: `Your Euler angles in degrees, order ${eulerOrderText(order)}`,
       help: order === order.toUpperCase()
         ? 'Upper-case letters: intrinsic (each turn about the axes as they are after the turns before).'
         : 'Lower-case letters: extrinsic (each turn about the fixed world axes; the first letter is applied first).' });
     return {
-      collect: () => ({ angles: r.values() }),
-      empty: (a) => { const k = r.blank(a.angles); return k < 0 ? '' : emptyMessage(cells, k); },
+      collect: () => ({ euler: r.values() }),
+      empty: (a) => { const k = r.blank(a.euler); return k < 0 ? '' : emptyMessage(cells, k); },
       mark: r.mark, clear: r.clear, edited: r.edited,
     };
   },
 };
 
-const rotvecStep = (st) => st.rotation_vector === true || st.form === 'rotation_vector' || (st.answer_form === 'rotation_vector');
+// the core lists a step's cells: three for a rotation vector, four for axis + angle
+const rotvecStep = (st) => Array.isArray(st.cells) && st.cells.length === 3;
 
 export const axis_angle = {
   build(form, { step: st, saved, index, check }) {
@@ -130,15 +132,13 @@ export const axis_angle = {
     }
     const cells = [...['x', 'y', 'z'].map((n) => ({ label: `axis ${n}`, name: `axis ${n}` })),
       { label: 'angle θ', name: 'angle θ, in degrees', unit: '°' }];
-    const start = [...(Array.isArray(saved.axis) ? saved.axis : [undefined, undefined, undefined]).slice(0, 3)];
-    while (start.length < 3) start.push(undefined);
     const r = cellRow(form, { index, check, cells, className: 'ws-axis-angle',
-      saved: [...start, saved.angle],
+      saved: Array.isArray(saved.axis_angle) ? saved.axis_angle : [],
       legend: 'Your axis k (x, y, z) and angle θ in degrees',
       help: 'The axis need not be a unit vector: it is normalized for you. (k, θ) and (−k, −θ) are the same rotation; the turn is counter-clockwise seen from the tip of k (the right-hand rule).' });
     return {
-      collect: () => { const v = r.values(); return { axis: v.slice(0, 3), angle: v[3] }; },
-      empty: (a) => { const k = r.blank([...a.axis, a.angle]); return k < 0 ? '' : emptyMessage(cells, k); },
+      collect: () => ({ axis_angle: r.values() }),
+      empty: (a) => { const k = r.blank(a.axis_angle); return k < 0 ? '' : emptyMessage(cells, k); },
       mark: r.mark, clear: r.clear, edited: r.edited,
     };
   },
@@ -149,11 +149,11 @@ export const number = {
     const unit = st.unit === undefined ? 'degrees' : String(st.unit);
     const cells = [{ label: st.label || 'angle θ', name: unit ? `${st.label || 'angle θ'}, in ${unit}` : (st.label || 'the number'), unit: unit === 'degrees' ? '°' : '' }];
     const r = cellRow(form, { index, check, cells, className: 'ws-number',
-      saved: saved.number !== undefined ? [saved.number] : [],
+      saved: Array.isArray(saved.number) ? saved.number : [],
       legend: unit === 'degrees' ? 'Your answer, in degrees' : 'Your answer' });
     return {
-      collect: () => ({ number: r.values()[0] }),
-      empty: (a) => (a.number === '' ? 'Type the number first. This did not count as an attempt.' : ''),
+      collect: () => ({ number: r.values() }),
+      empty: (a) => (a.number[0] === '' ? 'Type the number first. This did not count as an attempt.' : ''),
       mark: r.mark, clear: r.clear, edited: r.edited,
     };
   },
