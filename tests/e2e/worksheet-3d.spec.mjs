@@ -211,10 +211,21 @@ labTest('hierarchy: the upper arm as a 4x4 matrix, the hand\'s chain (popped_ear
   lab.expectNoErrors();
 });
 
-labTest('a 3D step fits a phone: no sideways scroll at 390 px, the quaternion cells labelled', '#ws=quaternions&step=2&seed=1', async ({ page, lab }) => {
+labTest('a 3D step fits a phone: no sideways scroll at 390 px, the quaternion cells labelled, the typed quaternion kept over a reload', '#ws=quaternions&step=2&seed=1', async ({ page, lab }) => {
   await page.getByRole('heading', { name: /^Step 2 of 7/ }).waitFor({ timeout: 20000 });
   for (const n of QUAT) assert.equal(await page.getByRole('textbox', { name: n, exact: true }).count(), 1, `cell ${n}`);
   const over = await page.evaluate(() => document.scrollingElement.scrollWidth - window.innerWidth);
   assert.ok(over <= 0, `the page scrolls sideways by ${over} px`);
+  // what is typed is kept over a reload (the saved 3D answer is read back, not dropped as unknown)
+  await typeCells(page, QUAT, ['0.5', '0.5', '0.5', '0.5']);
+  await page.waitForFunction(() => {
+    const rec = JSON.parse(localStorage.getItem('transformlab.progress.quaternions') || 'null');
+    const a = rec && rec.steps && rec.steps['1'] && rec.steps['1'].answer;
+    return !!(a && Array.isArray(a.quaternion) && a.quaternion.length === 4);
+  }, null, { timeout: 5000 });
+  await page.reload();
+  await page.getByRole('heading', { name: /^Step 2 of 7/ }).waitFor({ timeout: 20000 });
+  for (const n of QUAT) assert.equal(await page.getByRole('textbox', { name: n, exact: true }).inputValue(), '0.5', `cell ${n} after a reload`);
+  assert.equal(await page.locator('.ws-notice-warn').filter({ hasText: /left out/ }).count(), 0, 'no saved answer was left out');
   lab.expectNoErrors();
 }, { viewport: { width: 390, height: 844 } });
