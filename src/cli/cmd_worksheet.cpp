@@ -4,7 +4,8 @@
 // Every file is schema-checked, then every variant 1..N is generated, every answer evaluated, the
 // reference answer run through the checker (it must pass) and each listed mistake (it must be
 // diagnosed as itself). A folder's index.json (the player's list of worksheets) must list exactly
-// the worksheets in that folder. Problems print as `file:line: message` on stderr; exit 2 if any.
+// the worksheets in that folder; a 3D sheet's entry says "space": "3d" and its "steps" (the list shows
+// a 3D sheet from its entry, without loading the 3D module). Problems print as `file:line: message` on stderr; exit 2 if any.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -42,8 +43,15 @@ void report(const std::string& file, int line, const std::string& msg, Counts& c
     ++c.problems;
 }
 
-// Validates one worksheet file; returns its id and title (empty when it did not load).
-std::pair<std::string, std::string> validate_file(const fs::path& p, int variants, bool quiet, Counts& c, json& summary) {
+// What index.json is checked against: a loaded sheet's id, title, space and number of steps.
+struct Listed {
+    std::string id, title;
+    bool space3d = false;
+    std::size_t steps = 0;
+};
+
+// Validates one worksheet file; returns its id, title, space and steps (empty id when it did not load).
+Listed validate_file(const fs::path& p, int variants, bool quiet, Counts& c, json& summary) {
     std::string text, file = p.generic_string();
     ++c.files;
     std::string why;
@@ -65,13 +73,16 @@ std::pair<std::string, std::string> validate_file(const fs::path& p, int variant
     }
     summary["files"].push_back(entry);
     if (!l.ok()) return {};
-    return {l.ws.id, l.ws.title};
+    // the sheet's own top-level "space" (the loader has checked it is "2d" or "3d")
+    json doc = json::parse(text, nullptr, false);
+    const bool s3 = doc.is_object() && doc.contains("space") && doc["space"] == "3d";
+    return {l.ws.id, l.ws.title, s3, l.ws.steps.size()};
 }
 
 // index.json: {"worksheets": [{"id": …, "file": "composition.json", "title": …}, …]} must list exactly
-// the worksheets of its folder, with matching ids and titles.
-void validate_index(const fs::path& index, const std::map<std::string, std::pair<std::string, std::string>>& found,
-                    Counts& c) {
+// the worksheets of its folder, with matching ids and titles; "space" (when given, and always for a 3D
+// sheet) and "steps" (when given, and always for a 3D sheet) match the sheet.
+void validate_index(const fs::path& index, const std::map<std::string, Listed>& found, Counts& c) {
     std::string text, file = index.generic_string();
     std::string why;
     if (!read_file(index, text, why)) { report(file, 1, why, c); return; }
@@ -93,9 +104,18 @@ void validate_index(const fs::path& index, const std::map<std::string, std::pair
         listed.insert(f);
         auto it = found.find(f);
         if (it == found.end()) { report(file, line, "lists \"" + f + "\", which is not a valid worksheet in this folder", c); continue; }
-        if (it->second.first != id) report(file, line, "\"" + f + "\" has id \"" + it->second.first + "\", not \"" + id + "\"", c);
-        if (e.contains("title") && e["title"].is_string() && e["title"].get<std::string>() != it->second.second)
-            report(file, line, "the title of \"" + f + "\" is \"" + it->second.second + "\"", c);
+        const Listed& ws = it->second;
+        if (ws.id != id) report(file, line, "\"" + f + "\" has id \"" + ws.id + "\", not \"" + id + "\"", c);
+        if (e.contains("title") && e["title"].is_string() && e["title"].get<std::string>() != ws.title)
+            report(file, line, "the title of \"" + f + "\" is \"" + ws.title + "\"", c);
+        const std::string space = ws.space3d ? "3d" : "2d";
+        if (e.contains("space") ? !(e["space"].is_string() && e["space"].get<std::string>() == space) : ws.space3d)
+            report(file, line, "\"" + f + "\" is a " + space + " worksheet: its entry needs \"space\": \"" + space +
+                                   "\" (the list reads it there to know which module checks it)", c);
+        const bool steps_ok = e.contains("steps") && e["steps"].is_number_unsigned() && e["steps"].get<std::size_t>() == ws.steps;
+        if ((e.contains("steps") || ws.space3d) && !steps_ok)
+            report(file, line, "\"" + f + "\" has " + std::to_string(ws.steps) + " steps: its entry needs \"steps\": " +
+                                   std::to_string(ws.steps), c);
     }
     for (const auto& kv : found)
         if (!listed.count(kv.first)) report(file, 1, "does not list \"" + kv.first + "\"", c);
@@ -124,12 +144,12 @@ void tl::cli::register_worksheet_commands(CLI::App& app) {
                 for (const auto& e : fs::directory_iterator(path, ec))
                     if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
                 std::sort(files.begin(), files.end());
-                std::map<std::string, std::pair<std::string, std::string>> found;
+                std::map<std::string, Listed> found;
                 fs::path index;
                 for (const auto& f : files) {
                     if (f.filename() == "index.json") { index = f; continue; }
-                    auto idt = validate_file(f, variants, quiet || json_out, c, summary);
-                    if (!idt.first.empty()) found[f.filename().string()] = idt;
+                    Listed ws = validate_file(f, variants, quiet || json_out, c, summary);
+                    if (!ws.id.empty()) found[f.filename().string()] = ws;
                 }
                 if (files.empty() || (files.size() == 1 && !index.empty()))
                     report(path.generic_string(), 1, "no worksheet (*.json) in this folder", c);

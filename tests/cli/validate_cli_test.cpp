@@ -97,6 +97,36 @@ TEST(ValidateCli, MissingPathAndIndexMismatch) {
     fs::remove_all(dir);
 }
 
+// The list shows a 3D sheet from its index.json entry (without the 3D module): the entry must say
+// "space": "3d" and the sheet's number of steps; a 2D entry's "steps", when given, must be right too.
+TEST(ValidateCli, IndexEntriesSayTheSpaceAndStepsOfTheirSheet) {
+    fs::path dir = fs::temp_directory_path() / ("tl_validate_space_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    fs::copy_file(kSrc + "/worksheets/composition.json", dir / "composition.json", fs::copy_options::overwrite_existing);
+    std::ofstream(dir / "turns.json")
+        << "{\n  \"id\": \"turns\",\n  \"space\": \"3d\",\n  \"title\": \"Turns\",\n  \"section\": \"test\",\n"
+           "  \"steps\": [\n    {\n      \"kind\": \"choice\",\n      \"title\": \"Which\",\n      \"prompt\": \"Pick a.\",\n"
+           "      \"options\": [{\"id\": \"a\", \"label\": \"a\"}, {\"id\": \"b\", \"label\": \"b\"}],\n"
+           "      \"answer\": {\"correct\": [\"a\"]}\n    }\n  ]\n}\n";
+    const auto index = [&](const std::string& turns, const std::string& comp) {
+        std::ofstream(dir / "index.json") << "{\"worksheets\": [\n  {\"id\": \"composition\", \"file\": \"composition.json\"" << comp
+                                          << "},\n  {\"id\": \"turns\", \"file\": \"turns.json\"" << turns << "}\n]}\n";
+        return run_cli({"validate", "--variants", "1", dir.string()});
+    };
+    auto good = index(", \"space\": \"3d\", \"steps\": 1", ", \"steps\": 8");
+    EXPECT_EQ(good.code, 0) << good.err;
+    auto bare = index("", "");   // the 3D entry says neither
+    EXPECT_EQ(bare.code, 2);
+    EXPECT_NE(bare.err.find("index.json:3: \"turns.json\" is a 3d worksheet: its entry needs \"space\": \"3d\""), std::string::npos) << bare.err;
+    EXPECT_NE(bare.err.find("index.json:3: \"turns.json\" has 1 steps: its entry needs \"steps\": 1"), std::string::npos) << bare.err;
+    auto wrong = index(", \"space\": \"2d\", \"steps\": 1", ", \"space\": \"3d\", \"steps\": 7");   // both wrong
+    EXPECT_EQ(wrong.code, 2);
+    EXPECT_NE(wrong.err.find("\"turns.json\" is a 3d worksheet"), std::string::npos) << wrong.err;
+    EXPECT_NE(wrong.err.find("index.json:2: \"composition.json\" is a 2d worksheet: its entry needs \"space\": \"2d\""), std::string::npos) << wrong.err;
+    EXPECT_NE(wrong.err.find("index.json:2: \"composition.json\" has 8 steps: its entry needs \"steps\": 8"), std::string::npos) << wrong.err;
+    fs::remove_all(dir);
+}
+
 // A worksheet holding a 30,000-term chain (in an answer, a parameter's expression and a prompt's {{=…}}):
 // exit 2 with file:line and the limit's message, never a crash.
 TEST(ValidateCli, HugeExpressionChainsAreRefusedCleanly) {
