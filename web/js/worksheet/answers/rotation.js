@@ -59,9 +59,12 @@ function cellRow(form, { index, legend, help, cells, saved, check, className }) 
   const clear = () => { for (const x of inputs) { x.classList.remove('ws-cell-wrong'); x.removeAttribute('aria-invalid'); } };
   const mark = (v, res) => {
     clear();
-    const list = v.solved ? [] : (Array.isArray(res.wrong_cells) ? res.wrong_cells : Array.isArray(res.wrong_coords) ? res.wrong_coords : []);
+    // an unreadable cell (input_error: cell_errors {row, col, message}) or a wrong one (wrong_cells / wrong_coords)
+    const list = v.solved ? [] : v.status === 'input_error' ? v.cellErrors
+      : (Array.isArray(res.wrong_cells) ? res.wrong_cells : Array.isArray(res.wrong_coords) ? res.wrong_coords : []);
     const wrong = list.map((c) => (Array.isArray(c) ? c[c.length - 1] : c && typeof c === 'object' ? c.col : c)).filter((k) => Number.isInteger(k) && k >= 0 && k < inputs.length);
     for (const k of wrong) { inputs[k].classList.add('ws-cell-wrong'); inputs[k].setAttribute('aria-invalid', 'true'); }
+    if (v.status === 'input_error') return '';
     return wrong.length ? `Wrong: ${wrong.map((k) => cells[k].name).join(', ')}.` : '';
   };
   const edited = (target) => {
