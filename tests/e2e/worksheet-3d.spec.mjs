@@ -135,6 +135,13 @@ labTest('euler-angles: at gimbal lock another triple of the same matrix is accep
 labTest('quaternions: w typed last is named, q·p right, −(q·p) accepted, p·q named; angle, axis-angle, q v q*, slerp', '#ws=quaternions&step=1&seed=1', async ({ page, lab }) => {
   await page.getByRole('heading', { name: /^Step 1 of 7/ }).waitFor({ timeout: 20000 });
   assert.match(await page.locator('.ws-quat').locator('xpath=..').locator('legend').textContent(), /scalar first/);
+  // an unreadable cell is named and marked, and does not count
+  await typeCells(page, QUAT, ['1+', '0', '0', '0']);
+  await checkButton(page);
+  await page.waitForFunction(() => document.getElementById('ws-feedback').dataset.status === 'input_error', null, { timeout: 8000 });
+  await waitText(feedback(page), /did not count/);
+  assert.equal(await page.getByRole('textbox', { name: 'w', exact: true }).getAttribute('aria-invalid'), 'true', 'the unreadable cell is marked');
+  assert.equal(await page.getByRole('textbox', { name: 'x', exact: true }).getAttribute('aria-invalid'), null);
   const h = Math.SQRT1_2;   // 90° about (1,1,0)/√2: (cos 45°, sin 45°/√2, sin 45°/√2, 0)
   await typeCells(page, QUAT, [0.5, 0.5, 0, h].map(fmt));   // the scalar last (the lecture's (z, s))
   await checkButton(page);
