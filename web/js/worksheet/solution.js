@@ -31,6 +31,21 @@ export function renderSolution(box, res, { space = '2d' } = {}) {
   if (ans.choice) box.append(h('p', { text: `The right answer${ans.choice.length > 1 ? 's' : ''}: ${(ans.labels || ans.choice).join(', ')}` }));
   if (ans.maps) { const ul = h('ul'); ans.maps.forEach((m) => ul.append(h('li', {}, h('code', { text: typeof m === 'string' ? m : JSON.stringify(m) })))); box.append(ul); }
   if (res.summary) box.append(h('p', { text: res.summary }));
+  // a 3D step: the formula lines (the Euler composition and extraction, θ from the trace), the Hamilton
+  // product term by term, the slerp's dot product and sign flip
+  if (Array.isArray(res.formula) && res.formula.length) {
+    const ol = h('ol', { class: 'ws-equations' });
+    for (const f of res.formula) ol.append(h('li', {}, h('code', { text: String(f) })));
+    box.append(ol);
+  }
+  for (const qp of Array.isArray(res.quaternion_products) ? res.quaternion_products : []) {
+    const ul = h('ul', { class: 'ws-equations' });
+    for (const t of qp.terms || []) ul.append(h('li', {}, h('code', { text: `${t.component}: ${t.text}` })));
+    box.append(h('p', { text: `${qp.left_label} · ${qp.right_label} (the right one turns first), component by component:` }), ul);
+  }
+  if (res.slerp && typeof res.slerp.dot === 'number') {
+    box.append(h('p', { text: `a · b = ${formatValue(res.slerp.dot)}${res.slerp.flipped ? ' < 0: b is replaced by −b (the shorter arc)' : ' ≥ 0: the shorter arc goes from a to b'}.` }));
+  }
   if (res.text && res.text.length) box.append(renderSegments(h('p', { class: 'ws-sol-text' }), res.text));
   if (Array.isArray(res.equations) && res.equations.length) {
     box.append(h('p', { text: 'Each point pair gives two equations in the unknown entries a … f (or a … h):' }));

@@ -8,8 +8,8 @@
 //   number           {"number": [a]}                       one number (an angle in degrees)
 // Every cell is a text field with its own accessible name ("w", "angle a about X, in degrees"); cells take
 // what the matrix cells take (1/2, sqrt(2)/2, cos(45)). Enter moves to the next cell; in the last cell, or
-// with Ctrl+Enter anywhere, it checks. The core marks wrong cells by index (wrong_cells / wrong_coords);
-// those get aria-invalid until edited.
+// with Ctrl+Enter anywhere, it checks. The core names wrong cells by index (wrong_values) and unreadable
+// ones (cell_errors); those get aria-invalid until edited. (The core also reads {"values": [...]}.)
 //
 // Section index
 //   1. The Euler order in words
@@ -61,7 +61,7 @@ function cellRow(form, { index, legend, help, cells, saved, check, className }) 
     clear();
     // an unreadable cell (input_error: cell_errors {row, col, message}) or a wrong one (wrong_cells / wrong_coords)
     const list = v.solved ? [] : v.status === 'input_error' ? v.cellErrors
-      : (Array.isArray(res.wrong_cells) ? res.wrong_cells : Array.isArray(res.wrong_coords) ? res.wrong_coords : []);
+      : [res.wrong_values, res.wrong_cells, res.wrong_coords].find(Array.isArray) || [];
     const wrong = list.map((c) => (Array.isArray(c) ? c[c.length - 1] : c && typeof c === 'object' ? c.col : c)).filter((k) => Number.isInteger(k) && k >= 0 && k < inputs.length);
     for (const k of wrong) { inputs[k].classList.add('ws-cell-wrong'); inputs[k].setAttribute('aria-invalid', 'true'); }
     if (v.status === 'input_error') return '';
