@@ -103,8 +103,8 @@ TEST(ValidateCli, IndexEntriesSayTheSpaceAndStepsOfTheirSheet) {
     fs::path dir = fs::temp_directory_path() / ("tl_validate_space_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     fs::copy_file(kSrc + "/worksheets/composition.json", dir / "composition.json", fs::copy_options::overwrite_existing);
-    std::ofstream(dir / "turns.json")
-        << "{\n  \"id\": \"turns\",\n  \"space\": \"3d\",\n  \"title\": \"Turns\",\n  \"section\": \"test\",\n"
+    const std::string turns_sheet =
+        "{\n  \"id\": \"turns\",\n  \"space\": \"3d\",\n  \"title\": \"Turns\",\n  \"section\": \"test\",\n"
            "  \"steps\": [\n    {\n      \"kind\": \"choice\",\n      \"title\": \"Which\",\n      \"prompt\": \"Pick a.\",\n"
            "      \"options\": [{\"id\": \"a\", \"label\": \"a\"}, {\"id\": \"b\", \"label\": \"b\"}],\n"
            "      \"answer\": {\"correct\": [\"a\"]}\n    }\n  ]\n}\n";
@@ -113,17 +113,29 @@ TEST(ValidateCli, IndexEntriesSayTheSpaceAndStepsOfTheirSheet) {
                                           << "},\n  {\"id\": \"turns\", \"file\": \"turns.json\"" << turns << "}\n]}\n";
         return run_cli({"validate", "--variants", "1", dir.string()});
     };
+    // a 2D entry: "space" and "steps" are optional, and checked when given (needs no 3D engine)
+    const auto index2d = [&](const std::string& comp) {
+        std::ofstream(dir / "index.json") << "{\"worksheets\": [\n  {\"id\": \"composition\", \"file\": \"composition.json\"" << comp << "}\n]}\n";
+        return run_cli({"validate", "--variants", "1", dir.string()});
+    };
+    auto plain = index2d(", \"space\": \"2d\", \"steps\": 8");
+    EXPECT_EQ(plain.code, 0) << plain.err;
+    auto stale = index2d(", \"space\": \"3d\", \"steps\": 7");
+    EXPECT_EQ(stale.code, 2);
+    EXPECT_NE(stale.err.find("index.json:2: \"composition.json\" is a 2d worksheet: its entry needs \"space\": \"2d\""), std::string::npos) << stale.err;
+    EXPECT_NE(stale.err.find("index.json:2: \"composition.json\" has 8 steps: its entry needs \"steps\": 8"), std::string::npos) << stale.err;
+    // a 3D entry must say both (the CLI installs the 3D engine, so the 3D sheet loads)
+    std::ofstream(dir / "turns.json") << turns_sheet;
     auto good = index(", \"space\": \"3d\", \"steps\": 1", ", \"steps\": 8");
     EXPECT_EQ(good.code, 0) << good.err;
     auto bare = index("", "");   // the 3D entry says neither
     EXPECT_EQ(bare.code, 2);
     EXPECT_NE(bare.err.find("index.json:3: \"turns.json\" is a 3d worksheet: its entry needs \"space\": \"3d\""), std::string::npos) << bare.err;
     EXPECT_NE(bare.err.find("index.json:3: \"turns.json\" has 1 steps: its entry needs \"steps\": 1"), std::string::npos) << bare.err;
-    auto wrong = index(", \"space\": \"2d\", \"steps\": 1", ", \"space\": \"3d\", \"steps\": 7");   // both wrong
+    auto wrong = index(", \"space\": \"2d\", \"steps\": 2", ", \"steps\": 8");
     EXPECT_EQ(wrong.code, 2);
-    EXPECT_NE(wrong.err.find("\"turns.json\" is a 3d worksheet"), std::string::npos) << wrong.err;
-    EXPECT_NE(wrong.err.find("index.json:2: \"composition.json\" is a 2d worksheet: its entry needs \"space\": \"2d\""), std::string::npos) << wrong.err;
-    EXPECT_NE(wrong.err.find("index.json:2: \"composition.json\" has 8 steps: its entry needs \"steps\": 8"), std::string::npos) << wrong.err;
+    EXPECT_NE(wrong.err.find("index.json:3: \"turns.json\" is a 3d worksheet"), std::string::npos) << wrong.err;
+    EXPECT_NE(wrong.err.find("index.json:3: \"turns.json\" has 1 steps"), std::string::npos) << wrong.err;
     fs::remove_all(dir);
 }
 
