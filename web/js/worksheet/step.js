@@ -82,9 +82,9 @@ export class StepView {
 
     // the answer form
     const form = h('form', { class: 'ws-answer', 'aria-label': `Your answer to step ${i + 1}`, novalidate: true });
-    const kind = ANSWERS[st.kind];
+    const kind = (p.answers && p.answers[st.kind]) || ANSWERS[st.kind];
     this.answer = kind ? kind.build(form, {
-      step: st, saved: s.answer || {}, core: p.core, index: i,
+      step: st, saved: s.answer || {}, core: p.core, index: i, space: p.space,
       check: () => this.check(), scheduleSave: () => p.scheduleSave(), figure: () => this.figureHandle,
     }) : NO_ANSWER;
     const actions = h('div', { class: 'ws-actions' });
@@ -195,6 +195,7 @@ export class StepView {
     this.feedback.className = 'ws-feedback';
     delete this.feedback.dataset.status;
     delete this.feedback.dataset.rule;
+    delete this.feedback.dataset.mistake;
     this.feedback.replaceChildren();
     this.sayToken = (this.sayToken || 0) + 1;  // a fill still waiting for its frame is dropped
     notifyResize();
@@ -213,7 +214,7 @@ export class StepView {
     const wrongBefore = Math.max(0, s.attempts - (s.correct ? 1 : 0));
     const payload = Object.assign({}, answer);
     delete payload.form;
-    const res = parseJson(p.core.wsCheck(p.text, p.rec.seed, i, JSON.stringify(payload), wrongBefore));
+    const res = parseJson(p.wsCore.wsCheck(p.text, p.rec.seed, i, JSON.stringify(payload), wrongBefore));
     if (!res.ok) { this.say([`This answer could not be checked: ${coreError(res)}`], 'bad'); return; }
     const v = readVerdict(res);
     // a saved `correct` (from storage or an imported file) is only trusted when the core agrees again
@@ -239,7 +240,7 @@ export class StepView {
       parts.onSolution = () => this.showSolution(true);
     }
     const { nodes, tone } = feedbackNodes(v, parts);
-    this.say(nodes, tone, { status: v.status, rule: v.refusal && v.refusal.rule });
+    this.say(nodes, tone, { status: v.status, rule: v.refusal && v.refusal.rule, mistake: v.diagnosis && v.diagnosis.id });
     this.staleOnEdit = !v.solved;
     if (v.solved) this.showSolved(res, replay);
     p.renderStepList();
@@ -319,7 +320,7 @@ export class StepView {
     box.replaceChildren(h('h3', { text: 'Worked solution', tabindex: '-1' }));
     if (!res.ok) { box.append(h('p', { text: `The solution is not available: ${coreError(res)}` })); return; }
     if (byRequest && !s.solution) { s.solution = true; this.p.save(); }
-    renderSolution(box, res);
+    renderSolution(box, res, { space: this.p.space });
     if (this.solutionButton) this.solutionButton.hidden = true;
     if (byRequest) box.firstChild.focus();
     notifyResize();
@@ -327,11 +328,14 @@ export class StepView {
 
   // ---- 7. The live region ------------------------------------------------------------------------------------------
   // Clear first, fill on the next frame, so that the same text is announced again.
-  say(nodes, tone = '', { status = '', rule = '' } = {}) {
+  // data-status, data-rule (a refusal's rule) and data-mistake (the diagnosed mistake's id) say on the
+  // region what the core's verdict was, for styling and tests (never read from the message text)
+  say(nodes, tone = '', { status = '', rule = '', mistake = '' } = {}) {
     const fb = this.feedback;
     fb.className = `ws-feedback ${tone ? `ws-${tone}` : ''}`;
     if (status) fb.dataset.status = status; else delete fb.dataset.status;
     if (rule) fb.dataset.rule = rule; else delete fb.dataset.rule;
+    if (mistake) fb.dataset.mistake = String(mistake); else delete fb.dataset.mistake;
     fb.replaceChildren();
     const content = h('div', { class: 'ws-feedback-body' }, ...nodes);
     const token = this.sayToken = (this.sayToken || 0) + 1;
