@@ -1,5 +1,5 @@
 // size-budget.spec.mjs — the download budget: the wasm module plus every JS module the 2D figures
-// (compose, invert, classify) load stays under 320 KiB gzipped (zlib level 9, as tools/bench-site.mjs
+// (compose, invert, classify) load stays under 326 KiB gzipped (zlib level 9, as tools/bench-site.mjs
 // measures it). The files are the ones Chromium actually fetched for each figure (resource timing),
 // so a new import anywhere in their module graph counts. The IFS labs' and the 3D figures' totals are
 // printed beside it. The 3D module (transformlab3d.wasm, its loader wasm3d.js and the Plot3D wrapper) is
@@ -16,7 +16,11 @@ import { labTest, SITE } from './harness.mjs';
 // back to 311 KiB. The budget catches growth nobody decided on: raise it only with the reason here.
 // 320.1 KiB after the chain editor, the decompositions figure and five new figures' deep-link parameters;
 // fetching core-recovery.js only when a trap happens brought it to 318.3 KiB.
-const BUDGET = 320 * 1024;
+// 324.4 KiB after the 3D half: the 2D module still parses every 3D expression (to name it: "Rz(30) is a 3D
+// transform", a 2D/3D mix with both parts) and reads a 3D sheet's schema before handing it to the 3D module;
+// the 3D evaluation, rotations, renderer and worksheet engine are in transformlab3d.wasm, fetched only by 3D
+// views. Raised to 326 KiB for that; winning it back (the 3D schema and names out of the 2D module) is open.
+const BUDGET = 326 * 1024;
 // Parts of those figures fetched only when asked for (a third factor, the decompositions panel, a
 // singular M, the recovery after a trap in the core): none of them is in the figures' first download.
 const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js', 'core-recovery.js'];
@@ -48,7 +52,7 @@ function gzipTotal(files) {
 }
 const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
 
-labTest('the wasm + JS of the 2D figures stays under 320 KiB gzipped', '', async ({ lab }) => {
+labTest('the wasm + JS of the 2D figures stays under 326 KiB gzipped', '', async ({ lab }) => {
   const figures = new Set();
   for (const fig of ['compose', 'invert', 'classify']) (await loadedFiles(lab, `#fig=${fig}`)).forEach((f) => figures.add(f));
   const files = [...figures];

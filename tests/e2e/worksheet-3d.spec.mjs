@@ -47,11 +47,11 @@ const gotoStep = async (page, re) => {
   await page.locator('#ws-step-title').filter({ hasText: re }).waitFor({ timeout: 15000 });
 };
 const checkButton = (page) => press(page, 'button', 'Check');
-const fetched = (lab) => { const urls = []; lab.page.on('request', (r) => urls.push(r.url())); return urls; };
+// Every file this page has fetched since it loaded (resource timing: also what came before the test body ran).
+const fetchedNow = (page) => page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
 
 // ---- the 3D module is fetched only for a 3D sheet -------------------------------------------------------
 labTest('a 2D sheet and the list fetch neither the 3D module nor the rotation answers; the list shows the 3D sheets', '#ws=index', async ({ page, lab }) => {
-  const urls = fetched(lab);
   const list = page.locator('.ws-index');
   await waitText(list, /Quaternions/);
   for (const title of ['Euler angles', 'Quaternions', 'Hierarchical transforms: the arm']) {
@@ -60,7 +60,7 @@ labTest('a 2D sheet and the list fetch neither the 3D module nor the rotation an
   assert.match(await list.textContent(), /Quaternions.*7 steps/s);
   await lab.gotoHash('#ws=composition&step=2&seed=1');
   await page.getByRole('heading', { name: /^Step 2 of/ }).waitFor();
-  const loaded3d = urls.filter((u) => /transformlab3d|wasm3d\.js|space3d\.js|answers\/rotation\.js/.test(u));
+  const loaded3d = (await fetchedNow(page)).filter((u) => /transformlab3d|wasm3d\.js|space3d\.js|answers\/rotation\.js/.test(u));
   assert.deepEqual(loaded3d, [], 'nothing 3D is fetched for the list or a 2D sheet');
   // the 2D step still has its 3x3 grid with the homogeneous row
   assert.equal(await page.getByLabel('Answer, row 3, column 3').count(), 1);
@@ -70,7 +70,6 @@ labTest('a 2D sheet and the list fetch neither the 3D module nor the rotation an
 
 // ---- euler-angles --------------------------------------------------------------------------------------------
 labTest('euler-angles: the 3D module checks the sheet; the 3x3 rotation matrix, the XYZ angles (radians named, then right, by keyboard only), the extrinsic order', '#ws=euler-angles&step=1&seed=1', async ({ page, lab }) => {
-  const urls = fetched(lab);
   await page.getByRole('heading', { name: /^Step 1 of 6/ }).waitFor({ timeout: 20000 });
   // step 1: Rx(30) Ry(45) Rz(60) as a 3x3 rotation matrix (no fourth row or column)
   assert.equal(await page.getByLabel('Answer, row 3, column 3').count(), 1);
@@ -81,7 +80,7 @@ labTest('euler-angles: the 3D module checks the sheet; the 3x3 rotation matrix, 
   await typeMatrix(page, cellsOf(prod(Rx(30), Ry(45), Rz(60)), 3));
   await page.keyboard.press('Control+Enter');
   await verdict(page, /Correct/);
-  assert.ok(urls.some((u) => /transformlab3d/.test(u)), 'the 3D module was fetched for the 3D sheet');
+  assert.ok((await fetchedNow(page)).some((u) => /transformlab3d/.test(u)), 'the 3D module was fetched for the 3D sheet');
 
   // step 2: the XYZ angles; the order is said in words
   await press(page, 'button', 'Next step →');

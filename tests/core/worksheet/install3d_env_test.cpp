@@ -1,4 +1,4 @@
-// install3d_env.cpp — the worksheet tests run with the 3D engine installed (as the CLI and the 3D wasm
+// install3d_env_test.cpp — the worksheet tests run with the 3D engine installed (as the CLI and the 3D wasm
 // module do): a GoogleTest global environment calls install_3d() before any test. model3d_test.cpp
 // uninstalls it for the tests of a program without it.
 #include <gtest/gtest.h>
