@@ -14,6 +14,7 @@
 #include "rotation/euler.hpp"
 #include "rotation/expmap.hpp"
 #include "rotation/quaternion.hpp"
+#include "viewing/viewing.hpp"
 
 #include <algorithm>
 #include <array>
@@ -222,6 +223,14 @@ const std::vector<NameInfo>& names() {
         {"Q", {4}, {3}, "Q(w, x, y, z)", "rotation by a quaternion, scalar first (3D)", {}},
         {"Euler", {4}, {3}, "Euler(XYZ, a, b, c)", "rotation by Euler angles (3D)", {false, true, true, true}},
         {"Rv", {3}, {3}, "Rv(rx, ry, rz)", "rotation by a rotation vector in degrees (3D)", {true, true, true}},
+        {"lookat", {9}, {3}, "lookat(ex, ey, ez, tx, ty, tz, ux, uy, uz)", "view matrix, as gluLookAt (3D)", {}},
+        {"ortho", {6}, {3}, "ortho(l, r, b, t, n, f)", "orthographic projection to NDC, as glOrtho (3D)", {}},
+        {"frustum", {6}, {3}, "frustum(l, r, b, t, n, f)", "perspective projection to NDC, as glFrustum (3D)", {}},
+        {"perspective", {4}, {3}, "perspective(fovy_deg, aspect, n, f)", "perspective projection, as gluPerspective (3D)",
+         {true}},
+        {"Po", {0}, {3}, "Po", "orthographic projection onto z = 0 (3D)", {}},
+        {"P", {1}, {3}, "P(d)", "perspective onto the plane z = d, eye at the origin (3D)", {}},
+        {"Pa", {1}, {3}, "Pa(d)", "perspective onto z = 0, eye at (0, 0, -d) (3D)", {}},
     };
     return n;
 }
@@ -236,8 +245,8 @@ int name_dim(const NameInfo& info, size_t count) {
         if (static_cast<size_t>(info.counts[k]) == count) return info.dims[k];
     return 0;
 }
-const char* kKnownTransforms = "T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I (2D); T, S, Rx, Ry, Rz, R, Q, Euler, Rv (3D); "
-                               "inv(...), [a b c; d e f; g h i], [4x4]";
+const char* kKnownTransforms = "T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I (2D); T, S, Rx, Ry, Rz, R, Q, Euler, Rv, lookat, "
+                               "ortho, frustum, perspective, Po, P, Pa (3D); inv(...), [a b c; d e f; g h i], [4x4]";
 const char* kKnownNumbers = "pi, sqrt, sin, cos, tan, asin, acos, atan, atan2, abs (angles in degrees; write 'rad' after radians, e.g. pi/4 rad)";
 
 int fn_arity(const std::string& f) {
@@ -896,7 +905,25 @@ bool call_node(const Expr& n, const std::vector<double>& a, Mat4& out, EvalError
         if (!order) return fail(Errc::Syntax, order.error());
         out = from_linear(euler_to_matrix(*order, {a[0], a[1], a[2]}));
     } else if (f == "Rv") out = from_linear(exp_map(Vec3(a[0], a[1], a[2])));
-    else out = identity4();
+    else if (f == "Po") out = viewing::rpi_ortho();
+    else if (f == "lookat" || f == "ortho" || f == "frustum" || f == "perspective" || f == "P" || f == "Pa") {
+        // The viewing matrices (viewing/viewing.hpp): a bad argument is named there; its column is found here.
+        int arg = -1;
+        Result<Mat4> r = f == "lookat"   ? viewing::look_at({a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}, &arg)
+                         : f == "ortho"   ? viewing::ortho(a[0], a[1], a[2], a[3], a[4], a[5], &arg)
+                         : f == "frustum" ? viewing::frustum(a[0], a[1], a[2], a[3], a[4], a[5], &arg)
+                         : f == "P"       ? viewing::rpi_perspective(a[0], &arg)
+                         : f == "Pa"      ? viewing::rpi_alternate(a[0], &arg)
+                                          : viewing::perspective(a[0], a[1], a[2], a[3], &arg);
+        if (!r) {
+            const int col = arg >= 0 && static_cast<size_t>(arg) < n.args.size() ? n.args[static_cast<size_t>(arg)].col : n.col;
+            err.msg = colmsg(col, r.error());
+            err.col = col;
+            err.code = r.code();
+            return false;
+        }
+        out = *r;
+    } else out = identity4();
     return true;
 }
 

@@ -12,6 +12,11 @@
 //              normalized) | R(deg, kx,ky,kz, px,py,pz) (about the axis through p) | Q(w,x,y,z) (a quaternion,
 //              scalar first, normalized) | Euler(ORDER, a,b,c) (ORDER: XYZ ... intrinsic, xyz ... extrinsic,
 //              as in SciPy) | Rv(rx,ry,rz) (a rotation vector in degrees: angle |r| about r)
+//            | viewing (src/core/viewing/viewing.hpp, OpenGL conventions: camera down -z, NDC z in [-1, 1]):
+//              lookat(ex,ey,ez, tx,ty,tz, ux,uy,uz) (gluLookAt) | ortho(l,r,b,t,n,f) (glOrtho)
+//              | frustum(l,r,b,t,n,f) (glFrustum) | perspective(fovy_deg, aspect, n, f) (gluPerspective,
+//              top = n tan(fovy/2)) | Po | P(d) | Pa(d) (RPI's orthographic, eye-at-origin z = d and eye-at-(0,0,-d)
+//              forms); a bad argument (l = r, n <= 0, up along the view, d = 0, ...) is an error at its column
 //   NAME, both := S(s) | I
 // Dimension: each name (with its argument count) and each matrix shape is 2D, 3D or either; a tree is
 // the dimension of its parts, "either" alone counting as 2D. Mixing 2D and 3D parts is a parse error
@@ -72,7 +77,7 @@ struct Span { int begin = 1, end = 1; };   // columns [begin, end) of a node in 
 // A transform: a named call T(3, 1), a matrix literal, inv(E), E^n, or a product of factors.
 struct Expr {
     enum Kind { Call, Inv, Product, Matrix, Power } kind = Call;
-    std::string name;                // Call: T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I, Rx, Ry, Rz, Q, Euler, Rv
+    std::string name;                // Call: T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I, Rx, Ry, Rz, Q, Euler, Rv, lookat, ...
     std::string tag;                 // Call Euler: its order as written ("XYZ", "zyx")
     std::vector<NumExpr> args;       // Call arguments, or Matrix entries row by row
     int rows = 0, cols = 0;          // Matrix shape (2x2, 2x3 or 3x3; 3x4 or 4x4)

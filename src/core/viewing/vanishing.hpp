@@ -25,8 +25,8 @@ struct VanishingPoint {
 // of sight of an orthographic view, or a singular PV: no image at all).
 Result<VanishingPoint> vanishing_point(Vec3 d, const Mat4& pv, const std::optional<Viewport>& vp = std::nullopt);
 
-// A line a x + b y + c = 0 with (a, b) of unit length, and one point on it (the nearest to the origin / the
-// viewport's lower-left corner) and its unit direction (-b, a), for drawing.
+// A line a x + b y + c = 0 with (a, b) of unit length, and one point on it (the nearest to the origin of its
+// coordinates: NDC (0, 0), or the window's pixel (0, 0)) and its unit direction (-b, a), for drawing.
 struct Line2 {
     double a = 0, b = 0, c = 0;
     Vec2 point{0.0};
