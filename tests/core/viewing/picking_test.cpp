@@ -176,7 +176,9 @@ TEST(ViewingPick, ClickingOnAProjectedSpherePicksIt) {
         // the wanted sphere, unless another one lies in front of it on that ray
         const double t_want = *intersect(*r, s.spheres[static_cast<size_t>(want)]);
         EXPECT_LE((*h)->t, t_want + 1e-12) << i;
-        if ((*h)->index != want) EXPECT_TRUE(intersect(*r, s.spheres[static_cast<size_t>((*h)->index)])) << i;
+        if ((*h)->index != want) {
+            EXPECT_TRUE(intersect(*r, s.spheres[static_cast<size_t>((*h)->index)])) << i;
+        }
     }
 }
 

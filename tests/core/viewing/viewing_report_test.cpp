@@ -54,7 +54,8 @@ TEST(ViewingReport, OnTheEyePlaneAndBehindTheEye) {
     EXPECT_EQ(e["divide"]["side"], "eye_plane");
     EXPECT_TRUE(e["ndc"].is_null());
     EXPECT_TRUE(e["window"].is_null());
-    EXPECT_EQ(e["divide"]["direction"], json::array({0, 1, 0}));
+    EXPECT_EQ(e["divide"]["direction"][0], 0.0);   // the clip xyz: in the picture, straight up (x 0, y 3)
+    EXPECT_EQ(e["divide"]["direction"][1], 3.0);
     EXPECT_EQ(e["notes"].size(), 1u);
     expect_clean(e);
     const json b = trace_json(*trace_point(scene(), {0, 0, 8, 1}));

@@ -46,7 +46,7 @@ Vec3 divide(const Mat4& m, Vec3 p) {
 }
 
 template <class T>
-void expect_bad(const Result<T>& r, Errc code, int want_arg, int got_arg, const char* what) {
+void expect_bad(const Result<T>& r, Errc code, int want_arg, const int& got_arg, const char* what) {
     EXPECT_FALSE(r.ok()) << what;
     EXPECT_EQ(r.code(), code) << what << ": " << r.error();
     EXPECT_EQ(got_arg, want_arg) << what << ": " << r.error();
