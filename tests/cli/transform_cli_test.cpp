@@ -76,7 +76,7 @@ TEST(TransformCli, EvalBadExpressionNamesColumn) {
     auto r = run_cli({"eval", "T(3 1)"});
     expect_bad(r, "column 5: expected ',' or ')' in the arguments of T(tx, ty)");
     EXPECT_NE(r.err.find("  T(3 1)\n      ^"), std::string::npos) << r.err;
-    expect_bad(run_cli({"eval", "P(1)"}), "unknown transform 'P'");
+    expect_bad(run_cli({"eval", "Z(1)"}), "unknown transform 'Z'");
     expect_bad(run_cli({"eval", "Q(1)"}), "Q (rotation by a quaternion, scalar first (3D)) takes 4 arguments");
     expect_bad(run_cli({"eval", "R(1,2)"}), "R(deg), R(deg, cx, cy), R(deg, kx, ky, kz)");
     expect_bad(run_cli({"eval", "T(1/0, 1)", "--json"}), "column 4: division by zero");

@@ -292,7 +292,7 @@ TEST(Expr, ErrorsNameTheColumnAndWhatWasExpected) {
     expect_error("T(1 2)", 5, "expected ',' or ')' in the arguments of T(tx, ty) or T(x, y, z)");
     expect_error("T(1,", 5, "expected a number in the arguments of T(tx, ty) or T(x, y, z), but the text ended");
     expect_error("T(3,1) S(2,2", 13, "expected ',' or ')' in the arguments of S(s), S(sx, sy), S(sx, sy, sz) or S(sx, sy, cx, cy)");
-    expect_error("P(1)", 1, "unknown transform 'P'; known: T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I (2D); T, S, Rx, Ry, Rz, R, Q, Euler, Rv (3D); inv");
+    expect_error("Z(1)", 1, "unknown transform 'Z'; known: T, R, S, H, Hx, Hy, Rex, Rey, Rl, M, I (2D); T, S, Rx, Ry, Rz, R, Q, Euler, Rv, lookat, ortho, frustum, perspective, Po, P, Pa (3D); inv");
     expect_error("T(1,1) rot(30)", 8, "did you mean R?");
     expect_error("r(30)", 1, "did you mean R? (names are case-sensitive)");
     expect_error("T(1)", 1, "T (translation) takes 2 or 3 arguments: write T(tx, ty) or T(x, y, z); got 1 argument");
