@@ -223,14 +223,13 @@ const std::vector<NameInfo>& names() {
         {"Q", {4}, {3}, "Q(w, x, y, z)", "rotation by a quaternion, scalar first (3D)", {}},
         {"Euler", {4}, {3}, "Euler(XYZ, a, b, c)", "rotation by Euler angles (3D)", {false, true, true, true}},
         {"Rv", {3}, {3}, "Rv(rx, ry, rz)", "rotation by a rotation vector in degrees (3D)", {true, true, true}},
-        {"lookat", {9}, {3}, "lookat(ex, ey, ez, tx, ty, tz, ux, uy, uz)", "view matrix, as gluLookAt (3D)", {}},
-        {"ortho", {6}, {3}, "ortho(l, r, b, t, n, f)", "orthographic projection to NDC, as glOrtho (3D)", {}},
-        {"frustum", {6}, {3}, "frustum(l, r, b, t, n, f)", "perspective projection to NDC, as glFrustum (3D)", {}},
-        {"perspective", {4}, {3}, "perspective(fovy_deg, aspect, n, f)", "perspective projection, as gluPerspective (3D)",
-         {true}},
-        {"Po", {0}, {3}, "Po", "orthographic projection onto z = 0 (3D)", {}},
-        {"P", {1}, {3}, "P(d)", "perspective onto the plane z = d, eye at the origin (3D)", {}},
-        {"Pa", {1}, {3}, "Pa(d)", "perspective onto z = 0, eye at (0, 0, -d) (3D)", {}},
+        {"lookat", {9}, {3}, "lookat(ex, ey, ez, tx, ty, tz, ux, uy, uz)", "gluLookAt (3D)", {}},
+        {"ortho", {6}, {3}, "ortho(l, r, b, t, n, f)", "glOrtho (3D)", {}},
+        {"frustum", {6}, {3}, "frustum(l, r, b, t, n, f)", "glFrustum (3D)", {}},
+        {"perspective", {4}, {3}, "perspective(fovy_deg, aspect, n, f)", "gluPerspective (3D)", {true}},
+        {"Po", {0}, {3}, "Po", "orthographic onto z = 0 (3D)", {}},
+        {"P", {1}, {3}, "P(d)", "perspective onto z = d (3D)", {}},
+        {"Pa", {1}, {3}, "Pa(d)", "perspective, eye at (0, 0, -d) (3D)", {}},
     };
     return n;
 }

@@ -27,8 +27,10 @@ constexpr double kMaxViewportSize = 65536;  // viewport width/height in (0, 6553
 constexpr int kDepthBits = 24;            // the depth buffer of depth_step_eye()'s default: 2^24 - 1 steps
 constexpr std::size_t kMaxPickObjects = 100000;  // spheres + boxes + triangles in one pick() (Errc::Budget above)
 
-// Errors: Errc::Invalid (non-finite input, zero vectors, empty ranges) or Errc::Degenerate (up parallel to
-// the view direction, eye on the target); the message names the parameter(s) ("near", "fovy_deg", "up").
+// Errors: Errc::Invalid (non-finite input, zero vectors, empty ranges, near <= 0 for a perspective),
+// Errc::Degenerate (up parallel to the view direction, eye on the target) or Errc::Range (a matrix entry beyond
+// double precision, e.g. 2 / (r - l) for r - l = 1e-320); the message names the parameter(s) ("near",
+// "fovy_deg", "up").
 // Where an `arg` out-parameter is given it receives the 0-based index of the offending argument in the
 // language's order (lookat: ex ey ez tx ty tz ux uy uz = 0..8; ortho/frustum: l r b t n f = 0..5;
 // perspective: fovy aspect n f = 0..3; P/Pa: d = 0), so expr.cpp can point at that argument's column;
