@@ -1,0 +1,88 @@
+// projection_figure_test.cpp — the numbers of #fig=projection: P(d) and Pa(d) for one d, the box's images by
+// the lecture's formulas, d = ∞ giving Po (and no picture for P(d)), bad d and point refused with the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "viewing/projection_figure.hpp"
+
+using namespace tl::viewing;
+using nlohmann::json;
+
+namespace {
+void expect_clean(const json& j) {
+    if (j.is_number()) {
+        EXPECT_TRUE(std::isfinite(j.get<double>())) << j;
+        EXPECT_FALSE(j.get<double>() == 0 && std::signbit(j.get<double>())) << j;
+    }
+    if (j.is_array() || j.is_object())
+        for (const auto& k : j) expect_clean(k);
+}
+}  // namespace
+
+TEST(ProjectionFigure, SimpleAndAlternateFollowTheLectureFormulas) {
+    for (double d : {0.5, 1.0, 2.5, 7.0, 1000.0}) {
+        const json j = projection_figure(d, false, 7);
+        ASSERT_FALSE(j.contains("error")) << j;
+        expect_clean(j);
+        EXPECT_EQ(j["simple"]["matrix"][3], json::array({0, 0, 1 / d, 0}));
+        EXPECT_EQ(j["alternate"]["matrix"][2], json::array({0, 0, 0, 0}));
+        EXPECT_EQ(j["alternate"]["matrix"][3], json::array({0, 0, 1 / d, 1}));
+        EXPECT_EQ(j["alternate"]["name"], "Pa(d)");
+        EXPECT_DOUBLE_EQ(j["pa_minus_po"].get<double>(), 1 / d);
+        ASSERT_EQ(j["scene"]["points"].size(), 8u);
+        ASSERT_EQ(j["scene"]["edges"].size(), 12u);
+        for (int i = 0; i < 8; ++i) {
+            const double x = j["scene"]["points"][i][0], y = j["scene"]["points"][i][1], z = j["scene"]["points"][i][2];
+            const json& s = j["simple"]["image"][i];
+            EXPECT_NEAR(s[0].get<double>(), d * x / z, 1e-12);
+            EXPECT_NEAR(s[1].get<double>(), d * y / z, 1e-12);
+            EXPECT_NEAR(s[2].get<double>(), d, 1e-12);
+            const json& a = j["alternate"]["image"][i];
+            EXPECT_NEAR(a[0].get<double>(), x / (z / d + 1), 1e-12);
+            EXPECT_NEAR(a[1].get<double>(), y / (z / d + 1), 1e-12);
+            EXPECT_EQ(a[2].get<double>(), 0);
+        }
+        const json& p = j["point"];
+        EXPECT_EQ(p["object"], json::array({1.5, 1.0, 4.0}));
+        EXPECT_NEAR(p["simple"]["image"][0].get<double>(), d * 1.5 / 4, 1e-12);
+        EXPECT_NEAR(p["simple"]["clip"][3].get<double>(), 4 / d, 1e-12);
+        EXPECT_EQ(j["alternate"]["eye"], json::array({0, 0, -d}));
+    }
+}
+
+TEST(ProjectionFigure, AtInfinityPaIsPoAndPHasNoPicture) {
+    const json j = projection_figure(0, true, 0);
+    ASSERT_FALSE(j.contains("error")) << j;
+    expect_clean(j);
+    EXPECT_TRUE(j["d"].is_null());
+    EXPECT_EQ(j["alternate"]["name"], "Po");
+    EXPECT_EQ(j["alternate"]["matrix"], json::parse("[[1,0,0,0],[0,1,0,0],[0,0,0,0],[0,0,0,1]]"));
+    EXPECT_TRUE(j["alternate"]["eye"].is_null());
+    for (int i = 0; i < 8; ++i) {   // orthographic: (x, y, z) -> (x, y, 0)
+        EXPECT_EQ(j["alternate"]["image"][i][0], j["scene"]["points"][i][0]);
+        EXPECT_EQ(j["alternate"]["image"][i][1], j["scene"]["points"][i][1]);
+    }
+    EXPECT_TRUE(j["simple"]["image"].is_null());
+    EXPECT_TRUE(j["point"]["simple"]["image"].is_null());
+    EXPECT_EQ(j["pa_minus_po"], 0);
+    // a large d is close to the limit
+    const json big = projection_figure(kProjectionFigureMaxD, false, 0);
+    for (int i = 0; i < 8; ++i)
+        EXPECT_NEAR(big["alternate"]["image"][i][0].get<double>(), j["alternate"]["image"][i][0].get<double>(), 0.01);
+}
+
+TEST(ProjectionFigure, BadDAndPointAreRefusedNamingTheField) {
+    for (double d : {0.0, -1.0, kProjectionFigureMaxD * 1.01, std::nan(""), HUGE_VAL}) {
+        const json j = projection_figure(d, false, 0);
+        ASSERT_TRUE(j.contains("error")) << d;
+        EXPECT_EQ(j["field"], "d");
+        EXPECT_EQ(j["code"], "range");
+        expect_clean(j);
+    }
+    for (int p : {-1, 8}) {
+        const json j = projection_figure(1, false, p);
+        ASSERT_TRUE(j.contains("error"));
+        EXPECT_EQ(j["field"], "point");
+    }
+}
