@@ -24,9 +24,11 @@ const FIGURES = {
   rodrigues: './rodrigues.js',
   slerp: './slerp.js',
   hierarchy: './hierarchy.js',
+  projection: './projection.js',
 };
 // run on wasm3d.js alone: no 2D module (core = null)
 const CORE3D_ONLY = new Set(['rotate3d']);
+CORE3D_ONLY.add('projection');
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 

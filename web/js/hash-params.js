@@ -49,6 +49,7 @@ export const FIGURE_PARAMS = Object.freeze({
   rodrigues: ['k', 'a', 'v'],
   slerp: ['from', 'to', 't', 'flip', 'order'],
   hierarchy: ['pose', 'preset', 'step', 'flat'],
+  projection: ['d', 'pt'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
