@@ -20,7 +20,7 @@ async function typeD(page, value) {
   await t.press('Enter');
 }
 
-figTest('projection: d by keys and typing, the matrices and the corner follow the formulas, d = ∞ is Po, bad d refused', '#fig=projection', async ({ page, lab }) => {
+figTest('projection: d by keys and typing, the matrices and the corner follow the formulas, d = ∞ is Po, bad d and a bad link refused', '#fig=projection', async ({ page, lab }) => {
   // default d = 2, corner (1.5, 1, 4)
   await waitText(page.locator('.pj-s-point'), /= \(0\.75, 0\.5, 2\)/);
   assert.deepEqual(await cells(page, 'pj-m-simple'), ['1', '0', '0', '0', '0', '1', '0', '0', '0', '0', '1', '0', '0', '0', '0.5', '0']);
@@ -84,10 +84,8 @@ figTest('projection: d by keys and typing, the matrices and the corner follow th
   await typeD(page, 'inf');
   await waitText(page.locator('.pj-a-title'), /^Po/);
   assert.match(await page.locator('a.deeplink').getAttribute('href'), /d=inf/);
-  lab.expectNoErrors();
-});
-
-figTest('projection: a bad deep link is named and the defaults are used', '#fig=projection&d=-3&pt=12', async ({ page, lab }) => {
+  // a bad deep link (in the same page: one page load less) is named and the defaults are used
+  await page.evaluate(() => { location.hash = '#fig=projection&d=-3&pt=12'; });
   await waitText(page.locator('.pj-problem'), /d=-3 is not a distance.*pt=12 is not a corner/);
   await waitText(page.locator('.pj-s-point'), /= \(0\.75, 0\.5, 2\)/);
   lab.expectNoErrors();
