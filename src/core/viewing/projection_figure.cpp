@@ -8,6 +8,7 @@
 #include "../display.hpp"
 #include "../report2d.hpp"
 #include "viewing.hpp"
+#include "viewing_report.hpp"
 
 namespace tl::viewing {
 
@@ -103,6 +104,36 @@ json projection_figure(double d, bool infinite, int point_index) {
     const Vec3 p = corner(point_index);
     j["point"] = {{"index", point_index}, {"object", v3(p)}, {"simple", point_image(simple, p)},
                   {"alternate", point_image(alternate, p)}};
+    return j;
+}
+
+json depth_figure(double n, double f, double a, double b) {
+    if (!std::isfinite(n) || n <= 0 || n >= kDepthFigureMaxFar)
+        return field_error(Errc::Range, "near", "near must be a number above 0 and below " + display_number(kDepthFigureMaxFar));
+    if (!std::isfinite(f) || f <= n || f > kDepthFigureMaxFar)
+        return field_error(Errc::Range, "far", "far must be a number above near (" + display_number(n) + ") and at most " +
+                                                   display_number(kDepthFigureMaxFar));
+    const std::pair<const char*, double> pts[2] = {{"a", a}, {"b", b}};
+    for (const auto& [name, v] : pts)
+        if (!std::isfinite(v) || v < n || v > f)
+            return field_error(Errc::Range, name, std::string("the distance of ") + (name[0] == 'a' ? "A" : "B") +
+                                                      " must be between near (" + display_number(n) + ") and far (" +
+                                                      display_number(f) + ")");
+    json curve = json::array();
+    for (int i = 0; i < kDepthFigureSamples; ++i) {
+        const double dist = n + (f - n) * i / (kDepthFigureSamples - 1);
+        curve.push_back({no_negative_zero(dist), no_negative_zero(*ndc_depth(-dist, n, f)),
+                         no_negative_zero(*ndc_depth(-dist, n, f, Projection::Orthographic))});
+    }
+    json ja = *depth_json(-a, n, f), jb = *depth_json(-b, n, f);
+    json j;
+    j["near"] = n;
+    j["far"] = f;
+    j["curve"] = curve;
+    j["a"] = ja;
+    j["b"] = jb;
+    const double za = ja["z_ndc"], zb = jb["z_ndc"];
+    j["order_kept"] = (a < b && za < zb) || (a > b && za > zb) || (a == b && za == zb);
     return j;
 }
 

@@ -30,4 +30,14 @@ constexpr int kProjectionFigurePoints = 8;       // the box's corners; point ind
 
 nlohmann::json projection_figure(double d, bool infinite, int point_index);
 
+// The depth panel: z_ndc against the eye distance -z_eye for near n and far f (perspective, viewing.hpp
+// ndc_depth), sampled at kDepthFigureSamples distances from n to f, with the orthographic line beside it,
+// and two points at eye distances a and b (depth_json each) and whether their order is kept.
+//   {"near": n, "far": f, "curve": [[distance, z_ndc_perspective, z_ndc_orthographic] x samples],
+//    "a": depth_json(-a), "b": depth_json(-b), "order_kept": bool}
+// or an error with "field": "near" | "far" | "a" | "b".
+constexpr int kDepthFigureSamples = 65;
+constexpr double kDepthFigureMaxFar = 1000;      // 0 < near < far <= 1000, else Errc::Range
+nlohmann::json depth_figure(double n, double f, double a, double b);
+
 }  // namespace tl::viewing

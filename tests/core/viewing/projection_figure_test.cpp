@@ -86,3 +86,32 @@ TEST(ProjectionFigure, BadDAndPointAreRefusedNamingTheField) {
         EXPECT_EQ(j["field"], "point");
     }
 }
+
+TEST(DepthFigure, TheCurveIsTheNdcDepthAndTheOrderIsKept) {
+    const json j = depth_figure(1, 100, 60, 61);
+    ASSERT_FALSE(j.contains("error")) << j;
+    expect_clean(j);
+    ASSERT_EQ(j["curve"].size(), static_cast<std::size_t>(kDepthFigureSamples));
+    EXPECT_DOUBLE_EQ(j["curve"][0][1].get<double>(), -1);   // near -> -1
+    EXPECT_NEAR(j["curve"][kDepthFigureSamples - 1][1].get<double>(), 1, 1e-12);   // far -> 1
+    EXPECT_NEAR(j["curve"][kDepthFigureSamples - 1][2].get<double>(), 1, 1e-12);
+    for (int i = 1; i < kDepthFigureSamples; ++i) {   // monotonic: the order of depths is kept
+        EXPECT_GT(j["curve"][i][1].get<double>(), j["curve"][i - 1][1].get<double>());
+        const double dist = j["curve"][i][0];   // z_ndc = (f + n)/(f - n) - 2 f n / ((f - n) dist)
+        EXPECT_NEAR(j["curve"][i][1].get<double>(), 101.0 / 99 - 200.0 / (99 * dist), 1e-12);
+    }
+    EXPECT_TRUE(j["order_kept"]);
+    EXPECT_LT(j["a"]["z_ndc"].get<double>(), j["b"]["z_ndc"].get<double>());
+    // precision is lost toward far: one 24-bit step is longer at b than near the eye
+    EXPECT_GT(j["b"]["eye_step_24bit"].get<double>(), depth_figure(1, 100, 2, 3)["a"]["eye_step_24bit"].get<double>() * 100);
+}
+
+TEST(DepthFigure, BadNearFarAndPointsAreRefusedNamingTheField) {
+    EXPECT_EQ(depth_figure(0, 10, 1, 2)["field"], "near");
+    EXPECT_EQ(depth_figure(-1, 10, 1, 2)["field"], "near");
+    EXPECT_EQ(depth_figure(2, 2, 2, 2)["field"], "far");
+    EXPECT_EQ(depth_figure(1, kDepthFigureMaxFar + 1, 2, 3)["field"], "far");
+    EXPECT_EQ(depth_figure(1, 10, 0.5, 2)["field"], "a");
+    EXPECT_EQ(depth_figure(1, 10, 2, 11)["field"], "b");
+    EXPECT_EQ(depth_figure(1, 10, std::nan(""), 2)["code"], "range");
+}
