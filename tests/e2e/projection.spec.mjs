@@ -84,6 +84,25 @@ figTest('projection: d by keys and typing, the matrices and the corner follow th
   await typeD(page, 'inf');
   await waitText(page.locator('.pj-a-title'), /^Po/);
   assert.match(await page.locator('a.deeplink').getAttribute('href'), /d=inf/);
+  // the depth panel: z_ndc for near/far, A and B in order, a bad far refused
+  const dcan = '.pj-depth canvas';
+  const ds = await stats(page, dcan);
+  assert.ok(ds.colours > 5 && ds.nonBackground > 0.005, `depth drawn (${JSON.stringify(ds)})`);
+  await snap(page, dcan, 'd0');
+  const typed = async (label, v) => { const t = page.getByLabel(`${label} typed`); await t.fill(String(v)); await t.press('Enter'); };
+  await typed('near n', 2);
+  await typed('far f', 50);
+  // z_ndc = (f + n)/(f − n) − 2 f n / ((f − n) dist) at A = 12, B = 13
+  const zn = (dist) => 52 / 48 - 200 / (48 * dist);
+  const read = await page.locator('.pj-depth-read').innerText();
+  const got = [...read.matchAll(/z_ndc = (-?[\d.]+)/g)].map((m) => Number(m[1]));
+  assert.equal(got.length, 2, read);
+  assert.ok(Math.abs(got[0] - zn(12)) < 1e-5 && Math.abs(got[1] - zn(13)) < 1e-5, `${got} vs ${zn(12)}, ${zn(13)}`);
+  assert.equal(await page.locator('.pj-depth-read').getAttribute('data-order-kept'), 'true');
+  assert.ok(await diff(page, dcan, 'd0') > 0.002, 'the depth curve changed with near and far');
+  await typed('far f', 1.5);   // below near: refused by the core, named
+  await waitText(page.locator('#pj-depth-msg'), /^far f: far must be a number above near .*keeps near 2, far 50/);
+  assert.equal(await page.getByLabel('far f typed').inputValue(), '50');
   // a bad deep link (in the same page: one page load less) is named and the defaults are used
   await page.evaluate(() => { location.hash = '#fig=projection&d=-3&pt=12'; });
   await waitText(page.locator('.pj-problem'), /d=-3 is not a distance.*pt=12 is not a corner/);

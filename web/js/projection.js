@@ -12,7 +12,7 @@
 // mount(container, { params }) -> { unmount(), state() }
 import { evalNumber } from './core.js';
 import { formatEntry } from './display.js';
-import { el, vecText, num, linkCss, load3d, call3d, createView3d, colour } from './fig3d-util.js';
+import { el, vecText, num, linkCss, load3d, call3d, createView3d, createNumberControl, colour } from './fig3d-util.js';
 
 // Limits: the core's kProjectionFigureMaxD (d in (0, 1000] or ∞) is checked by the core; the stops are the slider's.
 export const PROJECTION_STOPS = Object.freeze([0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 20, Infinity]);
@@ -101,7 +101,18 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
         <p class="pj-limit f3-note"></p>
       </section>
     </div>
-    <p class="caption pj-legend"></p>`;
+    <p class="caption pj-legend"></p>
+    <section class="pj-depth" aria-labelledby="pj-depth-title">
+      <h2 id="pj-depth-title">Depth after the divide: z_ndc against the distance −z_eye</h2>
+      <p class="f3-note">gluPerspective's z_ndc = (f + n)/(f − n) + 2 f n / ((f − n) z_eye) goes from −1 at near to 1 at far, always
+        increasing: two points never swap (their order is kept), but most of the range is used up close to the eye, so a
+        depth-buffer step covers more and more distance toward far. The grey line is the orthographic (linear) depth.</p>
+      <div class="pj-depth-row">
+        <div class="pj-depth-controls"></div>
+        <div class="pj-slot-d"></div>
+      </div>
+      <p class="pj-depth-read pj-point" aria-live="polite"></p>
+    </section>`;
   container.append(root);
   const $ = (s) => root.querySelector(s);
   if (problems.length) { $('.pj-problem').textContent = `The link has a problem: ${problems.join('; ')}.`; $('.pj-problem').hidden = false; }
@@ -166,7 +177,7 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     const spread = Math.max(2, ...(side.image || []).map((q) => Math.max(Math.abs(q[0]), Math.abs(q[1]))));
     const zmin = Math.min(...zs), zmax = Math.max(...zs);
     if (v3.plot) v3.plot.setTarget(0.5, 0.25, (zmin + zmax) / 2);
-    v3.view.dist = 1.15 * Math.max(zmax - zmin, 2 * spread) + 1;
+    v3.view.dist = 1.3 * Math.max(zmax - zmin, 2 * spread) + 1.5;
   }
 
   for (let i = 0; i < 8; i++) sel.append(new Option(`corner ${i}`, String(i)));
@@ -231,8 +242,64 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   }
   update(d, pt);
   showD(d);
+
+  // ---- the depth panel ----
+  const dp = { near: 1, far: 20, a: 12, b: 13 };
+  let depth = null;
+  const dc = $('.pj-depth-controls');
+  const ctl = {};
+  const names = { near: 'near n', far: 'far f', a: 'distance of A', b: 'distance of B' };
+  for (const [k, min, max, step] of [['near', 0.1, 10, 0.1], ['far', 1, 100, 1], ['a', 0.1, 100, 0.1], ['b', 0.1, 100, 0.1]]) {
+    ctl[k] = createNumberControl(core, dc, { id: `pj-${k}`, label: names[k], min, max, step, value: dp[k], onChange: (x) => setDepth(k, x) });
+  }
+  const dmsg = el('p', 'dp-message');
+  dmsg.id = 'pj-depth-msg';
+  dmsg.setAttribute('role', 'alert');
+  dmsg.hidden = true;
+  dc.append(dmsg);
+  const vd = createView3d($('.pj-slot-d'), m3, { label: 'z_ndc against the eye distance, with the points A and B', yaw: 0, pitch: 0, dist: 6.2, fovy: 40, draw: (p) => drawDepth(p) });
+  const X = (dist) => (4 * (dist - depth.near)) / (depth.far - depth.near) - 2;   // distance -> drawing x in [-2, 2]
+  function drawDepth(p) {
+    if (!depth) return;
+    const rgba = colour;
+    p.addLines([-2, -1, 0, 2, -1, 0, 2, 1, 0, -2, 1, 0, -2, -1, 0], ...rgba('#5c6675'), 1.5);
+    p.addSegments([-2, 0, 0, 2, 0, 0], ...rgba('#9aa3b2', 0.6), 1);
+    p.addLines(depth.curve.flatMap(([x, , o]) => [X(x), o, 0]), ...rgba('#9aa3b2'), 2);
+    p.addLines(depth.curve.flatMap(([x, z]) => [X(x), z, 0]), ...rgba(C.box), 3);
+    const lab = [{ at: [-2, -1.08, 0], text: `near ${num(depth.near, 3)}` }, { at: [1.6, -1.08, 0], text: `far ${num(depth.far, 3)}` },
+      { at: [-2.35, 1, 0], text: '1' }, { at: [-2.4, -1, 0], text: '−1' }];
+    for (const [k, c] of [['a', C.pick], ['b', C.image]]) {
+      const q = depth[k], x = X(-q.z_eye);
+      p.addSegments([x, -1, 0, x, q.z_ndc, 0, x, q.z_ndc, 0, -2, q.z_ndc, 0], ...rgba(c, 0.8), 1.5);
+      p.addPoint(x, q.z_ndc, 0, 10, ...rgba(c));
+      lab.push({ at: [x, q.z_ndc, 0], text: k.toUpperCase() });
+    }
+    return lab;
+  }
+  function setDepth(k, x) {
+    const next = { ...dp, [k]: x };
+    const r = call3d(m3, 'figDepth', next.near, next.far, next.a, next.b);
+    if (!r.ok) {
+      dmsg.textContent = `${names[r.field] || r.field}: ${r.error}; the panel keeps near ${num(dp.near)}, far ${num(dp.far)}, A ${num(dp.a)}, B ${num(dp.b)}.`;
+      dmsg.hidden = false;
+      ctl[k].set(dp[k]);
+      root.dataset.depthError = r.field;
+      return;
+    }
+    dmsg.hidden = true;
+    delete root.dataset.depthError;
+    Object.assign(dp, next);
+    depth = r.j;
+    const a = depth.a, b = depth.b;
+    $('.pj-depth-read').textContent = `A at ${num(dp.a)}: z_ndc = ${num(a.z_ndc, 6)} (one 24-bit step ≈ ${num(a.eye_step_24bit, 6)}); `
+      + `B at ${num(dp.b)}: z_ndc = ${num(b.z_ndc, 6)} (step ≈ ${num(b.eye_step_24bit, 6)}). `
+      + (depth.order_kept ? 'The order is kept: the nearer point has the smaller z_ndc.' : 'The order is not kept.');
+    $('.pj-depth-read').dataset.orderKept = String(depth.order_kept);
+    vd.now();
+  }
+  setDepth('near', dp.near);
   return {
     state: () => ({ d, pt, ...last }),
-    unmount() { vs.destroy(); va.destroy(); root.remove(); },
+    unmount() { vs.destroy(); va.destroy(); vd.destroy(); root.remove(); },
   };
 }
