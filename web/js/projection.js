@@ -257,7 +257,8 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   dmsg.setAttribute('role', 'alert');
   dmsg.hidden = true;
   dc.append(dmsg);
-  const vd = createView3d($('.pj-slot-d'), m3, { label: 'z_ndc against the eye distance, with the points A and B', yaw: 0, pitch: 0, dist: 6.2, fovy: 40, draw: (p) => drawDepth(p) });
+  const vd = createView3d($('.pj-slot-d'), m3, { label: 'z_ndc against the eye distance, with the points A and B', yaw: 0, pitch: 0, dist: 3.6, fovy: 40, fitHalfWidth: 2.7, draw: (p) => drawDepth(p) });
+  vd.canvas.closest('.f3-canvas-wrap').classList.add('f3-wide');
   const X = (dist) => (4 * (dist - depth.near)) / (depth.far - depth.near) - 2;   // distance -> drawing x in [-2, 2]
   function drawDepth(p) {
     if (!depth) return;
