@@ -4,7 +4,7 @@
 // the two orders of Rx(90) and Ry(90). Every number read here was computed by the core (transformlab3d).
 import assert from 'node:assert/strict';
 import { figTest, stats, snap, diff } from './figures_util.mjs';
-import { waitText } from './worksheet-util.mjs';
+import { waitText, feedback, press } from './worksheet-util.mjs';
 
 const CANVAS = '.rot3-panel canvas';
 const view = (page) => page.getByRole('application', { name: /letter F/ });
@@ -117,6 +117,77 @@ figTest('editing the quaternion: the Euler angles and the quaternion follow; a z
   lab.expectNoErrors();
 });
 
+// The quaternion's order: w x y z (scalar first, the default) or x y z w (scalar last), chosen beside the
+// fields; the same rotation typed in either order gives the same matrix, and the legend and labels say which.
+figTest('the quaternion typed x y z w (scalar last) gives the same matrix as w x y z; the legend and labels say the order', '#fig=rotate3d&e=0,0,0', async ({ page, lab }) => {
+  await page.waitForSelector(CANVAS);
+  const quatInputs = () => page.$$eval('.rot3-rep-quat input', (ins) => ins.map((i) => ({ label: i.previousElementSibling.textContent, name: i.getAttribute('aria-label'), value: i.value })));
+  const set = async (label, v) => { const f = field(page, label); await f.fill(String(v)); await f.press('Enter'); };
+  const legend = page.locator('.rot3-rep-quat legend');
+  const order = page.getByLabel('Order', { exact: true });
+  assert.match(await legend.textContent(), /\(w, x, y, z\): scalar first/);
+  assert.equal(await order.inputValue(), 'wxyz');
+  // each field applies when it changes: from the identity, z = 1 typed w x y z gives (1, 0, 0, 1)/√2 = Rz(90)
+  await set('quaternion z', 1);
+  await waitText(page.locator('.rot3-formula'), /Rz\(90°\)/);
+  const m1 = await matrix(page);
+  // the order x y z w: the legend and the labels say it, the same rotation is shown in that order
+  await order.selectOption('xyzw');
+  await waitText(legend, /\(x, y, z, w\): scalar last/);
+  assert.equal(await page.locator('.figure-rotate3d').getAttribute('data-quat-order'), 'xyzw');
+  let shown = await quatInputs();
+  assert.deepEqual(shown.map((q) => q.label), ['x', 'y', 'z', 'w']);
+  assert.deepEqual(shown.map((q) => q.name), ['quaternion x', 'quaternion y', 'quaternion z', 'quaternion w (scalar part)']);
+  assert.deepEqual(shown.map((q) => q.value), ['0', '0', '0.7071', '0.7071'], 'the same rotation, w last');
+  // back to the identity: (0, 0, 0, 1) in this order
+  for (let i = 0; i < 3; i++) await typeAngle(page, i, 0);
+  shown = await quatInputs();
+  assert.deepEqual(shown.map((q) => q.value), ['0', '0', '0', '1'], 'the identity, w last');
+  // the same typing as before, in this order: the third field is z; (0, 0, 1, 1) read x y z w = Rz(90) again
+  const nth = (i) => page.locator('.rot3-rep-quat input').nth(i);
+  await nth(2).fill('1');
+  await nth(2).press('Enter');
+  await waitText(page.locator('.rot3-formula'), /Rz\(90°\)/);
+  assert.ok(close(await matrix(page), m1), `the same matrix: ${m1} vs ${await matrix(page)}`);
+  // the first field is x now (in w x y z it would be w): 0.5 there turns about an axis with an x part
+  for (let i = 0; i < 3; i++) await typeAngle(page, i, 0);
+  await nth(0).fill('1');
+  await nth(0).press('Enter');          // (x, y, z, w) = (1, 0, 0, 1): Rx(90)
+  await waitText(page.locator('.rot3-formula'), /Rx\(90°\) Ry\(0°\) Rz\(0°\)/);
+  assert.equal(await field(page, 'axis x').inputValue(), '1');
+  // back to w x y z: the labels follow and the first field is w again
+  await order.selectOption('wxyz');
+  await waitText(legend, /\(w, x, y, z\): scalar first/);
+  assert.deepEqual((await quatInputs()).map((q) => q.label), ['w', 'x', 'y', 'z']);
+  assert.equal(await nth(0).inputValue(), '0.7071');
+  lab.expectNoErrors();
+});
+
+// The worksheet's quaternion answer has the same choice: cells typed x y z w are read in that order.
+figTest('worksheet quaternion answer: typed x y z w with that order chosen is correct; the legend, labels and marks follow the order', '#ws=quaternions&step=1&seed=1', async ({ page, lab }) => {
+  await page.getByRole('heading', { name: /^Step 1 of 7/ }).waitFor({ timeout: 20000 });
+  const legend = page.locator('.ws-quat').locator('xpath=..').locator('legend');
+  assert.match(await legend.textContent(), /\(w, x, y, z\), scalar first/);
+  const order = page.getByLabel('Order of the cells');
+  await order.selectOption('xyzw');
+  assert.match(await legend.textContent(), /\(x, y, z, w\), scalar last/);
+  const labels = await page.$$eval('.ws-quat label', (ls) => ls.map((l) => l.textContent));
+  assert.deepEqual(labels, ['x', 'y', 'z', 'w']);
+  const cells = page.locator('.ws-quat input');
+  const typeAll = async (vals) => { for (let i = 0; i < 4; i++) await cells.nth(i).fill(String(vals[i])); };
+  // an unreadable w (typed last) is marked where it was typed
+  await typeAll(['0.5', '0.5', '0', '1+']);
+  await press(page, 'button', 'Check');
+  await page.waitForFunction(() => document.getElementById('ws-feedback').dataset.status === 'input_error', null, { timeout: 8000 });
+  assert.equal(await cells.nth(3).getAttribute('aria-invalid'), 'true', 'the w cell (last) is marked');
+  assert.equal(await cells.nth(0).getAttribute('aria-invalid'), null);
+  // 90° about (1, 1, 0): (w, x, y, z) = (√2/2, 1/2, 1/2, 0), typed scalar last
+  await typeAll(['1/2', '1/2', '0', 'sqrt(2)/2']);
+  await press(page, 'button', 'Check');
+  await waitText(feedback(page), /Correct/, 15000);
+  lab.expectNoErrors();
+});
+
 figTest('a reflection typed as the matrix is refused, naming det = -1; the rotation is kept', '#fig=rotate3d&e=0,0,0', async ({ page, lab }) => {
   await page.waitForSelector(CANVAS);
   const f = field(page, 'matrix R row 1, column 1');
@@ -159,8 +230,8 @@ figTest('Rx(90) then Ry(90) against the other order: two different results side 
   assert.equal(await b.getAttribute('aria-pressed'), 'true');
   const t = await page.locator('.rot3-compare-text').innerText();
   // Ry(90)·Rx(90) = q (0.5, 0.5, 0.5, −0.5); Rx(90)·Ry(90) = (0.5, 0.5, 0.5, 0.5): both 120°, different axes
-  assert.match(t, /Rx\(90\) then Ry\(90\) = Ry\(90\)·Rx\(90\): quaternion \(0\.5, 0\.5, 0\.5, -0\.5\)/);
-  assert.match(t, /Ry\(90\) then Rx\(90\) = Rx\(90\)·Ry\(90\): quaternion \(0\.5, 0\.5, 0\.5, 0\.5\)/);
+  assert.match(t, /Rx\(90\) then Ry\(90\) = Ry\(90\)·Rx\(90\): quaternion \(w, x, y, z\) = \(0\.5, 0\.5, 0\.5, -0\.5\)/);
+  assert.match(t, /Ry\(90\) then Rx\(90\) = Rx\(90\)·Ry\(90\): quaternion \(w, x, y, z\) = \(0\.5, 0\.5, 0\.5, 0\.5\)/);
   assert.ok(await diff(page, CANVAS, 'single') > 0.02, 'two objects drawn');
   await b.click();
   assert.equal(await b.getAttribute('aria-pressed'), 'false');

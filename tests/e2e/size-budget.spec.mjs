@@ -3,9 +3,13 @@
 // measures it). The files are the ones Chromium actually fetched for each figure (resource timing),
 // so a new import anywhere in their module graph counts. The IFS labs' and the 3D figures' totals are
 // printed beside it. The 3D module (transformlab3d.wasm, its loader wasm3d.js and the Plot3D wrapper) is
-// never part of the 2D figures' download.
+// never part of the 2D figures' download, and each of the four 3D figures fetches the 3D module only.
+// The home page (the first page a student opens) loads under 300 KiB gzipped and shows its content in
+// under 1 s (the median of five cold loads: largest contentful paint from navigation start). The home page
+// shows links only: it fetches no wasm module (app.js).
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { labTest, SITE } from './harness.mjs';
@@ -25,6 +29,7 @@ const BUDGET = 326 * 1024;
 // singular M, the recovery after a trap in the core): none of them is in the figures' first download.
 const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js', 'core-recovery.js'];
 // The 3D half: fetched only when a 3D view (or 3D worksheet) opens.
+const FIGURES_3D = ['rotate3d', 'rodrigues', 'slerp', 'hierarchy'];
 const ONLY_3D = ['transformlab3d.wasm', 'transformlab3d.mjs', 'wasm3d.js', 'plot3d.js', 'core3d.js'];
 
 // The wasm and JS files a fresh page fetched for `hash` (site-relative paths).
@@ -68,11 +73,44 @@ labTest('the wasm + JS of the 2D figures stays under 326 KiB gzipped', '', async
     const s = gzipTotal(f);
     console.log(`#fig=${fig}: ${f.length} files, ${kib(s.raw)} raw, ${kib(s.gz)} gzipped`);
   }
-  // the 3D figure: the 3D module alone (app.js CORE3D_ONLY: the 2D module is not fetched for it)
-  const r3 = await loadedFiles(lab, '#fig=rotate3d');
-  assert.ok(r3.includes('transformlab3d.wasm'), `#fig=rotate3d fetched the 3D module: ${r3.join(', ')}`);
-  assert.ok(!r3.includes('transformlab.wasm'), `#fig=rotate3d does not fetch the 2D module: ${r3.join(', ')}`);
-  const s3 = gzipTotal(r3), only3 = gzipTotal(r3.filter((f) => !files.includes(f)));
-  console.log(`#fig=rotate3d: ${r3.length} files, ${kib(s3.raw)} raw, ${kib(s3.gz)} gzipped (${kib(only3.gz)} of it not in the 2D figures' download)`);
+  // the 3D figures: the 3D module alone (app.js CORE3D_ONLY: the 2D module is not fetched for them; their
+  // typed numbers are read by the 3D module's evalNumber)
+  for (const fig of FIGURES_3D) {
+    const r3 = await loadedFiles(lab, `#fig=${fig}`);
+    assert.ok(r3.includes('transformlab3d.wasm'), `#fig=${fig} fetched the 3D module: ${r3.join(', ')}`);
+    assert.ok(!r3.includes('transformlab.wasm'), `#fig=${fig} does not fetch the 2D module: ${r3.join(', ')}`);
+    const s3 = gzipTotal(r3), only3 = gzipTotal(r3.filter((f) => !files.includes(f)));
+    console.log(`#fig=${fig}: ${r3.length} files, ${kib(s3.raw)} raw, ${kib(s3.gz)} gzipped (${kib(only3.gz)} of it not in the 2D figures' download)`);
+  }
+  lab.expectNoErrors();
+});
+
+// The home page: its download (every wasm and JS file fetched) and its first frame with content.
+const HOME_BUDGET = 300 * 1024;
+const HOME_FIRST_FRAME_MS = 1000;
+labTest('the home page loads under 300 KiB gzipped and shows its content under 1 s', '', async ({ lab }) => {
+  const files = await loadedFiles(lab, '');
+  const t = gzipTotal(files);
+  assert.ok(!files.some((f) => ONLY_3D.some((f3) => f.endsWith(f3))), `the home page fetches nothing 3D: ${files.join(', ')}`);
+  assert.ok(!files.includes('transformlab.wasm'), `the home page shows links only: it fetches no wasm module: ${files.join(', ')}`);
+  // a cold load each time (a fresh context: nothing cached), content = the largest contentful paint
+  const times = [];
+  for (let r = 0; r < 5; r++) {
+    const context = await lab.browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const page = await context.newPage();
+    await page.goto(lab.url(''));
+    await page.waitForFunction(() => window.transformlabReady === true, null, { timeout: 30000 });
+    times.push(await page.evaluate(() => new Promise((res) => {
+      new PerformanceObserver((list) => { const e = list.getEntries(); res(e[e.length - 1].startTime); })
+        .observe({ type: 'largest-contentful-paint', buffered: true });
+    })));
+    assert.ok(await page.getByRole('link', { name: /Rotations in 3D/ }).isVisible(), 'the home page shows its links');
+    await context.close();
+  }
+  const median = [...times].sort((a, b) => a - b)[2];
+  console.log(`home page: ${files.length} files, ${kib(t.raw)} raw, ${kib(t.gz)} gzipped (budget ${kib(HOME_BUDGET)}); `
+    + `first frame with content (largest contentful paint) ${times.map((x) => x.toFixed(0)).join(', ')} ms, median ${median.toFixed(0)} ms; load ${os.loadavg()[0].toFixed(1)}`);
+  assert.ok(t.gz < HOME_BUDGET, `the home page's ${kib(t.gz)} gzipped is over ${kib(HOME_BUDGET)}: ${files.join(', ')}`);
+  assert.ok(median < HOME_FIRST_FRAME_MS, `the home page's first frame took ${median.toFixed(0)} ms (median of 5; budget ${HOME_FIRST_FRAME_MS} ms)`);
   lab.expectNoErrors();
 });

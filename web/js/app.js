@@ -25,8 +25,8 @@ const FIGURES = {
   slerp: './slerp.js',
   hierarchy: './hierarchy.js',
 };
-// run on wasm3d.js alone: no 2D module (core = null)
-const CORE3D_ONLY = new Set(['rotate3d']);
+// run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
+const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy']);
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 
@@ -96,7 +96,7 @@ async function mountHash() {
   else if (kind === 'worksheet') modulePath = WORKSHEETS;
   showMessage(decoded.problems.map((p) => p.message).join(' '));
   try {
-    const [core, mod] = await Promise.all([kind === 'figure' && CORE3D_ONLY.has(name) ? null : loadCore(), import(modulePath)]);
+    const [core, mod] = await Promise.all([(kind === 'figure' && CORE3D_ONLY.has(name)) || modulePath === HOME ? null : loadCore(), import(modulePath)]);
     if (current && current.unmount) current.unmount();
     current = null;
     view.replaceChildren();

@@ -10,10 +10,14 @@
 //   cubes_count, cubes_triangles, cubes_build_ms               Menger level 4 as one mesh of its visible faces
 //   cubes_fps, cubes_sent_triangles                            orbiting at the full level (800×600)
 //   cubes_moving_fps, cubes_moving_sent_triangles              orbiting while the camera moves (level 3 mesh)
-//   rotate3d_drag_fps        the Rotations in 3D figure (#fig=rotate3d, 1000 px wide) while its object is dragged:
-//                            frames drawn per second, one pointer move per frame (each: the core turns R and
-//                            reports every representation, the fields and the 3D view are redrawn)
-//   rotate3d_step_ms         one such step (an arrow key on the view: turn, report, fields, draw), median
+//   F_drag_fps               the 3D figure F (rotate3d, rodrigues, slerp, hierarchy), mounted 1000 px wide, while
+//                            dragged: frames per second with one input per frame (rotate3d: a pointer move on
+//                            the object; rodrigues: on the axis handle; slerp: a t slider step; hierarchy: a
+//                            left-shoulder slider step) — each: the core's numbers, the fields, the 3D view
+//   F_drag_draws             the redraws the figure made meanwhile (one per frame: nothing is drawn twice)
+//   F_step_ms                one such step alone (a key on the view or handle, or a slider step), median
+//   F_orbit_fps              (not rotate3d) the view turned by dragging its background, one move per frame
+//   F_canvas                 the canvas' drawing-buffer size
 import { loadCore } from './wasm.js';
 import { loadLibrary, findEntry } from './ifs-library.js';
 import { fromCore } from './core-json.js';
@@ -33,6 +37,96 @@ function startWorker() {
   const waiters = [];
   w.onmessage = (ev) => { const f = waiters.shift(); if (f) f(ev.data); };
   return { w, ask: (msg) => new Promise((res) => { waiters.push(res); w.postMessage(msg); }) };
+}
+
+// The 3D figures of the bench: what is dragged in each (the main interaction of the figure).
+//   rotate3d   the object (arcball on the canvas)          rodrigues  the tip of the axis k (a handle)
+//   slerp      the t slider                                 hierarchy  the left shoulder's slider
+const FIG3D_BENCH = [
+  { key: 'rotate3d', name: 'Rotations in 3D', module: './rotate3d.js', params: 'e=30,20,10', canvas: '.rot3-panel canvas', drag: 'canvas',
+    key1: { sel: '.rot3-panel canvas', key: 'ArrowRight' } },
+  { key: 'rodrigues', name: 'Rodrigues', module: './rodrigues.js', params: '', canvas: '.f3-slot canvas', drag: 'handle',
+    handle: '.f3-handle', key1: { sel: '.f3-handle', key: 'ArrowRight' } },
+  { key: 'slerp', name: 'Interpolating rotations', module: './slerp.js', params: '', canvas: '.f3-slot canvas', drag: 'range', range: '#sl-t-range' },
+  { key: 'hierarchy', name: 'Hierarchy', module: './hierarchy.js', params: '', canvas: '.f3-slot canvas', drag: 'range', range: '#hi-j-shoulder_l' },
+];
+const DRAG_FRAMES = 60;
+const drawsOf = (canvas) => Number(canvas.parentElement.dataset.frames || 0);
+const pointer = (x, y) => ({ clientX: x, clientY: y, pointerId: 7, pointerType: 'mouse', isPrimary: true, bubbles: true, buttons: 1 });
+
+// fps = frames with one input each / seconds; draws = the redraws the figure made meanwhile
+async function dragFigure(host, f) {
+  const canvas = host.querySelector(f.canvas);
+  const box = canvas.getBoundingClientRect();
+  const canvasSize = `${canvas.width}x${canvas.height}`;
+  let move, end = () => {};
+  if (f.drag === 'canvas' || f.drag === 'handle') {
+    const target = f.drag === 'canvas' ? canvas : host.querySelector(f.handle);
+    const b = target.getBoundingClientRect();
+    let px = b.left + b.width / 2, py = b.top + b.height / 2;
+    const cx = box.left + box.width / 2, cy = box.top + box.height / 2;
+    target.dispatchEvent(new PointerEvent('pointerdown', pointer(px, py)));
+    move = (k) => {
+      if (f.drag === 'canvas') { px += 3; py += k % 20 < 10 ? 1 : -1; } else {
+        const a = (k / DRAG_FRAMES) * 2 * Math.PI, r = Math.min(box.width, box.height) * 0.2;
+        px = cx + r * Math.cos(a); py = cy + r * Math.sin(a);
+      }
+      target.dispatchEvent(new PointerEvent('pointermove', pointer(px, py)));
+    };
+    end = () => target.dispatchEvent(new PointerEvent('pointerup', pointer(px, py)));
+  } else {
+    const range = host.querySelector(f.range);
+    const rb = range.getBoundingClientRect();
+    range.dispatchEvent(new PointerEvent('pointerdown', pointer(rb.left + rb.width / 2, rb.top + rb.height / 2)));   // the pointer holds the slider
+    end = () => range.dispatchEvent(new PointerEvent('pointerup', pointer(rb.left + rb.width / 2, rb.top + rb.height / 2)));
+    const lo = Number(range.min), hi = Number(range.max), st = Number(range.step) || 1;
+    let v = Number(range.value), dir = 1;
+    move = () => {
+      if (v + dir * st > hi || v + dir * st < lo) dir = -dir;
+      v += dir * st;
+      range.value = String(v);
+      range.dispatchEvent(new Event('input', { bubbles: true }));
+    };
+  }
+  await nextFrame();
+  const d0 = drawsOf(canvas), t0 = performance.now();
+  for (let k = 0; k < DRAG_FRAMES; k++) {
+    move(k);
+    await nextFrame();
+  }
+  await nextFrame();
+  const fps = (DRAG_FRAMES + 1) / ((performance.now() - t0) / 1000);
+  const draws = drawsOf(canvas) - d0;
+  end();
+  // one step alone, synchronously: a key on the view or handle, or one slider step
+  const steps = [];
+  for (let k = 0; k < 30; k++) {
+    const t1 = performance.now();
+    if (f.key1) host.querySelector(f.key1.sel).dispatchEvent(new KeyboardEvent('keydown', { key: f.key1.key, bubbles: true }));
+    else move(k);
+    steps.push(performance.now() - t1);
+    if (k % 5 === 4) await nextFrame();
+  }
+  return { fps, draws, stepMs: median(steps), canvas: canvasSize };
+}
+
+// the view turned by dragging the background (the orbit of fig3d-util's views)
+async function orbitFigure(host, f) {
+  const canvas = host.querySelector(f.canvas);
+  const b = canvas.getBoundingClientRect();
+  let px = b.left + 20, py = b.top + 20;
+  canvas.dispatchEvent(new PointerEvent('pointerdown', pointer(px, py)));
+  await nextFrame();
+  const t0 = performance.now();
+  for (let k = 0; k < DRAG_FRAMES; k++) {
+    px += 2;
+    canvas.dispatchEvent(new PointerEvent('pointermove', pointer(px, py)));
+    await nextFrame();
+  }
+  await nextFrame();
+  const fps = (DRAG_FRAMES + 1) / ((performance.now() - t0) / 1000);
+  canvas.dispatchEvent(new PointerEvent('pointerup', pointer(px, py)));
+  return { fps };
 }
 
 async function run() {
@@ -161,37 +255,29 @@ async function run() {
   res.cubes_moving_sent_triangles = movingOrbit.sent;
   lab3.delete();
 
-  // ---- the Rotations in 3D figure: dragging the object (one pointer move per frame), then single steps
-  state.textContent = 'Running… Rotations in 3D, dragging the object';
-  const host = document.getElementById('bench-rotate3d');
-  const fig = await (await import('./rotate3d.js')).mount(host, { params: new URLSearchParams('e=30,20,10') });
-  const canvas = host.querySelector('.rot3-panel canvas');
-  const frames = () => Number(canvas.parentElement.dataset.frames || 0);
-  const box = canvas.getBoundingClientRect();
-  const at = (x, y) => ({ clientX: x, clientY: y, pointerId: 7, pointerType: 'mouse', isPrimary: true, bubbles: true });
-  let px = box.left + box.width / 2, py = box.top + box.height / 2;
-  canvas.dispatchEvent(new PointerEvent('pointerdown', at(px, py)));
-  await nextFrame();
-  const DRAG_FRAMES = 60;
-  const f0 = frames(), d0 = performance.now();
-  for (let f = 0; f < DRAG_FRAMES; f++) {
-    px += 3;
-    py += f % 20 < 10 ? 1 : -1;
-    canvas.dispatchEvent(new PointerEvent('pointermove', at(px, py)));
+  // ---- the four 3D figures, each mounted at 1000 px wide as on the page, dragged one pointer move (or one
+  // slider step) per frame; then single steps (one key or slider step: core, fields, draw) timed alone
+  for (const f of FIG3D_BENCH) {
+    state.textContent = `Running… the ${f.name} figure, dragging`;
+    const host = document.createElement('div');
+    host.style.width = '1000px';
+    host.className = 'bench-fig3d';
+    document.querySelector('main').append(host);
+    const fig = await (await import(f.module)).mount(host, { params: new URLSearchParams(f.params) });
     await nextFrame();
+    await nextFrame();
+    const r = await dragFigure(host, f);
+    res[`${f.key}_drag_fps`] = r.fps;
+    res[`${f.key}_drag_draws`] = r.draws;
+    res[`${f.key}_step_ms`] = r.stepMs;
+    if (f.canvas && f.key !== 'rotate3d') {
+      const o = await orbitFigure(host, f);
+      res[`${f.key}_orbit_fps`] = o.fps;
+    }
+    res[`${f.key}_canvas`] = r.canvas;
+    fig.unmount();
+    host.remove();
   }
-  await nextFrame();
-  res.rotate3d_drag_fps = (frames() - f0) / ((performance.now() - d0) / 1000);
-  canvas.dispatchEvent(new PointerEvent('pointerup', at(px, py)));
-  const steps = [];
-  for (let k = 0; k < 30; k++) {
-    const t0 = performance.now();
-    canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true }));
-    steps.push(performance.now() - t0);
-    if (k % 5 === 4) await nextFrame();
-  }
-  res.rotate3d_step_ms = median(steps);
-  fig.unmount();
   return res;
 }
 
@@ -217,6 +303,15 @@ const LABELS = {
   cubes_moving_sent_triangles: ['triangles sent per frame while moving', ''],
   rotate3d_drag_fps: ['Rotations in 3D: dragging the object', 'frames/s'],
   rotate3d_step_ms: ['Rotations in 3D: one turn step (core, fields, draw)', 'ms'],
+  rodrigues_drag_fps: ['Rodrigues: dragging the tip of the axis k', 'frames/s'],
+  rodrigues_step_ms: ['Rodrigues: one arrow key on the axis handle (core, fields, draw)', 'ms'],
+  rodrigues_orbit_fps: ['Rodrigues: turning the view', 'frames/s'],
+  slerp_drag_fps: ['Interpolating rotations: dragging the t slider', 'frames/s'],
+  slerp_step_ms: ['Interpolating rotations: one t step (core, fields, draw)', 'ms'],
+  slerp_orbit_fps: ['Interpolating rotations: turning the view', 'frames/s'],
+  hierarchy_drag_fps: ['Hierarchy: dragging the left shoulder slider', 'frames/s'],
+  hierarchy_step_ms: ['Hierarchy: one shoulder step (core, program, stack, draw)', 'ms'],
+  hierarchy_orbit_fps: ['Hierarchy: turning the view', 'frames/s'],
   points_per_run: ['points per timed run on this thread', ''],
   points_per_workers_run: ['points per timed run over all workers', ''],
   histogram: ['histogram', ''],

@@ -28,6 +28,15 @@ const text = (v) => JSON.stringify(v);
 export const fromMatrix = (core3d, rows) => rotation(call(core3d, 'rotationJson', text(rows)));
 export const fromEuler = (core3d, order, [a, b, c]) => rotation(call(core3d, 'eulerToRotationJson', String(order), a, b, c));
 export const fromQuaternion = (core3d, [w, x, y, z]) => rotation(call(core3d, 'quaternionToRotationJson', w, x, y, z));
+// four numbers typed in `order`: 'wxyz' (scalar first, the project's order) or 'xyzw' (scalar last); the core
+// reads them (from_xyzw) — the page never reorders a quaternion itself
+export const fromQuaternionInOrder = (core3d, order, [a, b, c, d]) => rotation(call(core3d, 'quaternionInOrderToRotationJson', String(order), a, b, c, d));
+// { ok, order, components: the four letters in the typed order, wxyzAt: where w, x, y, z stand in a list typed
+// in that order } — so typed[wxyzAt[k]] is component k of (w, x, y, z)
+export function quaternionOrder(core3d, order) {
+  const r = call(core3d, 'quaternionOrderJson', String(order));
+  return r.ok ? { ok: true, error: '', order: r.j.order, components: r.j.components, wxyzAt: r.j.wxyz_at } : failure(r);
+}
 export const fromAxisAngle = (core3d, [x, y, z], deg) => rotation(call(core3d, 'axisAngleToRotationJson', x, y, z, deg));
 export const fromRotationVector = (core3d, [x, y, z]) => rotation(call(core3d, 'rotationVectorToRotationJson', x, y, z));
 // R(deg, axis) · rows: the rotation turned about a world axis

@@ -2,7 +2,9 @@
 // calls (the numbers come from the core through src/web/3d/bindings_fig3d.cpp as JSON), one Plot3D on a
 // canvas with an orbit view (drag the background, or the arrow keys on the focused canvas), handles over
 // the canvas that are buttons (pointer drag, arrow keys), typed vector fields read by the core's
-// evalNumber, and small display-geometry helpers (rays against spheres and planes for the drags).
+// evalNumber (core.js's reader, called on the 3D module: bindings_core.cpp is linked into both modules, so
+// these figures never fetch the 2D one — app.js CORE3D_ONLY), and small display-geometry helpers (rays
+// against spheres and planes for the drags).
 import { evalNumber } from './core.js';
 import { formatNumber, formatCoordinate } from './display.js';
 import { createPlot3d, model4 } from './plot3d.js';
@@ -12,6 +14,8 @@ export const FIG3D_LIMITS = Object.freeze({
   HANDLE_KEY_STEP: 5,    // degrees an axis handle turns per arrow key (Shift: x3)
   VECTOR_KEY_STEP: 0.1,  // a point handle moves this far per arrow key (Shift: x5)
   MAX_ABS: 1000,         // typed coordinates within ±this (the core's kFigureVectorMaxAbs)
+  DRAG_READOUT_MS: 100,  // while a handle or slider is dragged the view is drawn every frame, the numbers beside it at
+                         // most this often (ms), and once more when the drag ends
 });
 
 export function el(tag, cls, text) {
@@ -20,6 +24,11 @@ export function el(tag, cls, text) {
   if (text !== undefined) e.textContent = text;
   return e;
 }
+// Writes that skip what is already there: a drag updates every frame, and an unchanged write still costs
+// a style and layout pass (innerHTML is compared with the last HTML written, not re-read).
+export function setHtml(e, html) { if (e.tlHtml !== html) { e.innerHTML = html; e.tlHtml = html; } }
+export function setText(e, t) { if (e.textContent !== t) e.textContent = t; }
+export function setAttr(e, k, v) { if (e.getAttribute(k) !== v) e.setAttribute(k, v); }
 export const vecText = (v, d = 3) => `(${v.map((x) => formatCoordinate(x, d)).join(', ')})`;
 export const num = (x, d = 4) => formatNumber(x, { decimals: d });
 
@@ -46,6 +55,29 @@ export function call3d(m3, name, ...args) {
   return { ok: true, j };
 }
 
+// A readout (the numbers, matrices and texts beside a view): now() writes it at once; drag() at once or, when it
+// was written less than DRAG_READOUT_MS ago, once that time is up (one rewrite of MathML matrices costs a layout
+// and a repaint: every frame of a drag they would take more time than the drawing); flush() when the drag ends.
+export function createReadout(write, ms = FIG3D_LIMITS.DRAG_READOUT_MS) {
+  let at = -Infinity, timer = 0;
+  const now = () => { if (timer) { clearTimeout(timer); timer = 0; } at = performance.now(); write(); };
+  return {
+    now,
+    drag() { if (performance.now() - at >= ms) now(); else if (!timer) timer = setTimeout(now, ms); },
+    flush() { if (timer) now(); },
+    cancel() { if (timer) clearTimeout(timer); timer = 0; },
+  };
+}
+// Whether a pointer is down on `el` (a range slider being dragged): { down() }; onEnd when it comes up.
+export function pointerHeld(el, onEnd) {
+  let held = false;
+  el.addEventListener('pointerdown', () => { held = true; });
+  const up = () => { if (held) { held = false; if (onEnd) onEnd(); } };
+  window.addEventListener('pointerup', up);
+  window.addEventListener('pointercancel', up);
+  return { down: () => held, dispose() { window.removeEventListener('pointerup', up); window.removeEventListener('pointercancel', up); } };
+}
+
 // Colours and model matrices as plot3d.js makes them (one spelling for all 3D figures).
 export { colour, model4 } from './plot3d.js';
 
@@ -66,6 +98,11 @@ export function rayPlane(ray, p, n) {
   if (Math.abs(den) < 1e-9) return null;
   const s = dot(add(p, ray.origin, -1), n) / den;
   return add(ray.origin, ray.direction, s);
+}
+
+// Pointer capture for a drag; a pointer that is already gone cannot be captured (the drag still works over the element).
+function capture(target, e) {
+  try { target.setPointerCapture(e.pointerId); } catch { /* no such pointer any more */ }
 }
 
 // One Plot3D (plot3d.js createPlot3d) in `slot`, with an orbit view: drag the background, or the arrow keys
@@ -101,7 +138,7 @@ export function createView3d(slot, m3, { label, yaw = 30, pitch = 20, dist = 4.2
   };
   const turn = (dy, dp) => { view.yaw = (view.yaw + dy + 360) % 360; view.pitch = Math.max(-85, Math.min(85, view.pitch + dp)); now(); };
   let drag = null;
-  canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
+  canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; capture(canvas, e); });
   canvas.addEventListener('pointermove', (e) => {
     if (!drag) return;
     turn(-(e.clientX - drag.x) * 0.4, (e.clientY - drag.y) * 0.4);
@@ -138,7 +175,7 @@ export function createHandle(v3, { name, color, onDrag, onKey, onEnd }) {
   h.style.setProperty('--dp-color', color);
   v3.layer.append(h);
   let dragging = false;
-  h.addEventListener('pointerdown', (e) => { dragging = true; h.setPointerCapture(e.pointerId); e.preventDefault(); h.focus(); });
+  h.addEventListener('pointerdown', (e) => { dragging = true; capture(h, e); e.preventDefault(); h.focus(); });
   h.addEventListener('pointermove', (e) => { if (dragging) onDrag(v3.ray(e.clientX, e.clientY), e); });
   const end = () => { if (dragging) { dragging = false; if (onEnd) onEnd(); } };
   h.addEventListener('pointerup', end);
@@ -160,9 +197,9 @@ export function createHandle(v3, { name, color, onDrag, onKey, onEnd }) {
   };
 }
 
-// Three (or n) typed numbers under one label, read by the core's evalNumber when changed:
+// Three (or n) typed numbers under one label, read by the core's evalNumber when changed (m3: the 3D module):
 // onChange([x, y, z]) with a good value; a bad one shows a message naming the field, the last good stays.
-export function createVectorField(core, box, { id, label, names = ['x', 'y', 'z'], value, onChange, max = FIG3D_LIMITS.MAX_ABS }) {
+export function createVectorField(m3, box, { id, label, names = ['x', 'y', 'z'], value, onChange, max = FIG3D_LIMITS.MAX_ABS }) {
   const fs = el('fieldset', 'f3-vector');
   fs.append(el('legend', '', label));
   const row = el('div', 'f3-vector-row');
@@ -190,7 +227,7 @@ export function createVectorField(core, box, { id, label, names = ['x', 'y', 'z'
   const read = () => {
     const out = [];
     for (let i = 0; i < inputs.length; i++) {
-      const r = evalNumber(core, inputs[i].value);
+      const r = evalNumber(m3, inputs[i].value);
       let problem = '';
       if (!r.ok) problem = `${names[i]}: ${r.error}`;
       else if (Math.abs(r.value) > max) problem = `${names[i]}: ${formatNumber(r.value)} is outside −${max}…${max}`;
@@ -218,7 +255,8 @@ export function createVectorField(core, box, { id, label, names = ['x', 'y', 'z'
 }
 
 // A range slider with a typed twin. onChange(value).
-export function createNumberControl(core, box, { id, label, min, max, step, value, onChange, unit = '' }) {
+// onChange(value, { dragging }): dragging while the pointer holds the slider; onEnd() when it lets go.
+export function createNumberControl(m3, box, { id, label, min, max, step, value, onChange, onEnd, unit = '' }) {
   const wrap = el('div', 'f3-number');
   wrap.innerHTML = `<label for="${id}-range">${label}</label>
     <input id="${id}-range" type="range" min="${min}" max="${max}" step="${step}">
@@ -230,9 +268,10 @@ export function createNumberControl(core, box, { id, label, min, max, step, valu
   let v = value;
   const set = (x) => { v = x; range.value = String(Math.max(min, Math.min(max, x))); text.value = formatNumber(x, { decimals: 4 }); text.setAttribute('aria-invalid', 'false'); msg.hidden = true; };
   set(value);
-  range.addEventListener('input', () => { set(Number(range.value)); onChange(v); });
+  const held = pointerHeld(range, onEnd);
+  range.addEventListener('input', () => { set(Number(range.value)); onChange(v, { dragging: held.down() }); });
   text.addEventListener('change', () => {
-    const r = evalNumber(core, text.value);
+    const r = evalNumber(m3, text.value);
     let problem = '';
     if (!r.ok) problem = r.error;
     else if (r.value < min || r.value > max) problem = `${formatNumber(r.value)} is outside ${formatNumber(min)}…${formatNumber(max)}${unit}`;
@@ -243,9 +282,9 @@ export function createNumberControl(core, box, { id, label, min, max, step, valu
       return;
     }
     set(r.value);
-    onChange(v);
+    onChange(v, { dragging: false });
   });
-  return { set, get: () => v, range, text };
+  return { set, get: () => v, range, text, dispose: held.dispose };
 }
 
 // The world axes and a unit sphere drawn as three great circles.

@@ -9,11 +9,13 @@
 // Deep link / mount params:  #fig=hierarchy&preset=skeleton&pose=shoulder_l:60,elbow_l:30&step=12&flat=1
 //   preset skeleton | rpi; pose joint:degrees pairs; step how many statements have run (default: all);
 //   flat=1 one transform per part (flattened at the rest pose). Every matrix comes from the core
-//   (hierarchy.hpp through hierarchy_figure.hpp and bindings_fig3d.cpp).
-// mount(container, { core, params }) -> { unmount(), state() }
+//   (hierarchy.hpp through hierarchy_figure.hpp and bindings_fig3d.cpp); a typed joint angle in the link is
+//   read by the core's evalNumber on the 3D module (the router fetches only transformlab3d for this figure:
+//   app.js CORE3D_ONLY; `core` is null).
+// mount(container, { params }) -> { unmount(), state() }
 import { evalNumber } from './core.js';
 import { matrixToMathML } from './mathml.js';
-import { el, num, linkCss, load3d, call3d, createView3d, model4, colour } from './fig3d-util.js';
+import { el, num, setHtml, setText, setAttr, createReadout, pointerHeld, linkCss, load3d, call3d, createView3d, model4, colour } from './fig3d-util.js';
 
 export const HIERARCHY_LIMITS = Object.freeze({ JOINT_MAX_ABS: 180 });   // a joint slider's range (degrees)
 // Display geometry only: each part's shape in its own coordinates (the joint at the origin, hanging along −y).
@@ -48,7 +50,7 @@ function partModel(M, shape) {
   return model4(L, t);
 }
 
-export async function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { params = new URLSearchParams() } = {}) {
   linkCss();
   const problems = [];
   const m3 = await load3d();
@@ -59,7 +61,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   if (params.has('pose')) {
     for (const pair of params.get('pose').split(',')) {
       const [name, value] = pair.split(':');
-      const r = value === undefined ? { ok: false } : evalNumber(core, value);
+      const r = value === undefined ? { ok: false } : evalNumber(m3, value);
       if (!Object.prototype.hasOwnProperty.call(pose, name)) problems.push(`pose: “${name}” is not a joint (${Object.keys(pose).join(', ')})`);
       else if (!r.ok || Math.abs(r.value) > HIERARCHY_LIMITS.JOINT_MAX_ABS) problems.push(`pose: ${name} needs an angle within ±${HIERARCHY_LIMITS.JOINT_MAX_ABS}°; 0 is used`);
       else pose[name] = r.value;
@@ -116,7 +118,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   $('#hi-preset').value = preset;
   $('.hi-flat').checked = flat;
 
-  let last = null, step = 0;
+  let last = null, step = 0, scrolledTo = -1;
+  const disposers = [];
   const joints = $('.hi-joints');
   const jointOrder = [...Object.keys(JOINT_WORDS).filter((k) => k in pose), ...Object.keys(pose).filter((k) => !(k in JOINT_WORDS))];
   for (const name of jointOrder) {
@@ -125,7 +128,9 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     w.innerHTML = `<label for="${id}">${JOINT_WORDS[name] || name} (${name}), degrees: <output for="${id}">${num(pose[name])}</output></label>
       <input id="${id}" type="range" min="${-HIERARCHY_LIMITS.JOINT_MAX_ABS}" max="${HIERARCHY_LIMITS.JOINT_MAX_ABS}" step="5" value="${pose[name]}">`;
     const input = w.querySelector('input');
-    input.addEventListener('input', () => { pose[name] = Number(input.value); w.querySelector('output').textContent = num(pose[name]); update(); });
+    const held = pointerHeld(input, () => readout.flush());
+    disposers.push(held.dispose);
+    input.addEventListener('input', () => { pose[name] = Number(input.value); setText(w.querySelector('output'), num(pose[name])); update({ drag: held.down() }); });
     joints.append(w);
   }
 
@@ -158,36 +163,71 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     p.addLines([0, 0, -8, 0, 0, 8], 0.75, 0.78, 0.82, 1, 1);
   }
 
-  function showStep() {
+  // the program, the notes and the scene graph check: written with the readout
+  function writeScene() {
+    const programBefore = $('.hi-program').tlHtml;
+    setHtml($('.hi-program'), last.steps.map((s) => `<li data-line="${s.line}">${s.statement.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' }[c]))}</li>`).join(''));
+    if ($('.hi-program').tlHtml !== programBefore) scrolledTo = -1;   // new lines: scroll to the step again
+    if (flat && last.flat) {
+      const f = last.flat;
+      setText($('.hi-note'), `One transform per part: each part has its own matrix (${f.draws.length} loads). This edit moved ${f.moved} part${f.moved === 1 ? '' : 's'}; `
+        + `in the hierarchy the same joint change moves ${f.moved_hierarchy}. Turn a shoulder: only the upper arm turns, the lower arm and hand stay behind — to raise the arm, every part's matrix must be rewritten. The hierarchy does it with one rotate.`);
+      root.dataset.moved = String(f.moved);
+      root.dataset.movedHierarchy = String(f.moved_hierarchy);
+    } else {
+      setText($('.hi-note'), preset === 'skeleton' ? 'The hierarchy: a joint\'s rotate sits before its part\'s draw and inside the push of everything below it, so one edit moves the whole limb.' : '');
+      delete root.dataset.moved;
+      delete root.dataset.movedHierarchy;
+    }
+    setText($('.hi-caption'), flat ? 'The scene with one transform per part' : `The scene: ${PRESET_NAMES[preset]}`);
+    const rpi = $('.hi-rpi');
+    rpi.hidden = preset !== 'rpi';
+    if (preset === 'rpi') {
+      const c = presets.rpi_check;
+      setHtml(rpi, `<h2 class="hi-h">Flattened</h2><p>T(1, 0.5, 0)·S(2), multiplied out:</p>${matrixToMathML(c.product, { digits: 3 })}
+        <p>the sphere's matrix from the stack:</p>${matrixToMathML(c.draw, { digits: 3 })}
+        <p class="f3-check hi-equal" data-agree="${c.equal}">${c.equal ? 'They are equal: the scene graph is the product of its transforms, outermost first.' : 'They differ.'}</p>`);
+    }
+    joints.hidden = preset !== 'skeleton';
+  }
+  // drag: a joint slider is being dragged (the program, stack and texts follow at most every DRAG_READOUT_MS)
+  function showStep({ drag = false } = {}) {
     if (!last) return;
+    v3.now();   // the view first: the layout is still clean
+    if (drag) readout.drag(); else readout.now();
+  }
+  const readout = createReadout(() => {
+    if (!last) return;
+    writeScene();
     const n = last.steps.length;
     root.querySelectorAll('.hi-program li').forEach((li, i) => {
-      if (i === step - 1) li.setAttribute('aria-current', 'step'); else li.removeAttribute('aria-current');
-      li.classList.toggle('hi-done', i < step - 1);
+      if (i === step - 1) setAttr(li, 'aria-current', 'step'); else if (li.hasAttribute('aria-current')) li.removeAttribute('aria-current');
+      if (li.classList.contains('hi-done') !== (i < step - 1)) li.classList.toggle('hi-done', i < step - 1);
     });
     const cur = step > 0 ? last.steps[step - 1] : null;
-    $('.hi-where').textContent = cur ? `Statement ${step} of ${n} ran: ${cur.statement}` : `Nothing has run yet (statement 0 of ${n}).`;
-    const li = step > 0 ? root.querySelectorAll('.hi-program li')[step - 1] : null;
+    setText($('.hi-where'), cur ? `Statement ${step} of ${n} ran: ${cur.statement}` : `Nothing has run yet (statement 0 of ${n}).`);
+    // scrolled to when the step changes, not on every redraw (a joint dragged keeps the step)
+    const li = step > 0 && step !== scrolledTo ? root.querySelectorAll('.hi-program li')[step - 1] : null;
     if (li) li.scrollIntoView({ block: 'nearest' });
+    scrolledTo = step;
     const stack = cur ? cur.stack : [];
     const currentM = cur ? cur.matrix : [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
-    $('.hi-depth').textContent = `Depth ${stack.length}: ${stack.length} saved ${stack.length === 1 ? 'matrix' : 'matrices'} under the current one.`;
-    root.dataset.depth = String(stack.length);
-    root.dataset.step = String(step);
-    $('.hi-stack').innerHTML = [...stack.map((m, i) => `<li><h3>saved ${i + 1} (pushed ${i === 0 ? 'first' : ''})</h3>${matrixToMathML(m, { digits: 2 })}</li>`),
-      `<li class="hi-top"><h3>current matrix</h3>${matrixToMathML(currentM, { digits: 2 })}</li>`].join('');
+    setText($('.hi-depth'), `Depth ${stack.length}: ${stack.length} saved ${stack.length === 1 ? 'matrix' : 'matrices'} under the current one.`);
+    setAttr(root, 'data-depth', String(stack.length));
+    setAttr(root, 'data-step', String(step));
+    setHtml($('.hi-stack'), [...stack.map((m, i) => `<li><h3>saved ${i + 1} (pushed ${i === 0 ? 'first' : ''})</h3>${matrixToMathML(m, { digits: 2 })}</li>`),
+      `<li class="hi-top"><h3>current matrix</h3>${matrixToMathML(currentM, { digits: 2 })}</li>`].join(''));
     $('.hi-back').disabled = step === 0;
     $('.hi-reset').disabled = step === 0;
     $('.hi-step').disabled = step === n;
     $('.hi-run').disabled = step === n;
     const drawn = drawnSoFar();
-    root.dataset.drawn = String(drawn.length);
-    v3.canvas.setAttribute('aria-label', `The scene after ${step} of ${n} statements: ${drawn.length ? drawn.map((d) => d.part.replace('_', ' ')).join(', ') : 'nothing drawn yet'}`);
-    $('.deeplink').href = `#fig=hierarchy&preset=${preset}${preset === 'skeleton' ? `&pose=${Object.entries(pose).filter(([, v]) => v).map(([k, v]) => `${k}:${num(v)}`).join(',')}` : ''}${step < n ? `&step=${step}` : ''}${flat ? '&flat=1' : ''}`;
-    v3.now();
-  }
+    setAttr(root, 'data-drawn', String(drawn.length));
+    setAttr(v3.canvas, 'aria-label', `The scene after ${step} of ${n} statements: ${drawn.length ? drawn.map((d) => d.part.replace('_', ' ')).join(', ') : 'nothing drawn yet'}`);
+    setAttr($('.deeplink'), 'href', `#fig=hierarchy&preset=${preset}${preset === 'skeleton' ? `&pose=${Object.entries(pose).filter(([, v]) => v).map(([k, v]) => `${k}:${num(v)}`).join(',')}` : ''}${step < n ? `&step=${step}` : ''}${flat ? '&flat=1' : ''}`);
+  });
 
-  function update({ keepStep = true } = {}) {
+  function update({ keepStep = true, drag = false } = {}) {
     const r = call3d(m3, 'fig3dHierarchy', program(), JSON.stringify(preset === 'skeleton' ? pose : {}), flat ? JSON.stringify(preset === 'skeleton' ? base : {}) : '');
     if (!r.ok) { $('.hi-note').textContent = `The program could not run: ${r.error}`; return; }
     const prevN = last ? last.steps.length : 0;
@@ -195,29 +235,7 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     const n = last.steps.length;
     if (!keepStep || prevN !== n) step = stepParam !== null ? Math.min(stepParam, n) : n;
     stepParam = null;
-    $('.hi-program').innerHTML = last.steps.map((s) => `<li data-line="${s.line}">${s.statement.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' }[c]))}</li>`).join('');
-    if (flat && last.flat) {
-      const f = last.flat;
-      $('.hi-note').textContent = `One transform per part: each part has its own matrix (${f.draws.length} loads). This edit moved ${f.moved} part${f.moved === 1 ? '' : 's'}; `
-        + `in the hierarchy the same joint change moves ${f.moved_hierarchy}. Turn a shoulder: only the upper arm turns, the lower arm and hand stay behind — to raise the arm, every part's matrix must be rewritten. The hierarchy does it with one rotate.`;
-      root.dataset.moved = String(f.moved);
-      root.dataset.movedHierarchy = String(f.moved_hierarchy);
-    } else {
-      $('.hi-note').textContent = preset === 'skeleton' ? 'The hierarchy: a joint\'s rotate sits before its part\'s draw and inside the push of everything below it, so one edit moves the whole limb.' : '';
-      delete root.dataset.moved;
-      delete root.dataset.movedHierarchy;
-    }
-    $('.hi-caption').textContent = flat ? 'The scene with one transform per part' : `The scene: ${PRESET_NAMES[preset]}`;
-    const rpi = $('.hi-rpi');
-    rpi.hidden = preset !== 'rpi';
-    if (preset === 'rpi') {
-      const c = presets.rpi_check;
-      rpi.innerHTML = `<h2 class="hi-h">Flattened</h2><p>T(1, 0.5, 0)·S(2), multiplied out:</p>${matrixToMathML(c.product, { digits: 3 })}
-        <p>the sphere's matrix from the stack:</p>${matrixToMathML(c.draw, { digits: 3 })}
-        <p class="f3-check hi-equal" data-agree="${c.equal}">${c.equal ? 'They are equal: the scene graph is the product of its transforms, outermost first.' : 'They differ.'}</p>`;
-    }
-    joints.hidden = preset !== 'skeleton';
-    showStep();
+    showStep({ drag });
   }
 
   $('.hi-step').addEventListener('click', () => { if (last && step < last.steps.length) { step++; showStep(); } });
@@ -243,6 +261,6 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   update({ keepStep: false });
   return {
     state: () => ({ ...last, step, flat, preset }),
-    unmount() { v3.destroy(); root.remove(); },
+    unmount() { readout.cancel(); disposers.forEach((d) => d()); v3.destroy(); root.remove(); },
   };
 }

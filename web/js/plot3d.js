@@ -61,18 +61,26 @@ export function createPlot3d(container, core3d, { label = '3D view', className =
   }
 
   let lastScene = null;
+  // The label spans are kept and moved (a drag redraws every frame: no new elements, and text, class and
+  // position are written only when they change, so the page is not laid out again for nothing).
+  const spans = [];
+  const put = (e, key, v) => { if (e[key] !== v) e[key] = v; };
   function placeLabels(labels) {
-    overlay.replaceChildren();
+    let n = 0;
     for (const l of labels) {
       const [x, y, depth] = gl.project(...l.at);
       if (depth < 0 || depth > 1) continue;
-      const e = document.createElement('span');
-      e.className = `plot-label anchor-ne ${l.className || ''}`.trim();
-      e.textContent = l.text;
-      e.style.left = `${x}px`;
-      e.style.top = `${y}px`;
-      overlay.append(e);
+      let e = spans[n];
+      if (!e) { e = document.createElement('span'); spans.push(e); overlay.append(e); }
+      put(e, 'className', `plot-label anchor-ne ${l.className || ''}`.trim());
+      put(e, 'textContent', l.text);
+      put(e, 'hidden', false);
+      const left = `${x}px`, top = `${y}px`;
+      if (e.style.left !== left) e.style.left = left;
+      if (e.style.top !== top) e.style.top = top;
+      n++;
     }
+    for (let i = n; i < spans.length; i++) put(spans[i], 'hidden', true);
   }
   function redraw() {
     if (!gl || !lastScene) return false;

@@ -6,12 +6,13 @@
 //
 // Deep link / mount params:  #fig=rodrigues&k=1,1,1&a=120&v=1,0,0   k the axis (normalized for you), a = α
 // in degrees, v the vector. Every number comes from the core (figures3d.hpp rodrigues_figure through
-// bindings_fig3d.cpp); typed numbers are read by the core's evalNumber.
-// mount(container, { core, params }) -> { unmount(), state() }
+// bindings_fig3d.cpp); typed numbers are read by the core's evalNumber on the 3D module (the router fetches
+// only transformlab3d for this figure: app.js CORE3D_ONLY; the `core` it passes is null).
+// mount(container, { params }) -> { unmount(), state() }
 import { evalNumber } from './core.js';
 import { matrixToMathML } from './mathml.js';
 import {
-  el, vecText, num, linkCss, load3d, call3d, createView3d, createHandle, createVectorField, createNumberControl,
+  el, vecText, num, setHtml, setText, setAttr, createReadout, linkCss, load3d, call3d, createView3d, createHandle, createVectorField, createNumberControl,
   addAxesAndSphere, raySphere, rayPlane, model4, colour, FIG3D_LIMITS,
 } from './fig3d-util.js';
 
@@ -19,10 +20,10 @@ export const RODRIGUES_LIMITS = Object.freeze({ ANGLE_MAX_ABS: 360 });   // α t
 const C = { k: '#8a5cc7', v: '#5c6675', cos: '#d0612a', par: '#1e8a4c', perp: '#c02a5a', rv: '#2457c5', circle: '#9aa3b2' };
 const DEFAULTS = { k: [1, 1, 1], a: 60, v: [1, 0, 0.5] };
 
-function readTriple(core, text) {
+function readTriple(m3, text) {
   const parts = String(text).split(',');
   if (parts.length !== 3) return null;
-  const out = parts.map((s) => evalNumber(core, s));
+  const out = parts.map((s) => evalNumber(m3, s));
   return out.every((r) => r.ok && Math.abs(r.value) <= FIG3D_LIMITS.MAX_ABS) ? out.map((r) => r.value) : null;
 }
 const unit = (v) => { const n = Math.hypot(...v); return v.map((x) => x / n); };
@@ -34,13 +35,14 @@ function frameAbout(n) {
   return [[x[0], y[0], n[0]], [x[1], y[1], n[1]], [x[2], y[2], n[2]]];
 }
 
-export async function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { params = new URLSearchParams() } = {}) {
   linkCss();
+  const m3 = await load3d();
   const problems = [];
   let k = DEFAULTS.k.slice(), alpha = DEFAULTS.a, v = DEFAULTS.v.slice();
-  if (params.has('k')) { const t = readTriple(core, params.get('k')); if (t && Math.hypot(...t) > 0) k = t; else problems.push(`k=${params.get('k')} is not an axis kx,ky,kz (not all zero); (1, 1, 1) is used`); }
-  if (params.has('a')) { const r = evalNumber(core, params.get('a')); if (r.ok && Math.abs(r.value) <= RODRIGUES_LIMITS.ANGLE_MAX_ABS) alpha = r.value; else problems.push(`a=${params.get('a')} is not an angle within ±${RODRIGUES_LIMITS.ANGLE_MAX_ABS}°; 60 is used`); }
-  if (params.has('v')) { const t = readTriple(core, params.get('v')); if (t) v = t; else problems.push(`v=${params.get('v')} is not a vector vx,vy,vz; (1, 0, 0.5) is used`); }
+  if (params.has('k')) { const t = readTriple(m3, params.get('k')); if (t && Math.hypot(...t) > 0) k = t; else problems.push(`k=${params.get('k')} is not an axis kx,ky,kz (not all zero); (1, 1, 1) is used`); }
+  if (params.has('a')) { const r = evalNumber(m3, params.get('a')); if (r.ok && Math.abs(r.value) <= RODRIGUES_LIMITS.ANGLE_MAX_ABS) alpha = r.value; else problems.push(`a=${params.get('a')} is not an angle within ±${RODRIGUES_LIMITS.ANGLE_MAX_ABS}°; 60 is used`); }
+  if (params.has('v')) { const t = readTriple(m3, params.get('v')); if (t) v = t; else problems.push(`v=${params.get('v')} is not a vector vx,vy,vz; (1, 0, 0.5) is used`); }
 
   const root = el('section', 'figure figure-rodrigues');
   root.setAttribute('aria-labelledby', 'rod-title');
@@ -76,16 +78,16 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   $('.rod-legend').innerHTML = [['k', C.k, 'the axis k'], ['v', C.v, 'v'], ['cos', C.cos, 'cos α v'], ['par', C.par, '+ (1 − cos α)(k·v) k'],
     ['perp', C.perp, '+ sin α (k × v)'], ['rv', C.rv, '= R v']].map(([, c, t]) => `<span class="swatch lin-swatch" style="--hue:${c}"></span> ${t}`).join('  ');
 
-  const m3 = await load3d();
   let last = null;
-  const kField = createVectorField(core, $('.rod-k'), { id: 'rod-k', label: 'Axis k', names: ['kx', 'ky', 'kz'], value: k, onChange: (x) => { k = x; update(); } });
-  createNumberControl(core, $('.rod-alpha'), { id: 'rod-alpha', label: 'α (degrees)', min: -RODRIGUES_LIMITS.ANGLE_MAX_ABS, max: RODRIGUES_LIMITS.ANGLE_MAX_ABS, step: 1, value: alpha, unit: '°', onChange: (x) => { alpha = x; update(); } });
-  const vField = createVectorField(core, $('.rod-v'), { id: 'rod-v', label: 'Vector v', names: ['vx', 'vy', 'vz'], value: v, onChange: (x) => { v = x; update(); } });
+  const kField = createVectorField(m3, $('.rod-k'), { id: 'rod-k', label: 'Axis k', names: ['kx', 'ky', 'kz'], value: k, onChange: (x) => { k = x; update(); } });
+  createNumberControl(m3, $('.rod-alpha'), { id: 'rod-alpha', label: 'α (degrees)', min: -RODRIGUES_LIMITS.ANGLE_MAX_ABS, max: RODRIGUES_LIMITS.ANGLE_MAX_ABS, step: 1, value: alpha, unit: '°', onChange: (x, { dragging }) => { alpha = x; update({ drag: dragging }); }, onEnd: () => readout.flush() });
+  const vField = createVectorField(m3, $('.rod-v'), { id: 'rod-v', label: 'Vector v', names: ['vx', 'vy', 'vz'], value: v, onChange: (x) => { v = x; update(); } });
 
   const v3 = createView3d($('.f3-slot'), m3, { label: 'The axis k, the vector v, the three terms tip to tail and R v', dist: 3.8, draw: (p) => draw(p), onView: () => place() });
   const kHandle = createHandle(v3, {
     name: 'tip of the axis k: drag it on the sphere, or arrow keys turn it', color: C.k,
-    onDrag: (ray) => { k = raySphere(ray, 1); kField.set(k); update(); },
+    onDrag: (ray) => { k = raySphere(ray, 1); kField.set(k); update({ drag: true }); },
+    onEnd: () => readout.flush(),
     onKey: (dx, dy, dz, shift) => {
       const s = (FIG3D_LIMITS.HANDLE_KEY_STEP * (shift ? 3 : 1) * Math.PI) / 180;
       const u = last ? last.k : unit(k);
@@ -105,8 +107,9 @@ export async function mount(container, { core, params = new URLSearchParams() } 
       if (!q || !q.every((x) => Math.abs(x) <= 5)) return;
       v = q;
       vField.set(v);
-      update();
+      update({ drag: true });
     },
+    onEnd: () => readout.flush(),
     onKey: (dx, dy, dz, shift) => {
       const s = FIG3D_LIMITS.VECTOR_KEY_STEP * (shift ? 5 : 1);
       v = [v[0] + dx * s, v[1] + dy * s, v[2] + dz * s].map((x) => Math.max(-FIG3D_LIMITS.MAX_ABS, Math.min(FIG3D_LIMITS.MAX_ABS, Math.round(x * 1e6) / 1e6)));
@@ -147,7 +150,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     vHandle.place(last.v);
   }
 
-  function update() {
+  // drag: a handle or the α slider is being dragged (the readout follows at most every DRAG_READOUT_MS)
+  function update({ drag = false } = {}) {
     const r = call3d(m3, 'fig3dRodrigues', k[0], k[1], k[2], alpha, v[0], v[1], v[2]);
     if (!r.ok) {
       // the core refused (a zero axis): say so at the field, keep the last good picture
@@ -158,34 +162,37 @@ export async function mount(container, { core, params = new URLSearchParams() } 
       return;
     }
     delete root.dataset.error;
-    const j = r.j;
-    last = j;
+    last = r.j;
+    v3.now();   // the view first: the layout is still clean
+    if (drag) readout.drag(); else readout.now();
+  }
+  const readout = createReadout(() => {
+    const j = last;
     root.dataset.sumMinusR = num(j.sum_minus_R, 12);
-    $('.rod-k-unit').textContent = `k normalized: ${vecText(j.k, 4)} (|k| = 1)`;
+    setText($('.rod-k-unit'), `k normalized: ${vecText(j.k, 4)} (|k| = 1)`);
     const term = (title, rows, cls) => `<div class="f3-term ${cls}"><h3>${title}</h3>${matrixToMathML(rows, { digits: 3 })}</div>`;
-    $('.rod-terms').innerHTML = [
+    setHtml($('.rod-terms'), [
       term('cos α I', j.terms.cos, 'rod-t-cos'), '<span class="f3-op" aria-hidden="true">+</span>',
       term('(1 − cos α) k kᵀ', j.terms.axis, 'rod-t-axis'), '<span class="f3-op" aria-hidden="true">+</span>',
       term('sin α [k]×', j.terms.cross, 'rod-t-cross'), '<span class="f3-op" aria-hidden="true">=</span>',
       term('the sum', j.sum, 'rod-t-sum'), term('R = rodrigues(α, k), computed on its own', j.R, 'rod-t-r'),
-    ].join('');
+    ].join(''));
     const agree = j.sum_minus_R < 1e-9;
-    $('.rod-check').textContent = `Check: the largest entry of (sum − R) is ${num(j.sum_minus_R, 12)}: ${agree ? 'the three terms add up to R' : 'they differ'}. det R = ${num(j.det)}.`;
+    setText($('.rod-check'), `Check: the largest entry of (sum − R) is ${num(j.sum_minus_R, 12)}: ${agree ? 'the three terms add up to R' : 'they differ'}. det R = ${num(j.det)}.`);
     $('.rod-check').dataset.agree = String(agree);
     const rows = [
       ['cos α v', j.cos_v, C.cos, 'cos'], ['(1 − cos α)(k·v) k, the part along k', j.axis_v, C.par, 'par'],
       ['sin α (k × v), the part across k turned', j.cross_v, C.perp, 'perp'], ['sum of the three', j.vec_sum, C.rv, 'sum'], ['R v', j.Rv, C.rv, 'rv'],
     ];
-    $('.rod-vectors tbody').innerHTML = rows.map(([t, vec, c, id]) => `<tr data-term="${id}"><th scope="row"><span class="swatch lin-swatch" style="--hue:${c}"></span> ${t}</th><td>${vecText(vec, 4)}</td></tr>`).join('')
-      + `<tr data-term="kdotv"><th scope="row">k·v</th><td>${num(j.k_dot_v)}</td></tr>`;
-    $('.rod-caption').textContent = `R v for α = ${num(alpha)}° about k = ${vecText(j.k, 3)}`;
-    v3.canvas.setAttribute('aria-label', `The axis k = ${vecText(j.k, 3)}, v = ${vecText(j.v, 3)} and R v = ${vecText(j.Rv, 3)}, drawn as cos α v, then the part along k, then the part across k turned`);
-    $('.deeplink').href = `#fig=rodrigues&k=${j.k_given.map((x) => num(x, 6)).join(',')}&a=${encodeURIComponent(num(alpha, 6))}&v=${j.v.map((x) => num(x, 6)).join(',')}`;
-    v3.now();
-  }
+    setHtml($('.rod-vectors tbody'), rows.map(([t, vec, c, id]) => `<tr data-term="${id}"><th scope="row"><span class="swatch lin-swatch" style="--hue:${c}"></span> ${t}</th><td>${vecText(vec, 4)}</td></tr>`).join('')
+      + `<tr data-term="kdotv"><th scope="row">k·v</th><td>${num(j.k_dot_v)}</td></tr>`);
+    setText($('.rod-caption'), `R v for α = ${num(alpha)}° about k = ${vecText(j.k, 3)}`);
+    setAttr(v3.canvas, 'aria-label', `The axis k = ${vecText(j.k, 3)}, v = ${vecText(j.v, 3)} and R v = ${vecText(j.Rv, 3)}, drawn as cos α v, then the part along k, then the part across k turned`);
+    setAttr($('.deeplink'), 'href', `#fig=rodrigues&k=${j.k_given.map((x) => num(x, 6)).join(',')}&a=${encodeURIComponent(num(alpha, 6))}&v=${j.v.map((x) => num(x, 6)).join(',')}`);
+  });
   update();
   return {
     state: () => ({ ...last }),
-    unmount() { v3.destroy(); root.remove(); },
+    unmount() { readout.cancel(); v3.destroy(); root.remove(); },
   };
 }

@@ -2,8 +2,9 @@
 // its body axes, turned by three Euler angles in any of the 12 orders (intrinsic or extrinsic), with the
 // three gimbal rings drawn nested (outer = the first rotation of the intrinsic order); at gimbal lock
 // the two aligned rings light up and a message says which. The same rotation is shown, and editable,
-// as the matrix, axis–angle, rotation vector, quaternion (w, x, y, z) and Euler angles: every conversion
-// is done by the core (core3d.js → transformlab3d). Drag on the view (arcball) or use the arrow keys on
+// as the matrix, axis–angle, rotation vector, quaternion and Euler angles: every conversion is done by the
+// core (core3d.js → transformlab3d). The quaternion is shown and typed in the order chosen beside it: w x y z
+// (scalar first, the default and the project's order) or x y z w (scalar last); its legend and labels say which. Drag on the view (arcball) or use the arrow keys on
 // it; a button compares "Rx(90) then Ry(90)" with the other order, side by side.
 //
 // Deep link / mount params (URLSearchParams):
@@ -16,7 +17,7 @@
 // mount(container, { params }) -> { unmount(), state() }
 import { loadCore3d } from './wasm3d.js';
 import { createPlot3d, colour, model4 } from './plot3d.js';
-import { fromEuler, fromMatrix, fromQuaternion, fromAxisAngle, fromRotationVector, turn } from './core3d.js';
+import { fromEuler, fromMatrix, fromQuaternion, fromQuaternionInOrder, quaternionOrder, fromAxisAngle, fromRotationVector, turn } from './core3d.js';
 import { evalNumber } from './core.js';
 import { formatNumber } from './display.js';
 
@@ -24,6 +25,9 @@ export const ROTATE3D_LIMITS = Object.freeze({
   ANGLE_MAX_ABS: 360,      // a typed axis–angle angle or rotation-vector length within ±this (degrees)
   DRAG_DEG_PER_PX: 0.5,    // arcball: degrees turned per CSS pixel dragged
   KEY_STEP_DEG: 5,         // arrow keys on the view (Shift: 1)
+  DRAG_FIELDS_MS: 100,     // while the object is dragged the view is drawn every frame, the fields at most this often
+                           // (ms; every frame's numbers are unreadable, and rewriting 30 fields costs a layout
+                           // and a repaint of the panel per frame); they show the last turn when the drag ends
 });
 const LETTERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
 const AXIS_INDEX = { X: 0, Y: 1, Z: 2 };
@@ -33,6 +37,12 @@ const RING_RADIUS = [1.75, 1.58, 1.41];     // outer, middle, inner
 const fmt = (x) => formatNumber(x, { decimals: 4 });
 const fmtDeg = (x) => `${formatNumber(x, { decimals: 2 })}°`;
 const ORDINAL = ['first', 'second (middle)', 'third'];
+// the two orders a quaternion may be typed in (the letters' places come from the core: quaternionOrder)
+const QUAT_ORDERS = {
+  wxyz: { option: 'w x y z (scalar first)', legend: 'Quaternion in the order (w, x, y, z): scalar first' },
+  xyzw: { option: 'x y z w (scalar last)', legend: 'Quaternion in the order (x, y, z, w): scalar last' },
+};
+const QUAT_ORDER_DEFAULT = 'wxyz';
 
 function el(tag, cls, text) {
   const e = document.createElement(tag);
@@ -197,11 +207,35 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     vector: group('vector', 'Rotation vector (axis × angle, degrees)', [
       { short: 'x', long: 'rotation vector x (degrees)' }, { short: 'y', long: 'rotation vector y (degrees)' },
       { short: 'z', long: 'rotation vector z (degrees)' }], ''),
-    quat: group('quat', 'Quaternion (w, x, y, z), scalar first', [
-      { short: 'w', long: 'quaternion w (scalar part)' }, { short: 'x', long: 'quaternion x' },
-      { short: 'y', long: 'quaternion y' }, { short: 'z', long: 'quaternion z' }],
-    'q and −q are the same rotation; shown with w ≥ 0. A typed q is scaled to length 1.'),
+    quat: group('quat', QUAT_ORDERS.wxyz.legend, [0, 1, 2, 3].map(() => ({ short: '', long: '' })),
+      'q and −q are the same rotation; shown with w ≥ 0. A typed q is scaled to length 1.'),
   };
+  // the quaternion's order: w x y z (the project's, scalar first) or x y z w (scalar last, as GLM, Unity,
+  // three.js and SciPy store it); the core says where each component stands (quaternionOrder)
+  const quatBox = root.querySelector('.rot3-rep-quat');
+  const quatOrderRow = el('div', 'rot3-quat-order');
+  const quatOrderLabel = el('label', '', 'Order');
+  quatOrderLabel.htmlFor = ids('quat-order');
+  const quatOrderSel = el('select');
+  quatOrderSel.id = ids('quat-order');
+  for (const [k, o] of Object.entries(QUAT_ORDERS)) quatOrderSel.append(new Option(o.option, k));
+  quatOrderRow.append(quatOrderLabel, quatOrderSel);
+  quatBox.querySelector('legend').after(quatOrderRow);
+  let quatOrder = null;
+  function setQuatOrder(order) {
+    const o = quaternionOrder(core3d, order);
+    if (!o.ok) return;
+    quatOrder = o;
+    quatOrderSel.value = o.order;
+    quatBox.querySelector('legend').textContent = QUAT_ORDERS[o.order].legend;
+    root.dataset.quatOrder = o.order;
+    G.quat.inputs.forEach((inp, i) => {
+      const c = o.components[i];
+      inp.previousElementSibling.textContent = c;
+      inp.setAttribute('aria-label', `quaternion ${c}${c === 'w' ? ' (scalar part)' : ''}`);
+    });
+  }
+  setQuatOrder(QUAT_ORDER_DEFAULT);
 
   // ---- the plot ----------------------------------------------------------------------------------------
   const plot = createPlot3d($('.plot-slot'), core3d, { label: '', className: 'plot-rotate3d' });
@@ -252,39 +286,61 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     kinds.forEach((k) => { k.checked = (k.value === 'intrinsic') === intrinsic; });
   }
 
+  // A drag refreshes every frame: each field, text and attribute is written only when it changes (an
+  // unchanged write still costs a style and layout pass over the whole side panel).
+  const setValue = (inp, v) => { if (inp.value !== v) inp.value = v; };
+  const setText = (e, t) => { if (e.textContent !== t) e.textContent = t; };
+  const setAttr = (e, k, v) => { if (e.getAttribute(k) !== v) e.setAttribute(k, v); };
+  const out = {
+    formula: $('.rot3-formula'), lock: $('.rot3-lock'), link: $('.deeplink'), title: $('.rot3-title'),
+    axisBox: root.querySelector('.rot3-rep-axis'), axisNote: null,
+  };
+  function clearError(msg) { if (!msg.hidden) { msg.textContent = ''; msg.hidden = true; } }
+  // The view first (the page's layout is still clean, so the canvas size is read without a forced layout),
+  // then the fields and texts; during a drag the fields at most every DRAG_FIELDS_MS.
+  let fieldsAt = -Infinity, fieldsTimer = 0;
   function refresh(from) {
     lock = R.lock[orderName()];
-    sliders.forEach((s, i) => { s.value = String(eul[i]); });
-    typed.forEach((t, i) => { if (t !== document.activeElement || from !== 'euler') t.value = formatNumber(eul[i], { decimals: 2 }); t.setAttribute('aria-invalid', 'false'); });
-    showError(eulerMsg, null, '');
+    draw();
+    if (from === 'drag' && performance.now() - fieldsAt < ROTATE3D_LIMITS.DRAG_FIELDS_MS) {
+      if (!fieldsTimer) fieldsTimer = setTimeout(() => writeFields('drag'), ROTATE3D_LIMITS.DRAG_FIELDS_MS);
+      return;
+    }
+    writeFields(from);
+  }
+  function flushFields() { if (fieldsTimer) writeFields('drag'); }
+  function writeFields(from) {
+    if (fieldsTimer) { clearTimeout(fieldsTimer); fieldsTimer = 0; }
+    fieldsAt = performance.now();
+    sliders.forEach((s, i) => setValue(s, String(eul[i])));
+    typed.forEach((t, i) => { if (t !== document.activeElement || from !== 'euler') setValue(t, formatNumber(eul[i], { decimals: 2 })); setAttr(t, 'aria-invalid', 'false'); });
+    clearError(eulerMsg);
     const m = R.matrix.flat();
-    G.matrix.inputs.forEach((inp, i) => { inp.value = fmt(m[i]); });
-    G.axis.inputs.forEach((inp, i) => { inp.value = i < 3 ? fmt(R.axis[i]) : fmt(R.angle); });
-    G.vector.inputs.forEach((inp, i) => { inp.value = fmt(R.rotationVector[i]); });
-    G.quat.inputs.forEach((inp, i) => { inp.value = fmt(R.quaternion[i]); });
-    for (const [k, g] of Object.entries(G)) if (k !== from) { showError(g.msg, null, ''); g.inputs.forEach((i) => i.setAttribute('aria-invalid', 'false')); }
+    G.matrix.inputs.forEach((inp, i) => setValue(inp, fmt(m[i])));
+    G.axis.inputs.forEach((inp, i) => setValue(inp, i < 3 ? fmt(R.axis[i]) : fmt(R.angle)));
+    G.vector.inputs.forEach((inp, i) => setValue(inp, fmt(R.rotationVector[i])));
+    quatOrder.wxyzAt.forEach((at, k) => setValue(G.quat.inputs[at], fmt(R.quaternion[k])));
+    for (const [k, g] of Object.entries(G)) if (k !== from) { clearError(g.msg); g.inputs.forEach((i) => setAttr(i, 'aria-invalid', 'false')); }
     const axisNote = R.angle === 0 ? 'The identity: any axis will do.' : R.angle === 180 ? 'A half turn: the axis and its opposite give the same rotation.' : '';
-    let an = root.querySelector('.rot3-rep-axis .rot3-note');
-    if (!an) { an = el('p', 'rot3-note'); root.querySelector('.rot3-rep-axis').insertBefore(an, G.axis.msg); }
-    an.textContent = axisNote;
-    an.hidden = !axisNote;
+    if (!out.axisNote) { out.axisNote = el('p', 'rot3-note'); out.axisBox.insertBefore(out.axisNote, G.axis.msg); }
+    setText(out.axisNote, axisNote);
+    if (out.axisNote.hidden !== !axisNote) out.axisNote.hidden = !axisNote;
 
     const name = orderName();
     const g = gimbalLetters();
     const [a, b, c] = eul;
-    $('.rot3-formula').textContent = intrinsic
+    setText(out.formula, intrinsic
       ? `${name}: R = R${letters[0].toLowerCase()}(${fmtDeg(a)}) R${letters[1].toLowerCase()}(${fmtDeg(b)}) R${letters[2].toLowerCase()}(${fmtDeg(c)}) — each turn about the body's axes as the earlier turns left them.`
-      : `${name}: R = R${letters[2].toLowerCase()}(${fmtDeg(c)}) R${letters[1].toLowerCase()}(${fmtDeg(b)}) R${letters[0].toLowerCase()}(${fmtDeg(a)}) — turn about the fixed ${letters[0].toLowerCase()} axis first; the same as the intrinsic ${g} with the angles reversed, so the outer ring is ${g[0].toLowerCase()}.`;
+      : `${name}: R = R${letters[2].toLowerCase()}(${fmtDeg(c)}) R${letters[1].toLowerCase()}(${fmtDeg(b)}) R${letters[0].toLowerCase()}(${fmtDeg(a)}) — turn about the fixed ${letters[0].toLowerCase()} axis first; the same as the intrinsic ${g} with the angles reversed, so the outer ring is ${g[0].toLowerCase()}.`);
     if (lock.locked) {
       const outer = g[0].toLowerCase(), inner = g[2].toLowerCase();
       const sign = lock.sign < 0 ? '−' : '+';
-      $('.rot3-lock').textContent = `Gimbal lock: the middle angle is ${fmtDeg(b)}, so the outer ring (about ${outer}) and the inner ring (about ${inner}) `
-        + `turn about the same axis. Only first ${sign} third = ${fmtDeg(lock.sum)} matters: the first and the third slider now do the same thing, and one direction of turning is lost.`;
-    } else $('.rot3-lock').textContent = `No gimbal lock: the three rings turn about three different axes (lock comes at a middle angle of ${proper() ? '0° or 180°' : '±90°'}).`;
-    root.dataset.locked = String(lock.locked);
-    $('.deeplink').href = `#fig=rotate3d&order=${name}&e=${eul.map((x) => formatNumber(x, { decimals: 4 })).join(',')}`;
-    $('.rot3-title').textContent = compare ? 'Rx(90) then Ry(90) (left) and Ry(90) then Rx(90) (right)' : `The letter F turned by ${name}(${fmtDeg(a)}, ${fmtDeg(b)}, ${fmtDeg(c)})`;
-    draw();
+      setText(out.lock, `Gimbal lock: the middle angle is ${fmtDeg(b)}, so the outer ring (about ${outer}) and the inner ring (about ${inner}) `
+        + `turn about the same axis. Only first ${sign} third = ${fmtDeg(lock.sum)} matters: the first and the third slider now do the same thing, and one direction of turning is lost.`);
+    } else setText(out.lock, `No gimbal lock: the three rings turn about three different axes (lock comes at a middle angle of ${proper() ? '0° or 180°' : '±90°'}).`);
+    if (root.dataset.locked !== String(lock.locked)) root.dataset.locked = String(lock.locked);
+    setAttr(out.link, 'href', `#fig=rotate3d&order=${name}&e=${eul.map((x) => formatNumber(x, { decimals: 4 })).join(',')}`);
+    setText(out.title, compare ? 'Rx(90) then Ry(90) (left) and Ry(90) then Rx(90) (right)' : `The letter F turned by ${name}(${fmtDeg(a)}, ${fmtDeg(b)}, ${fmtDeg(c)})`);
   }
 
   // ---- drawing -----------------------------------------------------------------------------------------
@@ -337,7 +393,7 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
       return labels;
     });
     const [a, b, c] = eul;
-    canvas.setAttribute('aria-label', compare
+    setAttr(canvas, 'aria-label', compare
       ? 'Two copies of the letter F: left turned by Rx(90) then Ry(90), right by Ry(90) then Rx(90); they end up differently.'
       : `The letter F turned by ${orderName()} angles ${fmtDeg(a)}, ${fmtDeg(b)}, ${fmtDeg(c)}, with its body axes and three gimbal rings${lock.locked ? '; gimbal lock: the outer and inner rings are aligned' : ''}.`);
   }
@@ -383,15 +439,19 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     ? `the angle ${formatNumber(v[3])}° is outside ±${ROTATE3D_LIMITS.ANGLE_MAX_ABS}°` : fromAxisAngle(core3d, v.slice(0, 3), v[3])));
   applyGroup('vector', (v) => (Math.hypot(...v) > ROTATE3D_LIMITS.ANGLE_MAX_ABS
     ? `the rotation vector's length ${formatNumber(Math.hypot(...v))}° is over ${ROTATE3D_LIMITS.ANGLE_MAX_ABS}°` : fromRotationVector(core3d, v)));
-  applyGroup('quat', (v) => fromQuaternion(core3d, v));
+  applyGroup('quat', (v) => fromQuaternionInOrder(core3d, quatOrder.order, v));
+  // a new order relabels the four fields and shows the same rotation in it (nothing typed is lost: the
+  // fields always show the current rotation)
+  quatOrderSel.addEventListener('change', () => { setQuatOrder(quatOrderSel.value); refresh(null); });
 
   // arcball: a drag (dx, dy) turns about the screen axis perpendicular to it, in world coordinates
-  function turnBy(dx, dy, deg) {
+  // from: 'drag' (a pointer drag: the fields follow at most every DRAG_FIELDS_MS) or 'key'
+  function turnBy(dx, dy, deg, from = 'key') {
     const ax = plot.gl ? plot.gl.cameraAxes() : null;
     if (!ax || !(deg > 0)) return;
     const axis = [0, 1, 2].map((i) => ax.up[i] * dx + ax.right[i] * dy);
     const r = turn(core3d, R.matrix, axis, deg);
-    if (r.ok) setFromRotation(r, 'drag');
+    if (r.ok) setFromRotation(r, from);
   }
   let drag = null, pendingDrag = null;
   canvas.addEventListener('pointerdown', (e) => {
@@ -411,13 +471,13 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
       requestAnimationFrame(() => {
         const d = pendingDrag;
         pendingDrag = null;
-        turnBy(d.dx, d.dy, Math.hypot(d.dx, d.dy) * ROTATE3D_LIMITS.DRAG_DEG_PER_PX);
+        turnBy(d.dx, d.dy, Math.hypot(d.dx, d.dy) * ROTATE3D_LIMITS.DRAG_DEG_PER_PX, drag ? 'drag' : 'key');
       });
     }
     pendingDrag.dx += dx;
     pendingDrag.dy += dy;
   });
-  const endDrag = (e) => { if (drag && e.pointerId === drag.id) drag = null; };
+  const endDrag = (e) => { if (drag && e.pointerId === drag.id) { drag = null; flushFields(); } };
   canvas.addEventListener('pointerup', endDrag);
   canvas.addEventListener('pointercancel', endDrag);
   canvas.addEventListener('keydown', (e) => {
@@ -436,7 +496,7 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     t.hidden = !compare;
     if (compare) {
       const a = fromEuler(core3d, 'xyz', [90, 90, 0]), b = fromEuler(core3d, 'yxz', [90, 90, 0]);
-      const q = (r) => `(${r.quaternion.map(fmt).join(', ')})`;
+      const q = (r) => `(w, x, y, z) = (${r.quaternion.map(fmt).join(', ')})`;
       t.textContent = `Rx(90) then Ry(90) = Ry(90)·Rx(90): quaternion ${q(a)}, a turn of ${fmtDeg(a.angle)} about (${a.axis.map(fmt).join(', ')}). `
         + `Ry(90) then Rx(90) = Rx(90)·Ry(90): quaternion ${q(b)}, ${fmtDeg(b.angle)} about (${b.axis.map(fmt).join(', ')}). `
         + 'Different: rotations in 3D do not commute.';
@@ -448,6 +508,6 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   if (R) setFromRotation(R, null); else setFromEuler();
   return {
     state: () => ({ order: orderName(), euler: eul.slice(), matrix: R.matrix, quaternion: R.quaternion, locked: lock.locked, compare }),
-    unmount() { plot.destroy(); root.remove(); },
+    unmount() { if (fieldsTimer) clearTimeout(fieldsTimer); plot.destroy(); root.remove(); },
   };
 }

@@ -6,11 +6,12 @@
 // Deep link / mount params:  #fig=slerp&from=0,0,0&to=90,90,0&t=0.5&flip=1&order=XYZ
 //   from, to: three numbers (Euler angles in degrees, in `order`) or four (a quaternion w, x, y, z);
 //   t in [0, 1]; flip=1 uses −q₂; order one of ORDERS. Every number comes from the core (figures3d.hpp
-//   slerp_figure through bindings_fig3d.cpp); typed numbers are read by the core's evalNumber.
-// mount(container, { core, params }) -> { unmount(), state() }
+//   slerp_figure through bindings_fig3d.cpp); typed numbers are read by the core's evalNumber on the 3D
+//   module (the router fetches only transformlab3d for this figure: app.js CORE3D_ONLY; `core` is null).
+// mount(container, { params }) -> { unmount(), state() }
 import { evalNumber } from './core.js';
 import { matrixToMathML } from './mathml.js';
-import { el, vecText, num, linkCss, load3d, call3d, createView3d, createNumberControl, addAxesAndSphere, model4, colour, FIG3D_LIMITS } from './fig3d-util.js';
+import { el, vecText, num, setHtml, setText, setAttr, createReadout, linkCss, load3d, call3d, createView3d, createNumberControl, addAxesAndSphere, model4, colour, FIG3D_LIMITS } from './fig3d-util.js';
 
 export const SLERP_LIMITS = Object.freeze({ PLAY_SECONDS: 4 });   // one pass of t from 0 to 1 while playing
 const ORDERS = ['XYZ', 'ZYX', 'ZXZ', 'xyz'];
@@ -29,12 +30,12 @@ const METHODS = [
 const AXIS_NAMES = ['x', 'y', 'z'];
 
 // "a, b, c" or "w, x, y, z" -> { euler: [...] } | { quat: [...] } | { error }
-function readEnd(core, text, label) {
+function readEnd(m3, text, label) {
   const parts = String(text).split(',');
   if (parts.length !== 3 && parts.length !== 4) return { error: `${label}: write three Euler angles (degrees) or four quaternion numbers w, x, y, z, separated by commas` };
   const out = [];
   for (let i = 0; i < parts.length; i++) {
-    const r = evalNumber(core, parts[i]);
+    const r = evalNumber(m3, parts[i]);
     if (!r.ok) return { error: `${label}, number ${i + 1}: ${r.error}` };
     if (Math.abs(r.value) > FIG3D_LIMITS.MAX_ABS * (parts.length === 3 ? 3.6 : 1)) return { error: `${label}, number ${i + 1}: ${num(r.value)} is too large` };
     out.push(r.value);
@@ -42,14 +43,15 @@ function readEnd(core, text, label) {
   return parts.length === 3 ? { euler: out } : { quat: out };
 }
 
-export async function mount(container, { core, params = new URLSearchParams() } = {}) {
+export async function mount(container, { params = new URLSearchParams() } = {}) {
   linkCss();
+  const m3 = await load3d();
   const problems = [];
   let fromText = PRESETS[1].from, toText = PRESETS[1].to, t = 0.5, flip = false, order = 'XYZ', axis = 0;
-  let from = readEnd(core, fromText, 'from'), to = readEnd(core, toText, 'to');
-  if (params.has('from')) { const e = readEnd(core, params.get('from'), 'from'); if (e.error) problems.push(`${e.error}; the preset is used`); else { from = e; fromText = params.get('from'); } }
-  if (params.has('to')) { const e = readEnd(core, params.get('to'), 'to'); if (e.error) problems.push(`${e.error}; the preset is used`); else { to = e; toText = params.get('to'); } }
-  if (params.has('t')) { const r = evalNumber(core, params.get('t')); if (r.ok && r.value >= 0 && r.value <= 1) t = r.value; else problems.push(`t=${params.get('t')} is not a number from 0 to 1; 0.5 is used`); }
+  let from = readEnd(m3, fromText, 'from'), to = readEnd(m3, toText, 'to');
+  if (params.has('from')) { const e = readEnd(m3, params.get('from'), 'from'); if (e.error) problems.push(`${e.error}; the preset is used`); else { from = e; fromText = params.get('from'); } }
+  if (params.has('to')) { const e = readEnd(m3, params.get('to'), 'to'); if (e.error) problems.push(`${e.error}; the preset is used`); else { to = e; toText = params.get('to'); } }
+  if (params.has('t')) { const r = evalNumber(m3, params.get('t')); if (r.ok && r.value >= 0 && r.value <= 1) t = r.value; else problems.push(`t=${params.get('t')} is not a number from 0 to 1; 0.5 is used`); }
   if (params.has('flip')) { if (['0', '1'].includes(params.get('flip'))) flip = params.get('flip') === '1'; else problems.push(`flip=${params.get('flip')} is not 0 or 1; 0 is used`); }
   if (params.has('order')) { if (ORDERS.includes(params.get('order'))) order = params.get('order'); else problems.push(`order=${params.get('order')} is not one of ${ORDERS.join(', ')}; XYZ is used`); }
 
@@ -92,7 +94,6 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   container.append(root);
   const $ = (s) => root.querySelector(s);
   if (problems.length) { $('.sl-problem').textContent = `The link has a problem: ${problems.join('; ')}.`; $('.sl-problem').hidden = false; }
-  const m3 = await load3d();
   let last = null;
   const fromIn = $('#sl-from'), toIn = $('#sl-to'), endMsg = $('#sl-end-msg');
   fromIn.value = fromText; toIn.value = toText;
@@ -100,10 +101,10 @@ export async function mount(container, { core, params = new URLSearchParams() } 
   $('#sl-preset').value = preset0 ? preset0.id : '';
   $('#sl-order').value = order;
   $('.sl-flip').checked = flip;
-  const tControl = createNumberControl(core, $('.sl-t'), { id: 'sl-t', label: 't', min: 0, max: 1, step: 0.01, value: t, onChange: (x) => { t = x; update(); } });
+  const tControl = createNumberControl(m3, $('.sl-t'), { id: 'sl-t', label: 't', min: 0, max: 1, step: 0.01, value: t, onChange: (x, { dragging }) => { t = x; update({ drag: dragging }); }, onEnd: () => readout.flush() });
 
   const readEnds = () => {
-    const a = readEnd(core, fromIn.value, 'From'), b = readEnd(core, toIn.value, 'To');
+    const a = readEnd(m3, fromIn.value, 'From'), b = readEnd(m3, toIn.value, 'To');
     const e = a.error || b.error;
     fromIn.setAttribute('aria-invalid', a.error ? 'true' : 'false');
     toIn.setAttribute('aria-invalid', b.error ? 'true' : 'false');
@@ -133,10 +134,10 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     t += (dir * dt) / SLERP_LIMITS.PLAY_SECONDS;
     if (t >= 1) { t = 1; dir = -1; } else if (t <= 0) { t = 0; dir = 1; }
     tControl.set(Math.round(t * 1000) / 1000);
-    update();
+    update({ drag: true });   // playing: the view every frame, the numbers as while dragging
     playing = requestAnimationFrame(tick);
   };
-  const stop = () => { if (playing) cancelAnimationFrame(playing); playing = 0; play.textContent = 'Play'; play.setAttribute('aria-pressed', 'false'); };
+  const stop = () => { if (playing) { cancelAnimationFrame(playing); readout.flush(); } playing = 0; play.textContent = 'Play'; play.setAttribute('aria-pressed', 'false'); };
   play.addEventListener('click', () => {
     if (playing) { stop(); return; }
     lastTime = 0;
@@ -168,7 +169,8 @@ export async function mount(container, { core, params = new URLSearchParams() } 
     return METHODS.map((m) => ({ at: [m.x - 0.9, 1.6, 0], text: m.name, className: `f3-lab-${m.id}` }));
   }
 
-  function update() {
+  // drag: the t slider is being dragged (the readout follows at most every DRAG_READOUT_MS)
+  function update({ drag = false } = {}) {
     const request = { order, from, to, t, flip, axis };
     const r = call3d(m3, 'fig3dSlerp', JSON.stringify(request));
     if (!r.ok) {
@@ -180,30 +182,33 @@ export async function mount(container, { core, params = new URLSearchParams() } 
       return;
     }
     delete root.dataset.error;
-    const j = r.j;
-    j.request = request;
-    last = j;
+    last = r.j;
+    last.request = request;
+    v3.now();   // the view first: the layout is still clean
+    if (drag) readout.drag(); else readout.now();
+  }
+  const readout = createReadout(() => {
+    const j = last;
     const mat = (rows) => matrixToMathML(rows, { digits: 3 });
     const ml = j.mlerp;
-    $('.sl-euler .sl-body').innerHTML = `<p>angles (${order}) = ${vecText(j.euler.angles, 2)}°</p>${mat(j.euler.matrix)}<p>a rotation at every t, but the tip's path is not the shortest arc</p>`;
-    $('.sl-mlerp .sl-body').innerHTML = `${mat(ml.matrix)}<p class="sl-det">det = ${num(ml.det)}</p>
+    setHtml($('.sl-euler .sl-body'), `<p>angles (${order}) = ${vecText(j.euler.angles, 2)}°</p>${mat(j.euler.matrix)}<p>a rotation at every t, but the tip's path is not the shortest arc</p>`);
+    setHtml($('.sl-mlerp .sl-body'), `${mat(ml.matrix)}<p class="sl-det">det = ${num(ml.det)}</p>
       <p class="sl-cols">|columns| = ${ml.columns.map((x) => num(x)).join(', ')}</p>
-      <p class="${ml.rotation ? '' : 'f3-bad'} sl-isrot">${ml.rotation ? 'a rotation here (t = 0 or 1, or equal ends)' : 'not a rotation: det ≠ 1 or the columns are not unit length'}</p>`;
-    $('.sl-slerp .sl-body').innerHTML = `<p>q(t) = ${vecText(j.slerp_long.quat, 4)}</p>${mat(j.slerp_long.matrix)}`;
+      <p class="${ml.rotation ? '' : 'f3-bad'} sl-isrot">${ml.rotation ? 'a rotation here (t = 0 or 1, or equal ends)' : 'not a rotation: det ≠ 1 or the columns are not unit length'}</p>`);
+    setHtml($('.sl-slerp .sl-body'), `<p>q(t) = ${vecText(j.slerp_long.quat, 4)}</p>${mat(j.slerp_long.matrix)}`);
     const q2 = flip ? '−q₂' : 'q₂';
-    $('.sl-quat').textContent = `q₁ = ${vecText(j.from.quat, 4)}, ${q2} = ${vecText(j.to.quat_used, 4)}; q₁·${q2} = ${num(j.dot)}. `
+    setText($('.sl-quat'), `q₁ = ${vecText(j.from.quat, 4)}, ${q2} = ${vecText(j.to.quat_used, 4)}; q₁·${q2} = ${num(j.dot)}. `
       + `The rotation between them is ${num(j.angle, 2)}°: slerp takes that short way. `
-      + (j.short_way ? `Keeping the sign of ${q2} goes the same short way.` : `Keeping the sign of ${q2} (slerp_long) goes the long way: ${num(j.arc_kept, 2)}°; the grey path is the short way.`);
+      + (j.short_way ? `Keeping the sign of ${q2} goes the same short way.` : `Keeping the sign of ${q2} (slerp_long) goes the long way: ${num(j.arc_kept, 2)}°; the grey path is the short way.`));
     $('.sl-quat').dataset.arc = num(j.arc_kept, 2);
-    $('.sl-caption').textContent = `The three interpolations at t = ${num(t, 3)}, tracing the body's ${AXIS_NAMES[axis]} axis`;
-    v3.canvas.setAttribute('aria-label', `Three copies at t = ${num(t, 3)}: Euler-angle interpolation, matrix lerp (det ${num(ml.det)}) and slerp`);
+    setText($('.sl-caption'), `The three interpolations at t = ${num(t, 3)}, tracing the body's ${AXIS_NAMES[axis]} axis`);
+    setAttr(v3.canvas, 'aria-label', `Three copies at t = ${num(t, 3)}: Euler-angle interpolation, matrix lerp (det ${num(ml.det)}) and slerp`);
     const endText = (e) => (e.euler ? e.euler : e.quat).map((x) => num(x, 6)).join(',');
-    $('.deeplink').href = `#fig=slerp&from=${endText(from)}&to=${endText(to)}&t=${num(t, 4)}${flip ? '&flip=1' : ''}${order !== 'XYZ' ? `&order=${order}` : ''}`;
-    v3.now();
-  }
+    setAttr($('.deeplink'), 'href', `#fig=slerp&from=${endText(from)}&to=${endText(to)}&t=${num(t, 4)}${flip ? '&flip=1' : ''}${order !== 'XYZ' ? `&order=${order}` : ''}`);
+  });
   update();
   return {
     state: () => ({ ...last }),
-    unmount() { stop(); v3.destroy(); root.remove(); },
+    unmount() { stop(); readout.cancel(); tControl.dispose(); v3.destroy(); root.remove(); },
   };
 }

@@ -12,6 +12,13 @@
 //   matrixToEulerJson(M, order)           {"order", "angles", "second" (or null), "gimbal_lock", "lock_sign", "lock_sum"}
 //   quaternionToRotationJson(w, x, y, z)  rotation_json of the normalized q, plus "was_unit" (false: it was
 //                                         scaled to length 1); the zero quaternion is refused
+//   quaternionInOrderToRotationJson(order, a, b, c, d)   the same for four numbers typed in `order`:
+//                                         "wxyz" (scalar first, the project's order) or "xyzw" (scalar last:
+//                                         GLM's storage, Unity, three.js, SciPy's as_quat), read by from_xyzw
+//   quaternionOrderJson(order)            {"order", "components": the four letters in the typed order,
+//                                         "wxyz_at": where w, x, y and z stand in a list typed in that order}
+//                                         (from_xyzw applied to the positions 0 1 2 3): the page's fields and
+//                                         the worksheet's cells put typed values into (w, x, y, z) with it
 //   axisAngleToRotationJson(x, y, z, deg) rotation_json of the rotation by deg about the axis (made unit;
 //                                         the zero axis is refused)
 //   rotationVectorToRotationJson(x, y, z) rotation_json of exp_map(r), r in degrees
@@ -111,13 +118,44 @@ std::string matrixToEulerJson(const std::string& m, const std::string& order) {
     return j.dump();
 }
 
-std::string quaternionToRotationJson(double w, double x, double y, double z) {
+std::string quaternion_rotation_json(const tl::Quat& given) {
     bool was_unit = false;
-    auto q = tl::normalize(tl::Quat{w, x, y, z}, &was_unit);
+    auto q = tl::normalize(given, &was_unit);
     if (!q) return fail(q.err());
     json j = json::parse(tl::rotation_json(tl::to_matrix(q.value())), nullptr, false);
     j["was_unit"] = was_unit;
     return j.dump();
+}
+
+std::string quaternionToRotationJson(double w, double x, double y, double z) {
+    return quaternion_rotation_json(tl::Quat{w, x, y, z});
+}
+
+// The two orders a user may type a quaternion in: the project's (w, x, y, z) and the scalar-last one.
+// true: scalar last (read by the core's from_xyzw).
+tl::Result<bool> scalar_last(const std::string& order) {
+    if (order == "wxyz") return false;
+    if (order == "xyzw") return true;
+    return tl::Result<bool>::fail("the quaternion order must be wxyz (scalar first) or xyzw (scalar last)");
+}
+tl::Quat in_order(bool last, double a, double b, double c, double d) {
+    return last ? tl::from_xyzw({a, b, c, d}) : tl::Quat{a, b, c, d};
+}
+
+std::string quaternionInOrderToRotationJson(const std::string& order, double a, double b, double c, double d) {
+    auto last = scalar_last(order);
+    if (!last) return fail(last.err());
+    return quaternion_rotation_json(in_order(last.value(), a, b, c, d));
+}
+
+std::string quaternionOrderJson(const std::string& order) {
+    auto last = scalar_last(order);
+    if (!last) return fail(last.err());
+    const tl::Quat at = in_order(last.value(), 0, 1, 2, 3);   // where w, x, y, z stand in the typed list
+    const int pos[4] = {static_cast<int>(at.w), static_cast<int>(at.x), static_cast<int>(at.y), static_cast<int>(at.z)};
+    std::string components[4];
+    for (int k = 0; k < 4; ++k) components[pos[k]] = std::string(1, "wxyz"[k]);
+    return json{{"order", order}, {"components", components}, {"wxyz_at", pos}}.dump();
 }
 
 std::string axisAngleToRotationJson(double x, double y, double z, double deg) {
@@ -182,6 +220,8 @@ EMSCRIPTEN_BINDINGS(tl_rotation) {
     emscripten::function("eulerToRotationJson", &eulerToRotationJson);
     emscripten::function("matrixToEulerJson", &matrixToEulerJson);
     emscripten::function("quaternionToRotationJson", &quaternionToRotationJson);
+    emscripten::function("quaternionInOrderToRotationJson", &quaternionInOrderToRotationJson);
+    emscripten::function("quaternionOrderJson", &quaternionOrderJson);
     emscripten::function("axisAngleToRotationJson", &axisAngleToRotationJson);
     emscripten::function("rotationVectorToRotationJson", &rotationVectorToRotationJson);
     emscripten::function("turnRotationJson", &turnRotationJson);

@@ -1,6 +1,11 @@
 // rotation.js — the answers of the 3D rotation steps (fetched only for a 3D sheet, by space3d.js): a row of
 // labelled number cells per kind, sent to the core as
-//   quaternion       {"quaternion": [w, x, y, z]}          four cells w x y z — scalar first
+//   quaternion       {"quaternion": [w, x, y, z]}          four cells, typed in the order chosen beside them:
+//                                                          w x y z (scalar first, the default) or x y z w
+//                                                          (scalar last); the legend and the labels say which,
+//                                                          and the core (quaternionOrder, 3D module) says where
+//                                                          each component stands, so what is sent and saved is
+//                                                          always scalar first
 //   euler            {"euler": [a, b, c]}                  three angles in degrees, in the step's order
 //   axis_angle       {"axis_angle": [x, y, z, angle]}      the axis (normalized by the core) and degrees
 //                    {"rotation_vector": [x, y, z]}        when the step asks for the rotation vector (its
@@ -16,6 +21,16 @@
 //   2. cellRow(): the labelled cells, keyboard, marks
 //   3. The kinds: quaternion, euler, axis_angle (or rotation_vector), number
 import { h } from '../dom.js';
+import { loadCore3d } from '../../wasm3d.js';
+import { quaternionOrder } from '../../core3d.js';
+
+// The two orders a quaternion may be typed in, each as the core places its components (read once: the
+// places never change, so a later restart of the 3D module does not matter here).
+const core3d = await loadCore3d();
+const QUAT_ORDERS = {
+  wxyz: { option: 'w x y z (scalar first)', legend: 'Your unit quaternion q in the order (w, x, y, z), scalar first', ...quaternionOrder(core3d, 'wxyz') },
+  xyzw: { option: 'x y z w (scalar last)', legend: 'Your unit quaternion q in the order (x, y, z, w), scalar last', ...quaternionOrder(core3d, 'xyzw') },
+};
 
 // ---- 1. The Euler order ------------------------------------------------------------------------------------
 // SciPy's convention: upper case intrinsic, "XYZ" = Rx(a) Ry(b) Rz(c); lower case extrinsic,
@@ -31,20 +46,21 @@ export function eulerOrderText(order) {
 }
 
 // ---- 2. A row of cells ----------------------------------------------------------------------------------------
-// cells: [{ label, name }] — label shown, name the accessible name.
-function cellRow(form, { index, legend, help, cells, saved, check, className }) {
+// cells: [{ label, name }] — label shown, name the accessible name. at(k) (optional): which input holds
+// the core's value k (the quaternion typed x y z w); the core's indices (saved, marks) are its own order.
+function cellRow(form, { index, legend, help, cells, saved, check, className, at = (k) => k }) {
   const inputs = [];
   const row = h('div', { class: `ws-point ws-rot-cells ${className || ''}` });
   cells.forEach((c, k) => {
     const id = `ws-rot-${index}-${k}`;
     const input = h('input', { type: 'text', id, class: 'ws-point-input', autocomplete: 'off', spellcheck: 'false',
       placeholder: '?', 'aria-label': c.name });
-    const v = saved[k];
-    if (v !== undefined && v !== null) input.value = String(v);
     inputs.push(input);
     row.append(h('span', { class: 'ws-point-cell' }, h('label', { for: id, text: c.label }), input));
   });
-  const set = h('fieldset', { class: 'ws-point-set' }, h('legend', { text: legend }), row);
+  cells.forEach((c, k) => { const v = saved[k]; if (v !== undefined && v !== null) inputs[at(k)].value = String(v); });
+  const legendEl = h('legend', { text: legend });
+  const set = h('fieldset', { class: 'ws-point-set' }, legendEl, row);
   if (help) set.append(h('p', { class: 'ws-help', text: help }));
   form.append(set);
   row.addEventListener('keydown', (e) => {
@@ -55,7 +71,7 @@ function cellRow(form, { index, legend, help, cells, saved, check, className }) 
     if (e.ctrlKey || e.metaKey || k === inputs.length - 1) check();
     else inputs[k + 1].focus();
   });
-  const values = () => inputs.map((x) => x.value.trim());
+  const values = () => cells.map((c, k) => inputs[at(k)].value.trim());
   const clear = () => { for (const x of inputs) { x.classList.remove('ws-cell-wrong'); x.removeAttribute('aria-invalid'); } };
   const mark = (v, res) => {
     clear();
@@ -63,7 +79,7 @@ function cellRow(form, { index, legend, help, cells, saved, check, className }) 
     const list = v.solved ? [] : v.status === 'input_error' ? v.cellErrors
       : [res.wrong_values, res.wrong_cells, res.wrong_coords].find(Array.isArray) || [];
     const wrong = list.map((c) => (Array.isArray(c) ? c[c.length - 1] : c && typeof c === 'object' ? c.col : c)).filter((k) => Number.isInteger(k) && k >= 0 && k < inputs.length);
-    for (const k of wrong) { inputs[k].classList.add('ws-cell-wrong'); inputs[k].setAttribute('aria-invalid', 'true'); }
+    for (const k of wrong) { inputs[at(k)].classList.add('ws-cell-wrong'); inputs[at(k)].setAttribute('aria-invalid', 'true'); }
     if (v.status === 'input_error') return '';
     return wrong.length ? `Wrong: ${wrong.map((k) => cells[k].name).join(', ')}.` : '';
   };
@@ -71,7 +87,7 @@ function cellRow(form, { index, legend, help, cells, saved, check, className }) 
     if (inputs.includes(target)) { target.classList.remove('ws-cell-wrong'); target.removeAttribute('aria-invalid'); }
   };
   const blank = (vals) => vals.findIndex((x) => x === '');
-  return { inputs, values, mark, clear, edited, blank };
+  return { inputs, values, mark, clear, edited, blank, set, legend: legendEl, row };
 }
 
 const emptyMessage = (cells, k) => `Fill in every cell first: “${cells[k].name}” is empty. This did not count as an attempt.`;
@@ -83,10 +99,29 @@ const QUAT_CELLS = [
 
 export const quaternion = {
   build(form, { step: st, saved, index, check }) {
-    const r = cellRow(form, { index, check, cells: QUAT_CELLS, className: 'ws-quat',
+    let order = QUAT_ORDERS.wxyz;
+    // cells[k] is the component k of (w, x, y, z); the input it is typed in is order.wxyzAt[k]
+    const r = cellRow(form, { index, check, cells: QUAT_CELLS, className: 'ws-quat', at: (k) => order.wxyzAt[k],
       saved: Array.isArray(saved.quaternion) ? saved.quaternion : [],
-      legend: 'Your unit quaternion q = (w, x, y, z), scalar first',
+      legend: order.legend,
       help: 'w is the scalar part: q = w + x i + y j + z k, with w = cos(θ/2) for a rotation by θ. q and −q are the same rotation.' });
+    // the order choice: what is typed stays where it is and is read in the order chosen (a student who has
+    // the scalar last says so here), the labels and the legend follow
+    const selId = `ws-rot-${index}-order`;
+    const sel = h('select', { id: selId, class: 'ws-quat-order' });
+    for (const [k, o] of Object.entries(QUAT_ORDERS)) sel.append(h('option', { value: k, text: o.option }));
+    r.row.before(h('p', { class: 'ws-quat-order-row' }, h('label', { for: selId, text: 'Order of the cells ' }), sel));
+    const relabel = () => {
+      r.legend.textContent = order.legend;
+      r.inputs.forEach((input, i) => {
+        const c = order.components[i];
+        input.setAttribute('aria-label', c);
+        input.previousElementSibling.textContent = c;
+      });
+      r.set.dataset.order = order.order;
+    };
+    sel.addEventListener('change', () => { order = QUAT_ORDERS[sel.value] || QUAT_ORDERS.wxyz; r.clear(); relabel(); });
+    relabel();
     return {
       collect: () => ({ quaternion: r.values() }),
       empty: (a) => { const k = r.blank(a.quaternion); return k < 0 ? '' : emptyMessage(QUAT_CELLS, k); },
