@@ -219,7 +219,7 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   const quatOrderSel = el('select');
   quatOrderSel.id = ids('quat-order');
   for (const [k, o] of Object.entries(QUAT_ORDERS)) quatOrderSel.append(new Option(o.option, k));
-  quatOrderRow.append(quatOrderLabel, quatOrderSel);
+  quatOrderRow.append(quatOrderLabel, ' ', quatOrderSel);
   quatBox.querySelector('legend').after(quatOrderRow);
   let quatOrder = null;
   function setQuatOrder(order) {
