@@ -26,9 +26,8 @@ const FIGURES = {
   hierarchy: './hierarchy.js',
   projection: './projection.js',
 };
-// run on wasm3d.js alone: no 2D module (core = null)
-const CORE3D_ONLY = new Set(['rotate3d']);
-CORE3D_ONLY.add('projection');
+// run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
+const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection']);
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 
@@ -98,7 +97,7 @@ async function mountHash() {
   else if (kind === 'worksheet') modulePath = WORKSHEETS;
   showMessage(decoded.problems.map((p) => p.message).join(' '));
   try {
-    const [core, mod] = await Promise.all([kind === 'figure' && CORE3D_ONLY.has(name) ? null : loadCore(), import(modulePath)]);
+    const [core, mod] = await Promise.all([(kind === 'figure' && CORE3D_ONLY.has(name)) || modulePath === HOME ? null : loadCore(), import(modulePath)]);
     if (current && current.unmount) current.unmount();
     current = null;
     view.replaceChildren();
