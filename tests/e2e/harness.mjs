@@ -90,16 +90,24 @@ export async function openLab(t, hash = '', { viewport = { width: 1280, height: 
   return lab;
 }
 
-// Read back a canvas' pixels as { width, height, data } (RGBA, top row first) through a 2D copy.
+// Read back a canvas' pixels as { width, height, data } (RGBA, top row first, data a plain array of
+// bytes) through a 2D copy. The bytes cross from the page as one base64 string: returning the
+// array itself makes the protocol serialise millions of numbers one by one, which took seconds to
+// minutes per call on a busy machine (892x610: 126 s against 5 s this way, the same bytes).
 export async function canvasPixels(page, selector) {
-  return page.$eval(selector, (c) => {
+  const { width, height, base64 } = await page.$eval(selector, (c) => {
     const cv = document.createElement('canvas');
     cv.width = c.width; cv.height = c.height;
     const g = cv.getContext('2d');
     g.drawImage(c, 0, 0);
     const d = g.getImageData(0, 0, c.width, c.height);
-    return { width: d.width, height: d.height, data: Array.from(d.data) };
+    let bin = '';
+    for (let i = 0; i < d.data.length; i += 0x8000) bin += String.fromCharCode.apply(null, d.data.subarray(i, i + 0x8000));
+    return { width: d.width, height: d.height, base64: btoa(bin) };
   });
+  const data = Array.from(Buffer.from(base64, 'base64'));
+  if (data.length !== width * height * 4) throw new Error(`canvasPixels(${selector}): ${data.length} bytes for ${width}x${height}`);
+  return { width, height, data };
 }
 
 // Number of distinct colours and the fraction of pixels that differ from the corner pixel.
