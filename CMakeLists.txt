@@ -15,9 +15,12 @@ endif()
 # Sanitizer build (tools/build.sh asan, preset "asan"): AddressSanitizer + UndefinedBehaviorSanitizer in
 # every native object and link, an undefined-behaviour report stops the program. tests/run.sh runs the
 # unit and CLI tests on it; the fuzz targets (their own clang build) and browser tests are left out there.
+# -g1 (line tables, after the Debug type's -g): a report's stack still names file and line, and the
+# build takes about a tenth less CPU than with full debug information (tests/core/chaos_test.cpp: 20.6
+# against 23.2 s).
 option(TL_SANITIZE "build with -fsanitize=address,undefined (native only)" OFF)
 if(TL_SANITIZE AND NOT EMSCRIPTEN)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -3,10 +3,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test programs' own code (the TEST bodies, gtest's macros) is compiled with -O1 in the Release
+# build: -O3 on those big functions takes about twice as long to compile (tests/core/chaos_test.cpp:
+# 10.2 s of CPU at -O3, 5.6 s at -O1) and gains nothing, since what they test — tlcore, the tool —
+# keeps the build type's -O3. The sanitizer build compiles everything at -O1 already, so every test is
+# known to pass at that level. TL_TEST_OPT= (empty) keeps the build type's flags.
+set(TL_TEST_OPT "-O1" CACHE STRING "optimisation flag appended for the test programs' own sources (empty: the build type's)")
+function(tl_test_program target)
+  if(TL_TEST_OPT AND NOT TL_SANITIZE)
+    target_compile_options(${target} PRIVATE ${TL_TEST_OPT})
+  endif()
+endfunction()
+
 # ---- unit tests of the core --------------------------------------------------------------------
 file(GLOB_RECURSE TL_CORE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 add_executable(tl_core_tests ${TL_CORE_TESTS})
 target_link_libraries(tl_core_tests PRIVATE tlcore GTest::gtest_main)
+tl_test_program(tl_core_tests)
 target_compile_definitions(tl_core_tests PRIVATE TL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(tl_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
@@ -18,6 +31,7 @@ set(TL_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "shared r
 if(EXISTS "${TL_SHARED_DATA_DIR}/ifs/id.ifs")
   add_executable(tl_shared_data_tests shared_data/real_ifs_files_test.cpp)
   target_link_libraries(tl_shared_data_tests PRIVATE tlcore GTest::gtest_main)
+  tl_test_program(tl_shared_data_tests)
   target_include_directories(tl_shared_data_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")  # ifs_test_util.hpp
   target_compile_definitions(tl_shared_data_tests PRIVATE TL_SHARED_DATA_DIR="${TL_SHARED_DATA_DIR}"
                                                       TL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -30,6 +44,7 @@ endif()
 file(GLOB TL_CLI_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp")
 add_executable(tl_cli_tests ${TL_CLI_TESTS})
 target_link_libraries(tl_cli_tests PRIVATE tlcore GTest::gtest_main)
+tl_test_program(tl_cli_tests)
 add_dependencies(tl_cli_tests transformlab)
 target_compile_definitions(tl_cli_tests PRIVATE
   TL_BINARY="$<TARGET_FILE:transformlab>" TL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -47,6 +62,12 @@ endif()
 # ---- browser tests: playwright-core + /usr/bin/chromium against the staged site ---------------
 # TL_SITE_DIR is the wasm build's site/ folder (tests/run.sh builds it first). Every spec is one
 # ctest test; a missing site fails the tests rather than skipping them.
+# The specs share one browser lane (RESOURCE_LOCK browser) and together take far longer than all
+# other tests, so they are the run's critical path: a high COST makes ctest -j start them first (on
+# a fresh clone there is no timing history yet; ctest orders by COST, then by the times it measured),
+# and the unit, CLI, lint and fuzz tests run beside them on the other jobs instead of before them.
+# e2e.bench reports throughput and frame rates: its COST is lower, so it runs last in the lane, when
+# the other tests (the fuzzers above all) are done and its figures are not those of a shared machine.
 set(TL_SITE_DIR "" CACHE PATH "staged wasm site (build-wasm/site) for the browser tests")
 if(TL_SITE_DIR)
   find_program(NODE_EXE node REQUIRED)
@@ -57,5 +78,10 @@ if(TL_SITE_DIR)
     set_tests_properties("e2e.${name}" PROPERTIES
       ENVIRONMENT "TL_SITE_DIR=${TL_SITE_DIR};TL_BINARY=$<TARGET_FILE:transformlab>;TL_SOURCE_DIR=${CMAKE_SOURCE_DIR};TL_ARTIFACTS=${CMAKE_BINARY_DIR}/e2e-artifacts"
       TIMEOUT 900 RESOURCE_LOCK browser LABELS browser)  # generous: SwiftShader on a busy 2-core CI machine
+    if(name STREQUAL "bench")
+      set_tests_properties("e2e.${name}" PROPERTIES COST 1)
+    else()
+      set_tests_properties("e2e.${name}" PROPERTIES COST 1000)
+    endif()
   endforeach()
 endif()

@@ -15,7 +15,7 @@
 # Steps (each with its own line in the durations at the end):
 #   bootstrap, wasm build, native build   tools/bootstrap.sh, tools/build.sh wasm / native
 #   asan build     tools/build.sh asan: build-asan/, g++ -fsanitize=address,undefined
-#                  -fno-sanitize-recover=undefined -O1 -g, only the core, the tool, tl_core_tests, tl_cli_tests
+#                  -fno-sanitize-recover=undefined -O1 -g1, only the core, the tool, tl_core_tests, tl_cli_tests
 #   ctest          build/: unit (core.*), CLI (cli.*), lint, fuzz (fuzz.<name>: libFuzzer for TL_FUZZ_TIME
 #                  seconds each, fuzz.<name>.regressions: replays tests/fuzz/<name>_regressions/), browser (e2e.*)
 #   asan ctest     build-asan/: core.* and cli.* with leak checks on; any report fails the test

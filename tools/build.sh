@@ -3,7 +3,7 @@
 # and tests/run.sh.
 #   wasm:   emcmake build in build-wasm/, staged site in build-wasm/site/
 #   native: build/ (the tool, unit, CLI and browser tests; TL_SITE_DIR points at the staged site)
-#   asan:   build-asan/ with g++ -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g
+#   asan:   build-asan/ with g++ -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g1
 #           (TL_SANITIZE): only the core, the tool, tl_core_tests and tl_cli_tests — no wasm, browser
 #           tests, fuzz targets or shared-data checks. Not part of "all".
 #   JOBS=n  parallel jobs (default: number of cores)
