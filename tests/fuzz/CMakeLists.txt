@@ -24,8 +24,10 @@ get_target_property(hot_sources tlcore_hot SOURCES)
 set(TL_FUZZ_CORE ${core_sources} ${hot_sources})
 list(FILTER TL_FUZZ_CORE INCLUDE REGEX "\\.cpp$")   # drops tlcore's $<TARGET_OBJECTS:tlcore_hot> entry
 
-# the core's usage requirements (tlcore_usage) spelled for a plain clang++ command line
-set(TL_FUZZ_FLAGS -std=c++17 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined
+# the core's usage requirements (tlcore_usage) spelled for a plain clang++ command line.
+# -gline-tables-only: a crash report's stack still names file:line:column, and the core compiles in
+# about a sixth less CPU than with full debug information (src/core/worksheet/model.cpp: 34.2 against 41.0 s)
+set(TL_FUZZ_FLAGS -std=c++17 -O1 -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined
     -ffp-contract=off -DGLM_FORCE_CTOR_INIT -I "${CMAKE_SOURCE_DIR}/src/core" -isystem "${TL_SYSINC}")
 
 set(core_objects "")
