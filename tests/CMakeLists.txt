@@ -64,7 +64,7 @@ endif()
 # ctest test; a missing site fails the tests rather than skipping them.
 # The specs share one browser lane (RESOURCE_LOCK browser) and together take far longer than all
 # other tests, so they are the run's critical path: a high COST makes ctest -j start them first (on
-# a fresh clone there is no timing history yet; ctest orders by COST, then by the times it measured),
+# a fresh clone there is no timing history yet; ctest uses COST until it has measured times of its own),
 # and the unit, CLI, lint and fuzz tests run beside them on the other jobs instead of before them.
 # e2e.bench reports throughput and frame rates: its COST is lower, so it runs last in the lane, when
 # the other tests (the fuzzers above all) are done and its figures are not those of a shared machine.
