@@ -4,9 +4,11 @@
 // mistake id), −q is accepted for q, one step is answered with the keyboard only, and the step fits a
 // phone's width. Variant 1 numbers: euler α, β, γ = 30, 45, 60; quaternions θ = 90 about (1, 1, 0),
 // q = Rz(90), p = Rx(90), slerp between Rz(±150); hierarchy shoulder 30, elbow 45, wrist 20 (+30).
-// The expected answers are computed here from the rotations (not read from the core).
+// The expected answers are computed here from the rotations (not read from the core). Every step of the six
+// 3D sheets shows its figure (step-figure3d.js, drawn by the 3D module: pixels not blank), and a checked
+// answer is drawn beside the target (the picture changes; data-answer says "differs" or "match").
 import assert from 'node:assert/strict';
-import { labTest } from './harness.mjs';
+import { labTest, canvasPixels, pixelStats, pixelDiff } from './harness.mjs';
 import { waitText, press, feedback, openStep, typeMatrix } from './worksheet-util.mjs';
 
 // ---- rotations for the expected answers (degrees, column vectors, 4x4 rows) --------------------------
@@ -220,6 +222,10 @@ labTest('hierarchy: the upper arm as a 4x4 matrix, the hand\'s chain (popped_ear
 labTest('a 3D step fits a phone: no sideways scroll at 390 px, the quaternion cells labelled, the typed quaternion kept over a reload', '#ws=quaternions&step=2&seed=1', async ({ page, lab }) => {
   await page.getByRole('heading', { name: /^Step 2 of 7/ }).waitFor({ timeout: 20000 });
   for (const n of QUAT) assert.equal(await page.getByRole('textbox', { name: n, exact: true }).count(), 1, `cell ${n}`);
+  const fig = await stepFigure(page);
+  assert.ok(pixelStats(fig.img).nonBackground > 0.02, 'the step figure is drawn on a phone');
+  const box = await page.locator(`${FIG} canvas`).boundingBox();
+  assert.ok(box.x >= 0 && box.x + box.width <= 390, `the figure fits the phone (${JSON.stringify(box)})`);
   const over = await page.evaluate(() => document.scrollingElement.scrollWidth - window.innerWidth);
   assert.ok(over <= 0, `the page scrolls sideways by ${over} px`);
   // what is typed is kept over a reload (the saved 3D answer is read back, not dropped as unknown)
@@ -235,3 +241,71 @@ labTest('a 3D step fits a phone: no sideways scroll at 390 px, the quaternion ce
   assert.equal(await page.locator('.ws-notice-warn').filter({ hasText: /left out/ }).count(), 0, 'no saved answer was left out');
   lab.expectNoErrors();
 }, { viewport: { width: 390, height: 844 } });
+
+// ---- the step figures ----------------------------------------------------------------------------------------
+const SHEETS3D = { '3d-basics': 7, 'euler-angles': 6, rodrigues: 6, 'exponential-map': 6, quaternions: 7, hierarchy: 6 };
+const FIG3D = ['rotation3d', 'point3d', 'rodrigues3d', 'slerp3d', 'skeleton3d'];
+const FIG = '.ws-figure .ws3-fig';
+// The step's figure once drawn: its name and its canvas' pixels.
+async function stepFigure(page) {
+  await page.waitForFunction((sel) => {
+    const e = document.querySelector(`${sel} .plot3d`);
+    return e && Number(e.dataset.frames || 0) > 0;
+  }, FIG, { timeout: 15000 }).catch(async () => assert.fail(`no drawn step figure: ${await page.locator('.ws-figure').first().textContent().catch(() => '(none)')}`));
+  return { name: await page.locator(FIG).getAttribute('data-figure'), img: await canvasPixels(page, `${FIG} canvas`) };
+}
+const answerState = (page, want) => page.waitForFunction(([sel, w]) => document.querySelector(sel)?.dataset.answer === w, [FIG, want], { timeout: 8000 })
+  .catch(async () => assert.fail(`the figure's answer is not "${want}": "${await page.locator(FIG).getAttribute('data-answer')}"`));
+
+labTest('every step of the six 3D sheets shows its figure, drawn by the 3D module', '#ws=3d-basics&step=1&seed=1', async ({ page, lab }) => {
+  const seen = new Set();
+  for (const [id, n] of Object.entries(SHEETS3D)) {
+    if (id !== '3d-basics') await lab.gotoHash(`#ws=${id}&step=1&seed=1`);
+    for (let k = 1; k <= n; k++) {
+      await page.getByRole('heading', { name: new RegExp(`^Step ${k} of ${n}`) }).waitFor({ timeout: 20000 });
+      const { name, img } = await stepFigure(page);
+      assert.ok(FIG3D.includes(name), `${id} step ${k}: a 3D step figure (${name})`);
+      seen.add(name);
+      const st = pixelStats(img);
+      assert.ok(st.nonBackground > 0.02 && st.colours > 20, `${id} step ${k}: the canvas is drawn (${JSON.stringify(st)})`);
+      assert.ok(((await page.locator(`${FIG} figcaption`).textContent()) || '').length > 20, `${id} step ${k}: a caption`);
+      if (k < n) await press(page, 'button', 'Next step →');
+    }
+  }
+  assert.deepEqual([...seen].sort(), [...FIG3D].sort(), 'each kind of step figure is used');
+  lab.expectNoErrors();
+});
+
+labTest('a checked answer is drawn beside the target: a wrong Rx and a wrong point differ, the right ones match', '#ws=3d-basics&step=1&seed=1', async ({ page, lab }) => {
+  await page.getByRole('heading', { name: /^Step 1 of 7/ }).waitFor({ timeout: 20000 });
+  const before = (await stepFigure(page)).img;
+  await typeMatrix(page, cellsOf(Rx(-30), 3));   // left-handed: the target turned by a further 60°
+  await page.keyboard.press('Control+Enter');
+  await mistakeShown(page, 'left_handed');
+  await answerState(page, 'differs');
+  await waitText(page.locator(`${FIG} .ws3-diff`), /turned by a further 60(\.0)?°/);
+  const wrong = (await stepFigure(page)).img;
+  assert.ok(pixelDiff(before, wrong) > 0.005, `the student's answer is drawn (${pixelDiff(before, wrong)} of the pixels changed)`);
+  await typeMatrix(page, cellsOf(Rx(30), 3));
+  await page.keyboard.press('Control+Enter');
+  await verdict(page, /Correct/);
+  await answerState(page, 'match');
+  const right = (await stepFigure(page)).img;
+  assert.ok(pixelDiff(wrong, right) > 0.005, 'the picture changes with the answer');
+
+  // the point step: M = T(1, 2, 3) Rz(90), p = (1, 0, 2); the translation dropped is 3.74 away
+  await gotoStep(page, /Where a point goes/);
+  await stepFigure(page);
+  const img = mul(prod(T(1, 2, 3), Rz(90)), [[1], [0], [2], [1]]).map((r) => fmt(r[0]));
+  const dir = mul(Rz(90), [[1], [0], [2], [0]]).map((r) => fmt(r[0]));
+  await typeCells(page, ['x′', 'y′', 'z′'], dir.slice(0, 3));
+  await checkButton(page);
+  await mistakeShown(page, 'direction_point');
+  await answerState(page, 'differs');
+  await waitText(page.locator(`${FIG} .ws3-diff`), /3\.742 away from the target/);
+  await typeCells(page, ['x′', 'y′', 'z′'], img.slice(0, 3));
+  await checkButton(page);
+  await verdict(page, /Correct/);
+  await answerState(page, 'match');
+  lab.expectNoErrors();
+});

@@ -18,7 +18,7 @@ import { el, num, linkCss, load3d, call3d, createView3d, model4, colour } from '
 export const HIERARCHY_LIMITS = Object.freeze({ JOINT_MAX_ABS: 180 });   // a joint slider's range (degrees)
 // Display geometry only: each part's shape in its own coordinates (the joint at the origin, hanging along −y).
 const BOX = (cx, cy, cz, sx, sy, sz) => ({ mesh: 'box', rows: [[sx, 0, 0], [0, sy, 0], [0, 0, sz]], t: [cx, cy, cz] });
-const SHAPES = {
+export const SHAPES = {
   torso: [BOX(0, -0.5, 0, 2.8, 7, 1.6)],
   head: [{ mesh: 'sphere', rows: [[1.5, 0, 0], [0, 1.6, 0], [0, 0, 1.4]], t: [0, 0.4, 0] }, BOX(0, 0.4, 1.4, 0.5, 0.5, 0.6)],
   upper_arm: [BOX(0, -1.5, 0, 0.9, 3, 0.9)],
@@ -34,7 +34,7 @@ const SHAPES = {
   cylinder: [{ mesh: 'cylinder', rows: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], t: [0, 0, 0] }],
   cone: [{ mesh: 'cone', rows: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], t: [0, 0, 0] }],
 };
-const COLORS = { torso: '#5c6675', head: '#d0a15c', upper_arm: '#2457c5', lower_arm: '#4f7fe0', hand: '#8a5cc7', upper_leg: '#1e8a4c',
+export const COLORS = { torso: '#5c6675', head: '#d0a15c', upper_arm: '#2457c5', lower_arm: '#4f7fe0', hand: '#8a5cc7', upper_leg: '#1e8a4c',
   leg: '#1e8a4c', lower_leg: '#3fae6a', foot: '#7c5a2a', sphere: '#d0612a', box: '#5c6675', cube: '#5c6675', cylinder: '#2457c5', cone: '#c02a5a' };
 const VIEWS = { skeleton: { target: [0, 7, 0], dist: 29, yaw: 25, pitch: 10 }, rpi: { target: [1, 0.5, 0], dist: 10, yaw: 30, pitch: 20 } };
 const PRESET_NAMES = { skeleton: 'CS184 skeleton', rpi: 'RPI scene graph: Translate 1 0.5 0, Scale 2 2 2, Sphere' };
@@ -42,7 +42,7 @@ const JOINT_WORDS = { head: 'head (turns about y)', shoulder_l: 'left shoulder',
   elbow_r: 'right elbow', wrist_r: 'right wrist', hip_l: 'left hip', knee_l: 'left knee', ankle_l: 'left ankle', hip_r: 'right hip', knee_r: 'right knee', ankle_r: 'right ankle' };
 
 // rows 4x4 -> the 3x3 and the translation, then the part's shape composed on (display: M · shape)
-function partModel(M, shape) {
+export function partModel(M, shape) {
   const L = [0, 1, 2].map((r) => [0, 1, 2].map((c) => M[r][0] * shape.rows[0][c] + M[r][1] * shape.rows[1][c] + M[r][2] * shape.rows[2][c]));
   const t = [0, 1, 2].map((r) => M[r][0] * shape.t[0] + M[r][1] * shape.t[1] + M[r][2] * shape.t[2] + M[r][3]);
   return model4(L, t);

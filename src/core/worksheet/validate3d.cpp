@@ -2,13 +2,15 @@
 // every text renders, every answer evaluates, the reference passes the checker in every form (cells, the
 // expression where accepted, −q for a quaternion, the second Euler triple and one more of a locked family,
 // (−k, −a) for an axis and angle), the shortcuts a policy forbids are refused, every listed mistake is
-// diagnosed as itself, figure expressions evaluate, and no message shows NaN or inf.
+// diagnosed as itself, figure expressions evaluate (a 3D step figure's keys too: figure3d.hpp), and no message
+// shows NaN or inf.
 #include "worksheet/engine3d.hpp"
 
 #include <algorithm>
 #include <cctype>
 
 #include "worksheet/check.hpp"
+#include "worksheet/figure3d.hpp"
 #include "worksheet/policy.hpp"
 #include "worksheet/render.hpp"
 
@@ -88,13 +90,14 @@ std::vector<Problem> validate3d(const Worksheet& ws, const std::string& json_tex
                 }
             }
             if (!st.figure.is_null()) {
-                const std::string name = st.figure.value("figure", std::string());
-                for (auto it = st.figure.begin(); it != st.figure.end(); ++it)
-                    if (is_figure_expression(name, it.key()) && it->is_string()) {
-                        auto e = parse_transform(it->get<std::string>(), param_slots(ws));
-                        auto m = e ? eval3(*e, p) : Result<Mat4>(e.err());
-                        if (!m) out.add(lines.line(sptr + "/figure/" + it.key()), where, "figure." + it.key() + ": " + m.error(), v);
-                    }
+                // the figure's expressions evaluate; a 3D step figure's keys are known and its numbers in range
+                std::string field;
+                auto fig = figure_data3d(ws, st, p, &field);
+                if (!fig) {
+                    int line = lines.line(sptr + "/figure/" + field);
+                    if (line <= 0) line = lines.line(sptr + "/figure");
+                    out.add(line, where, fig.error(), v);
+                }
             }
             if (st.kind == StepKind::Explore) continue;
             const int aline = st.answer_line > 0 ? st.answer_line : st.line;

@@ -17,4 +17,10 @@ export const STEP_FIGURES = {
   reflect: at('../reflect.js'),
   vectors: at('../vectors.js'),
   solve: at('../solve.js'),
+  // 3D sheets (step-figure3d.js, drawn by the 3D module)
+  rotation3d: at('../step-figure3d.js'),
+  point3d: at('../step-figure3d.js'),
+  rodrigues3d: at('../step-figure3d.js'),
+  slerp3d: at('../step-figure3d.js'),
+  skeleton3d: at('../step-figure3d.js'),
 };

@@ -158,11 +158,17 @@ export class StepView {
       if (name === 'ifs-target' && fig.target && !fig.entry) params.set('entry', String(fig.target));  // the IFS lab shows the target
       const saved = this.rec.answer;
       const value = saved && Array.isArray(saved.matrix) && saved.matrix.length === 3 ? saved.matrix.flat() : null;
-      const handle = await mod.mount(el, { core: this.p.core, params, embed: true, worksheet: true, value });
+      const opts = { core: this.p.core, params, embed: true, worksheet: true, value };
+      // a 3D sheet's step figures (step-figure3d.js): the 3D module, the step, and its figure's numbers
+      if (this.p.space === '3d' && typeof this.p.wsCore.wsFigure3d === 'function') {
+        Object.assign(opts, { core3d: this.p.wsCore, step: this.st, data: parseJson(this.p.wsCore.wsFigure3d(this.p.text, this.p.rec.seed, this.i)) });
+      }
+      const handle = await mod.mount(el, opts);
       if (token !== this.figureToken) { if (handle && handle.unmount) handle.unmount(); return; }
       demoteHeadings(el);
       newTabLinks(el);  // "Link to this figure" must not replace the worksheet
       this.figureHandle = handle || null;
+      if (this.lastVerdict && handle && handle.showAnswer) handle.showAnswer(this.lastVerdict);
       const rec = this.rec;
       if (this.st.kind === 'manipulate' && rec.correct && rec.answer) this.check({ replay: true });
       // a static copy for the print view once it has drawn
@@ -217,6 +223,11 @@ export class StepView {
     const res = parseJson(p.wsCore.wsCheck(p.text, p.rec.seed, i, JSON.stringify(payload), wrongBefore));
     if (!res.ok) { this.say([`This answer could not be checked: ${coreError(res)}`], 'bad'); return; }
     const v = readVerdict(res);
+    // a figure that draws the answer beside the target (the 3D step figures) gets the core's reading of it
+    if (res.value && (res.status === 'correct' || res.status === 'wrong')) {
+      this.lastVerdict = res;
+      if (this.figureHandle && this.figureHandle.showAnswer) this.figureHandle.showAnswer(res);
+    }
     // a saved `correct` (from storage or an imported file) is only trusted when the core agrees again
     if (replay && s.correct && !v.solved) { s.correct = false; p.save(); }
     if (!replay && addsAttempt(v)) {
