@@ -65,10 +65,12 @@ function answerRotation(core3d, value, target) {
 
 export async function mount(container, { core3d, step = {}, data } = {}) {
   const root = el('figure', 'ws3-fig');
+  Object.assign(root.style, { display: 'block', margin: '0', width: '100%' });
   root.dataset.figure = (data && data.figure) || '';
   const wrap = el('div', 'ws3-canvas');
   Object.assign(wrap.style, { position: 'relative', width: '100%', maxWidth: '640px', height: `${matchMedia('(max-width: 700px)').matches ? STEP_FIGURE3D_LIMITS.CANVAS_PX_NARROW : STEP_FIGURE3D_LIMITS.CANVAS_PX}px` });
   const caption = el('figcaption', 'ws3-caption');
+  Object.assign(caption.style, { display: 'block', marginTop: '0.4rem' });
   const diff = el('p', 'ws3-diff');
   diff.hidden = true;
   root.append(wrap, caption, diff);
@@ -105,7 +107,7 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
     }
     return labels;
   }
-  const letter = (p, R, at, hex, alpha, s = 1.1) => p.addMesh('letterF', model4(R, at, s), ...colour(hex, alpha), true);
+  const letter = (p, R, at, hex, alpha, s = 1.3) => p.addMesh('letterF', model4(R, at, s), ...colour(hex, alpha), true);
 
   function drawRotation(p) {
     const labels = addWorld(p, 2);
@@ -243,11 +245,11 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
   }
 
   const VIEWS = {
-    rotation3d: () => ({ yaw: 32, pitch: 22, dist: M.then ? 7.2 : 5.4, at: [0, 0, 0] }),
+    rotation3d: () => ({ yaw: 32, pitch: 22, dist: M.then ? 7.2 : 5.2, at: [0, 0, 0] }),
     point3d: () => ({ yaw: 32, pitch: 24, dist: reach() * 3.2, at: [0, 0, 0] }),
     rodrigues3d: () => ({ yaw: 35, pitch: 20, dist: Math.max(5, norm(data.mark || [0, 1, 0]) * 3), at: [0, 0, 0] }),
     slerp3d: () => ({ yaw: 32, pitch: 28, dist: 5.4, at: [0, 0, 0] }),
-    skeleton3d: () => ({ yaw: 20, pitch: 8, dist: 27, at: [-1.5, 7.5, 0] }),
+    skeleton3d: () => ({ yaw: -35, pitch: 10, dist: 24, at: [-2.5, 8.5, 0] }),
   };
   const DRAW = { rotation3d: drawRotation, point3d: drawPoint, rodrigues3d: drawRodrigues, slerp3d: drawSlerp, skeleton3d: drawSkeleton };
   const CAPTIONS = {

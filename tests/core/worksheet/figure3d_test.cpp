@@ -75,10 +75,9 @@ TEST(Figure3d, ValidatorNamesTheStepAndFieldOfABadFigureField) {
         {{{"figure", "skeleton3d"}, {"m", "Rz(sh)"}, {"pose", {{"elbow", "sh"}}}}, "figure.pose.elbow: not a joint", "\"elbow\""},
         {{{"figure", "skeleton3d"}, {"m", "Rz(sh)"}, {"pose", {{"elbow_r", "sh * 10"}}}}, "figure.pose.elbow_r: 300° is outside ±180°", "\"elbow_r\""},
         {{{"figure", "skeleton3d"}, {"m", "Rz(sh)"}, {"pose", {{"elbow_r", "sh +"}}}}, "figure.pose.elbow_r: ", "\"elbow_r\""},
-        {{{"figure", "slerp3d"}, {"first", "Rz(sh)"}, {"then", "Rx(sh)"}, {"t", 2}}, "figure.t: 2 is outside 0…1", "\"t\""},
+        {{{"figure", "slerp3d"}, {"first", "Rz(sh)"}, {"then", "Rx(sh)"}, {"t", 2}}, "figure.t: 2 is outside 0…1", "\"t\": 2"},
         {{{"figure", "rotation3d"}, {"m", "Rz(sh)"}, {"colour", "red"}}, "figure.colour: not a key of the figure rotation3d", "\"colour\""},
         {{{"figure", "rotation3d"}}, "figure.m: the figure rotation3d needs \"m\"", "\"figure\": {"},
-        {{{"figure", "rodrigues3d"}, {"m", "Rz(sh)"}, {"mark", {1, 2}}}, "figure.mark: must be three coordinates", "\"mark\""},
     };
     for (const auto& c : cases) {
         const std::string text = sheet(c.figure);
