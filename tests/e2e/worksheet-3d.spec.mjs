@@ -300,14 +300,14 @@ labTest('every step of the six 3D sheets shows its figure, drawn by the 3D modul
 labTest('a checked answer is drawn beside the target: a wrong Rx and a wrong point differ, the right ones match', '#ws=3d-basics&step=1&seed=1', async ({ page, lab }) => {
   await page.getByRole('heading', { name: /^Step 1 of 7/ }).waitFor({ timeout: 20000 });
   const before = (await stepFigure(page)).img;
-  await typeMatrix(page, cellsOf(Rx(-30), 3));   // left-handed: the target turned by a further 60°
+  await typeMatrix(page, [['1', '0', '0'], ['0', 'cos(30)', 'sin(30)'], ['0', '-sin(30)', 'cos(30)']]);   // left-handed: turned by a further 60°
   await page.keyboard.press('Control+Enter');
   await mistakeShown(page, 'left_handed');
   await answerState(page, 'differs');
   await waitText(page.locator(`${FIG} .ws3-diff`), /turned by a further 60(\.0)?°/);
   const wrong = (await stepFigure(page)).img;
   assert.ok(pixelDiff(before, wrong) > 0.005, `the student's answer is drawn (${pixelDiff(before, wrong)} of the pixels changed)`);
-  await typeMatrix(page, cellsOf(Rx(30), 3));
+  await typeMatrix(page, cellsOf(Rx(30), 3));   // six decimals: the same orientation within the figure's tolerance
   await page.keyboard.press('Control+Enter');
   await verdict(page, /Correct/);
   await answerState(page, 'match');

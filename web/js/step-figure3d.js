@@ -331,8 +331,7 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
     const e = Math.max(...rows.flatMap((r, i) => r.map((x, j) => Math.abs(x - targetRows[i][j]))));
     diffState = e < STEP_FIGURE3D_LIMITS.MATCH_DIST ? 'match' : 'differs';
     if (diffState === 'match') return 'Your matrix (blue) is the target (orange).';
-    return a.ok ? `Your matrix (blue) differs from the target (orange) by up to ${formatNumber(e, { decimals: 3 })} in an entry.`
-      : `Your matrix is not a rotation (${a.error}): the blue letter is distorted; the orange one is the target.`;
+    return `Your matrix (blue) differs from the target (orange) by up to ${formatNumber(e, { decimals: 3 })} in an entry.`;
   }
 
   return {
