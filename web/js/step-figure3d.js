@@ -83,6 +83,7 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
   const M = data.matrices || {};
   const kind = data.figure;
   const plot = createPlot3d(wrap, core3d, { label: 'step figure', className: 'ws3-plot' });
+  Object.assign(plot.element.style, { width: '100%', height: '100%' });
   let answer = null;   // { rows } | { point } | { error }
   let diffState = '';
 
@@ -227,7 +228,7 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
     const W = skeleton.world;
     for (const d of skeleton.draws) {
       const on = d === skeleton.part;
-      for (const s of skeleton.shapes[d.part] || []) p.addMesh(s.mesh, skeleton.partModel(d.matrix, s), ...colour(on ? skeleton.colors[d.part] : C.grey, on && answer ? 0.5 : 1), true);
+      for (const s of skeleton.shapes[d.part] || []) p.addMesh(s.mesh, skeleton.partModel(d.matrix, s), ...colour(on ? skeleton.colors[d.part] : C.grey, on ? (answer ? 0.5 : 1) : 0.35), true);
     }
     addFrame(p, rows3(W), tr4(W), 1.6);
     if (answer && answer.rows && skeleton.part) {
@@ -246,10 +247,10 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
 
   const VIEWS = {
     rotation3d: () => ({ yaw: 32, pitch: 22, dist: M.then ? 7.2 : 5.2, at: [0, 0, 0] }),
-    point3d: () => ({ yaw: 32, pitch: 24, dist: reach() * 3.2, at: [0, 0, 0] }),
+    point3d: () => ({ yaw: 32, pitch: 24, dist: reach() * 2.4, at: [0, 0, 0] }),
     rodrigues3d: () => ({ yaw: 35, pitch: 20, dist: Math.max(5, norm(data.mark || [0, 1, 0]) * 3), at: [0, 0, 0] }),
     slerp3d: () => ({ yaw: 32, pitch: 28, dist: 5.4, at: [0, 0, 0] }),
-    skeleton3d: () => ({ yaw: -35, pitch: 10, dist: 24, at: [-2.5, 8.5, 0] }),
+    skeleton3d: () => ({ yaw: 20, pitch: 10, dist: 26, at: [-1.5, 8, 0] }),
   };
   const DRAW = { rotation3d: drawRotation, point3d: drawPoint, rodrigues3d: drawRodrigues, slerp3d: drawSlerp, skeleton3d: drawSkeleton };
   const CAPTIONS = {
