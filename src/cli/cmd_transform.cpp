@@ -10,6 +10,8 @@
 #include "expr.hpp"
 #include "report2d.hpp"
 #include "report3d.hpp"
+#include "viewing/viewing.hpp"
+#include "viewing/viewing_report.hpp"
 
 namespace {
 
@@ -78,6 +80,12 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
     std::string s;
     for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
     return s;
+}
+
+// A projection: a 4x4 whose last row is not 0 0 0 1 (P(d), Pa(d), frustum, perspective, a projective
+// literal). apply shows its clip coordinates, the divide and the NDC point (viewing.hpp's divide).
+bool is_projection(const tl::Mat4& m) {
+    return !(m[0][3] == 0 && m[1][3] == 0 && m[2][3] == 0 && m[3][3] == 1);
 }
 
 // The human-readable report: the matrix as the lecture prints it, det, class, preserved properties.
@@ -161,7 +169,10 @@ void tl::cli::register_transform_commands(CLI::App& app) {
         struct ApplyArgs { std::string expr; std::vector<std::string> coords; bool json = false; };
         auto a = std::make_shared<ApplyArgs>();
         CLI::App* s = app.add_subcommand("apply", "apply a transform to a point: 2D X Y (w = 1) or X Y W; 3D X Y Z (w = 1) or X Y Z W "
-                                                  "(W = 0: a direction)");
+                                                  "(W = 0: a direction). A 3D projection (last row not 0 0 0 1: P(d), Pa(d), "
+                                                  "frustum(...), perspective(...)) shows the clip coordinates, the divide by w "
+                                                  "and the NDC point, with a note when w <= 0 (behind the eye) or w = 0 (at "
+                                                  "infinity); --json adds \"clip\", \"w\", \"divide\" and \"ndc\"");
         s->add_option("EXPR", a->expr, "transform expression")->required();
         s->add_option("COORDS", a->coords, "coordinates, numbers or expressions: X Y [W] in 2D, X Y Z [W] in 3D (put -- before a value like -pi)")->required();
         s->add_flag("--json", a->json, "machine-readable output");
@@ -215,14 +226,51 @@ void tl::cli::register_transform_commands(CLI::App& app) {
                     bad("apply", rep.error());
                     return;
                 }
+                const bool projection = is_projection(ev.m4);
+                viewing::Trace tr;
+                if (projection) {
+                    viewing::Pipeline pl;
+                    pl.projection = ev.m4;
+                    auto t = viewing::trace_point(pl, in);
+                    if (!t) {
+                        bad("apply", t.error());
+                        return;
+                    }
+                    tr = *t;
+                }
                 if (a->json) {
                     json j = *rep;
                     j["matrix"] = matrix_rows_json(ev.m4);
+                    if (projection) {
+                        // the clip coordinates, the divide by w and the NDC point (viewing_report.hpp)
+                        const json t = viewing::trace_json(tr);
+                        j["clip"] = t["stages"].back()["vector"];
+                        j["w"] = t["divide"]["w"];
+                        j["divide"] = t["divide"];
+                        j["ndc"] = t["ndc"];
+                        for (const auto& n : t["notes"]) ev.notes.push_back(n.get<std::string>());
+                    }
                     add_notes(j, ev);
                     std::cout << j.dump() << "\n";
                     return;
                 }
                 print_notes(ev);
+                if (projection) {
+                    const viewing::Divided& dv = tr.divide;
+                    const Vec4 c = dv.clip;
+                    std::cout << src << " -> clip (x, y, z, w) = (" << f(c.x) << ", " << f(c.y) << ", " << f(c.z) << ", "
+                              << f(c.w) << ")\n";
+                    if (dv.vanishes)
+                        std::cout << "divide: nothing to divide: the image is (0, 0, 0, 0), no point at all\n";
+                    else if (dv.side == viewing::Side::EyePlane)
+                        std::cout << "divide: w = " << f(c.w) << ": on the plane of the eye, a point at infinity in the direction ("
+                                  << f(dv.direction.x) << ", " << f(dv.direction.y) << ", " << f(dv.direction.z) << ")\n";
+                    else
+                        std::cout << "divide: by w = " << f(c.w) << "\nndc: (" << f(dv.ndc.x) << ", " << f(dv.ndc.y) << ", "
+                                  << f(dv.ndc.z) << ")" << (dv.inside ? " (inside the view volume)" : "") << "\n";
+                    for (const auto& n : tr.notes) std::cout << "note: " << n << "\n";
+                    return;
+                }
                 const Image3 im = apply(ev.m4, in);
                 if (im.at_infinity)
                     std::cout << src << " -> a point at infinity in the direction (" << f(im.direction.x) << ", "

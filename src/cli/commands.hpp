@@ -14,6 +14,7 @@ void register_transform_commands(CLI::App& app);   // eval, invert, apply, class
 void register_ifs_commands(CLI::App& app);         // render, ifs-info, bench                (cmd_ifs.cpp)
 void register_worksheet_commands(CLI::App& app);   // validate                               (cmd_worksheet.cpp)
 void register_rotation_commands(CLI::App& app);    // rotation                               (cmd_rotation.cpp)
+void register_viewing_commands(CLI::App& app);     // unproject, vanish                      (cmd_viewing.cpp)
 
 // Set by a subcommand's callback; main returns it.
 int& exit_code();

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     tl::cli::register_ifs_commands(app);
     tl::cli::register_worksheet_commands(app);
     tl::cli::register_rotation_commands(app);
+    tl::cli::register_viewing_commands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
