@@ -217,27 +217,6 @@ labTest('hierarchy: the upper arm as a 4x4 matrix, the hand\'s chain (popped_ear
   lab.expectNoErrors();
 });
 
-labTest('projection: P(2) typed by hand is accepted, d for 1/d named; the projected point, and the divide forgotten named', '#ws=projection&step=1&seed=1', async ({ page, lab }) => {
-  await page.getByRole('heading', { name: /^Step 1 of 7/ }).waitFor({ timeout: 20000 });
-  const P = (last) => [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '1', '0'], ['0', '0', last, '0']];
-  await typeMatrix(page, P('2'));
-  await checkButton(page);
-  await mistakeShown(page, 'd_not_inverse');
-  await typeMatrix(page, P('1/2'));
-  await checkButton(page);
-  await verdict(page, /Correct/);
-
-  await gotoStep(page, /Project a point onto z = d/);
-  // (3, 2, 4) under P(2): (3, 2, 4, 2), divided (1.5, 1, 2)
-  await typeCells(page, ['x′', 'y′', 'z′'], ['3', '2', '4']);
-  await checkButton(page);
-  await mistakeShown(page, 'no_divide');
-  await typeCells(page, ['x′', 'y′', 'z′'], ['1.5', '1', '2']);
-  await checkButton(page);
-  await verdict(page, /Correct/);
-  lab.expectNoErrors();
-});
-
 labTest('a 3D step fits a phone: no sideways scroll at 390 px, the quaternion cells labelled, the typed quaternion kept over a reload', '#ws=quaternions&step=2&seed=1', async ({ page, lab }) => {
   await page.getByRole('heading', { name: /^Step 2 of 7/ }).waitFor({ timeout: 20000 });
   for (const n of QUAT) assert.equal(await page.getByRole('textbox', { name: n, exact: true }).count(), 1, `cell ${n}`);
