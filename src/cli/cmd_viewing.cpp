@@ -107,7 +107,8 @@ void add_view_options(CLI::App* s, ViewArgs& a, bool viewport_required) {
         ->required();
     s->add_option("--view", a.view, "the view matrix V (world -> camera), e.g. \"lookat(3,2,5, 0,0,0, 0,1,0)\" (default I)");
     auto* o = s->add_option("--viewport", a.viewport, "glViewport X Y WIDTH HEIGHT in pixels (y up from the lower-left corner)")
-                  ->expected(4);
+                  ->expected(4)
+                  ->allow_extra_args(false);
     if (viewport_required) o->required();
     s->add_flag("--json", a.json, "machine-readable output");
 }
@@ -200,7 +201,8 @@ void tl::cli::register_viewing_commands(CLI::App& app) {
         add_view_options(s, *a, false);
         s->add_option("DIRECTION", a->dir, "DX DY DZ: the world direction of the lines");
         s->add_option("--horizon", a->normal, "NX NY NZ: the normal of the planes whose horizon to draw (instead of DX DY DZ)")
-            ->expected(3);
+            ->expected(3)
+            ->allow_extra_args(false);
         s->callback([a] {
             const std::string cmd = "vanish";
             const bool hz = !a->normal.empty();
@@ -249,8 +251,8 @@ void tl::cli::register_viewing_commands(CLI::App& app) {
                     return;
                 }
                 auto line = [](const viewing::Line2& l) {
-                    return display_number(l.a) + " x + " + display_number(l.b) + " y + " + display_number(l.c) +
-                           " = 0 (through " + pair(l.point) + ", along " + pair(l.direction) + ")";
+                    return "a x + b y + c = 0 with (a, b, c) = " + triple(Vec3(l.a, l.b, l.c)) + ", through " + pair(l.point) +
+                           ", along " + pair(l.direction);
                 };
                 std::cout << "horizon of the planes with normal " << triple(d) << "\n  ndc:    " << line(h->ndc) << "\n";
                 if (vp) std::cout << "  pixels: " << line(h->pixel) << "\n";

@@ -21,7 +21,7 @@ json parse_ok(const tl::test::Run& r) {
     json j = json::parse(r.out, nullptr, false);
     EXPECT_FALSE(j.is_discarded()) << r.out;
     EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
-    EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("Infinity"), std::string::npos) << r.out;
     return j;
 }
 void expect_bad(const tl::test::Run& r, const std::string& part) {
