@@ -79,6 +79,7 @@ labTest('the wasm + JS of the 2D figures stays under 326 KiB gzipped', '', async
     const r3 = await loadedFiles(lab, `#fig=${fig}`);
     assert.ok(r3.includes('transformlab3d.wasm'), `#fig=${fig} fetched the 3D module: ${r3.join(', ')}`);
     assert.ok(!r3.includes('transformlab.wasm'), `#fig=${fig} does not fetch the 2D module: ${r3.join(', ')}`);
+    assert.ok(!r3.includes('transformlab.mjs'), `#fig=${fig} does not fetch the 2D module's loader: ${r3.join(', ')}`);
     const s3 = gzipTotal(r3), only3 = gzipTotal(r3.filter((f) => !files.includes(f)));
     console.log(`#fig=${fig}: ${r3.length} files, ${kib(s3.raw)} raw, ${kib(s3.gz)} gzipped (${kib(only3.gz)} of it not in the 2D figures' download)`);
   }

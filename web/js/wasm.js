@@ -3,7 +3,8 @@
 // a call that throws a trap (isCoreTrap) marks the instance dead and core-recovery.js (fetched then) loads a fresh one
 // and re-shows the view; the error still reaches the caller. Later calls into the dead instance throw
 // CoreStoppedError, except delete()/destroy() of its objects, which do nothing (clean unmounting).
-import createTransformlab from '../transformlab.mjs';
+// transformlab.mjs is imported when the 2D core is first asked for, so the 3D views (wasm3d.js imports
+// guard from here) do not fetch the 2D module's loader.
 
 // A call into an instance discarded after a trap.
 export class CoreStoppedError extends Error {
@@ -77,7 +78,7 @@ export function guard(raw, drop = () => { modulePromise = null; }, load = loadCo
 // The embind module (core bindings and the renderer); the 2D core's numbers are read through core.js.
 export function loadCore() {
   if (!modulePromise) {
-    const p = createTransformlab().then(guard);
+    const p = import('../transformlab.mjs').then((m) => m.default()).then(guard);
     p.catch(() => { if (modulePromise === p) modulePromise = null; });   // a failed load is tried again next time
     modulePromise = p;
   }

@@ -5,19 +5,13 @@
 #include <cmath>
 
 #include "viewing/projection_figure.hpp"
+#include "viewing_test_util.hpp"
 
 using namespace tl::viewing;
+using namespace tl::viewing::vtest;
 using nlohmann::json;
 
 namespace {
-void expect_clean(const json& j) {
-    if (j.is_number()) {
-        EXPECT_TRUE(std::isfinite(j.get<double>())) << j;
-        EXPECT_FALSE(j.get<double>() == 0 && std::signbit(j.get<double>())) << j;
-    }
-    if (j.is_array() || j.is_object())
-        for (const auto& k : j) expect_clean(k);
-}
 }  // namespace
 
 TEST(ProjectionFigure, SimpleAndAlternateFollowTheLectureFormulas) {

@@ -8,25 +8,15 @@
 #include <random>
 
 #include "viewing/vanishing.hpp"
+#include "viewing_test_util.hpp"
 
 using namespace tl;
 using namespace tl::viewing;
+using namespace tl::viewing::vtest;
 
 namespace {
 
-Vec3 rand_vec(std::mt19937_64& rng, double lo, double hi) {
-    std::uniform_real_distribution<double> u(lo, hi);
-    return Vec3(u(rng), u(rng), u(rng));
-}
 
-Mat4 random_view(std::mt19937_64& rng) {
-    for (;;) {
-        const Vec3 eye = rand_vec(rng, -10, 10), target = rand_vec(rng, -3, 3), up = rand_vec(rng, -1, 1);
-        if (glm::length(eye - target) < 2) continue;
-        if (auto v = look_at(eye, target, up); v.ok() && glm::length(glm::cross(glm::normalize(eye - target), up)) > 0.2)
-            return *v;
-    }
-}
 
 Vec2 ndc_of(const Mat4& pv, Vec3 x) {
     const Vec4 h = pv * Vec4(x, 1.0);

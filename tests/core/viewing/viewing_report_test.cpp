@@ -6,22 +6,15 @@
 #include <cmath>
 
 #include "viewing/viewing_report.hpp"
+#include "viewing_test_util.hpp"
 
 using namespace tl;
 using namespace tl::viewing;
+using namespace tl::viewing::vtest;
 using nlohmann::json;
 
 namespace {
 
-// Every number in j is finite and not -0.
-void expect_clean(const json& j) {
-    if (j.is_number()) {
-        EXPECT_TRUE(std::isfinite(j.get<double>())) << j;
-        EXPECT_FALSE(j.get<double>() == 0 && std::signbit(j.get<double>())) << j;
-    }
-    if (j.is_array() || j.is_object())
-        for (const auto& k : j) expect_clean(k);
-}
 
 Pipeline scene() {
     Pipeline pl;

@@ -12,9 +12,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "viewing/viewing.hpp"
+#include "viewing_test_util.hpp"
 
 using namespace tl;
 using namespace tl::viewing;
+using namespace tl::viewing::vtest;
 
 namespace {
 
@@ -25,10 +27,6 @@ double max_diff(const Mat4& a, const Mat4& b) {
     return d;
 }
 
-Vec3 rand_vec(std::mt19937_64& rng, double lo, double hi) {
-    std::uniform_real_distribution<double> u(lo, hi);
-    return Vec3(u(rng), u(rng), u(rng));
-}
 
 // A random camera: an eye and a target apart, an up not along the view.
 struct Cam { Vec3 eye, target, up; };

@@ -17,6 +17,7 @@
 #include "expr.hpp"
 #include "variant.hpp"
 #include "worksheet/api.hpp"
+#include "ws_test_util.hpp"
 #include "worksheet/model.hpp"
 #include "worksheet/reference.hpp"
 #include "worksheet/render.hpp"
@@ -25,23 +26,12 @@ namespace {
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
+using namespace tl::ws::test;
 
 const char* kSheets[] = {"what-is-a-transformation", "composition", "homogeneous", "classes", "inverses",
                          "rotate-about-point", "four-points", "ifs"};
 constexpr std::uint32_t kVariants = 6;
 
-std::string text_of(const std::string& id) {
-    std::ifstream in(std::string(TL_SOURCE_DIR) + "/worksheets/" + id + ".json");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-Worksheet sheet(const std::string& id) {
-    Loaded l = load_worksheet(text_of(id));
-    EXPECT_TRUE(l.ok()) << id << ": " << (l.problems.empty() ? "" : l.problems[0].message);
-    return l.ws;
-}
 
 Params params_of(const Worksheet& ws, std::uint32_t variant) {
     auto p = variant_params(ws, variant);

@@ -14,25 +14,16 @@
 #include <nlohmann/json.hpp>
 
 #include "worksheet/check.hpp"
+#include "ws_test_util.hpp"
 #include "worksheet/model.hpp"
 #include "worksheet/validate.hpp"
 
 using nlohmann::json;
 using namespace tl::ws;
+using namespace tl::ws::test;
 
 namespace {
 
-std::string text_of(const std::string& id) {
-    std::ifstream in(std::string(TL_SOURCE_DIR) + "/worksheets/" + id + ".json");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-Worksheet sheet(const std::string& id) {
-    Loaded l = load_worksheet(text_of(id));
-    EXPECT_TRUE(l.ok()) << id << ": " << (l.problems.empty() ? "" : l.problems[0].message);
-    return l.ws;
-}
 int step_of(const Worksheet& ws, const std::string& id) {
     for (size_t k = 0; k < ws.steps.size(); ++k)
         if (ws.steps[k].id == id) return static_cast<int>(k);
@@ -40,10 +31,8 @@ int step_of(const Worksheet& ws, const std::string& id) {
     return 0;
 }
 using Rows = std::vector<std::vector<std::string>>;
-json cells(const Rows& r) { return {{"cells", r}}; }
 json point(const std::vector<std::string>& p) { return {{"point", p}}; }
 json expr(const std::string& e) { return {{"expression", e}}; }
-std::string diag(const json& r) { return r["diagnosis"].is_object() ? r["diagnosis"]["id"].get<std::string>() : ""; }
 
 struct Play {
     Worksheet ws;

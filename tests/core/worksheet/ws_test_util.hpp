@@ -21,6 +21,21 @@ namespace tl::ws::test {
 using nlohmann::json;
 
 
+// The text of worksheets/<id>.json in the source tree.
+inline std::string text_of(const std::string& id) {
+    std::ifstream in(std::string(TL_SOURCE_DIR) + "/worksheets/" + id + ".json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// worksheets/<id>.json loaded through the real schema reader (a failure is reported with its first problem).
+inline Worksheet sheet(const std::string& id) {
+    Loaded l = load_worksheet(text_of(id));
+    EXPECT_TRUE(l.ok()) << id << ": " << (l.problems.empty() ? "" : l.problems[0].message);
+    return l.ws;
+}
+
 // A one-step worksheet around `step` (a JSON object), loaded through the real schema reader.
 inline Worksheet one_step(const json& step, const json& params = json::array()) {
     json doc = {{"id", "t"}, {"title", "t"}, {"section", "t"}, {"params", params}, {"steps", json::array({step})}};
