@@ -14,9 +14,11 @@
 namespace tl::ws {
 namespace {
 
-// Shortest decimal that reads back as the same double, never in exponent form for ordinary
-// values ("90", not "9e+01") and "-0" as "0": the expression language's own formatter.
-std::string fmt(double v) { return format_number(v); }
+// A parameter or {{= …}} value in a text a student reads (prompts, hints, mistake messages): a worksheet
+// number as feedback and worked solutions print it (display_decimals: whole numbers plain, at most 4
+// decimals, so cos(45°) reads 0.7071, not 0.7071067811865476); the check's tolerance (1e-3) accepts an
+// answer worked from the printed digits.
+std::string fmt(double v) { return display_decimals(v); }
 
 // A text quoted in a message (display.hpp).
 std::string quoted(const std::string& text) { return display_quoted(text); }

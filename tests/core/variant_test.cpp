@@ -158,6 +158,9 @@ TEST(Variant, Substitution) {
     EXPECT_EQ(sub("T(-tx, ty)"), "T(-(-3), 1)");
     EXPECT_FALSE(tl::parse_transform("T(txx, 1e5)", tl::ParseOptions{{"tx"}}).ok());  // whole names only
     EXPECT_DOUBLE_EQ(*eval_over("2*tx + s", p), -5.5);
+    // a derived value is printed for people: 4 decimals at most, as in feedback
+    EXPECT_EQ(*substitute_text("q = ({{= cos(45)}}, 0, 0, {{= sin(45)}}), {{= 1/3}}, {{= 2.5}}", p),
+              "q = (0.7071, 0, 0, 0.7071), 0.3333, 2.5");
     EXPECT_FALSE(substitute_text("{{tz}}", p).ok());
     EXPECT_FALSE(substitute_text("{{tx", p).ok());
     EXPECT_EQ(*substitute_text("{{matrix: T(tx,ty)}}", p), "{{matrix: T(tx,ty)}}");  // left to the worksheet layer
