@@ -7,17 +7,12 @@
 
 #include "expr.hpp"
 #include "viewing/viewing.hpp"
+#include "viewing_test_util.hpp"
 
 using namespace tl;
+using tl::viewing::vtest::max_diff;
 
 namespace {
-
-double max_diff(const Mat4& a, const Mat4& b) {
-    double d = 0;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
 
 Mat4 ev3(const std::string& s) {
     auto r = eval_transform3d(s);

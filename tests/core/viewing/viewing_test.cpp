@@ -20,13 +20,6 @@ using namespace tl::viewing::vtest;
 
 namespace {
 
-double max_diff(const Mat4& a, const Mat4& b) {
-    double d = 0;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
-
 
 // A random camera: an eye and a target apart, an up not along the view.
 struct Cam { Vec3 eye, target, up; };

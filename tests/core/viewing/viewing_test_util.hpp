@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -27,6 +28,14 @@ inline Mat4 random_view(std::mt19937_64& rng) {
         if (auto v = look_at(eye, target, up); v.ok() && glm::length(glm::cross(glm::normalize(eye - target), up)) > 0.2)
             return *v;
     }
+}
+
+// The largest entry-wise difference of two 4x4 matrices.
+inline double max_diff(const Mat4& a, const Mat4& b) {
+    double d = 0;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
+    return d;
 }
 
 // Every number in j is finite and not -0.
