@@ -1,9 +1,12 @@
-// viewing_sheets_test.cpp — the projection and camera worksheets (worksheets/projection.json, camera.json)
+// viewing_sheets_test.cpp — the projection, camera and picking worksheets (worksheets/projection.json, camera.json,
+// picking.json)
 // played step by step in variant 1 with answers worked out by hand here (not by the engine): the right answer
 // is accepted, each of the mistakes is named (forgetting the divide, tan(fovy), fovy in radians, the
 // near/far sign, row- vs column-major, the inverted view matrix, the inverted aspect), and typing the tool's
 // own name (P(2), Po, lookat(...), perspective(...)) where a step asks for the matrix is refused, not wrong.
-// Then both sheets validate over 6 variants.
+// picking.json adds unprojecting (the near point instead of the far one, y read as a canvas row, the divide,
+// V instead of V⁻¹, the reversed ray, the missing aspect) and the horizon (the view direction's vanishing point).
+// Then the three sheets validate over 6 variants.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -164,8 +167,64 @@ TEST(CameraSheet, DepthOrderAndVanishingPoint) {
     v.mistake(point({"1/(1.5*tan(30))", "0", "3"}), "no_divide");
 }
 
+// ---- picking.json, variant 1: eye (3, 1, 4), target (0, 1, 0), up y; fovy 90 (tan 45° = 1), aspect 2,
+// near 2, far 10; pixel (600, 450) of 800 x 600 -> NDC (0.5, 0.5). u = (0.8, 0, -0.6), v = (0, 1, 0),
+// w = (0.6, 0, 0.8). The near point in camera coordinates: (0.5·2·2, 0.5·2, -2) = (2, 1, -2).
+TEST(PickingSheet, CameraToWorldIsTheInverseViewMatrix) {
+    const Play p = at("picking", "camera-to-world");
+    p.right(cells({{"0.8", "0", "0.6", "3"}, {"0", "1", "0", "1"}, {"-0.6", "0", "0.8", "4"}, {"0", "0", "0", "1"}}));
+    // V itself (world -> camera), and the transpose of the answer
+    p.mistake(cells({{"0.8", "0", "-0.6", "0"}, {"0", "1", "0", "-1"}, {"0.6", "0", "0.8", "-5"}, {"0", "0", "0", "1"}}), "inverse");
+    p.mistake(cells({{"0.8", "0", "-0.6", "0"}, {"0", "1", "0", "0"}, {"0.6", "0", "0.8", "0"}, {"3", "1", "4", "1"}}), "transpose");
+    p.refused("inv(lookat(3, 1, 4, 0, 1, 0, 0, 1, 0))");
+    p.refused("lookat(3, 1, 4, 0, 1, 0, 0, 1, 0)^-1");
+}
+
+TEST(PickingSheet, UnprojectThePixelToTheNearPlane) {
+    const Play p = at("picking", "near-point");
+    // eye + 2u + v - 2w = (3 + 1.6 - 1.2, 1 + 1, 4 - 1.2 - 1.6)
+    p.right(point({"3.4", "2", "1.2"}));
+    // inv(P V) (0.5, 0.5, -1, 1) = (1.7, 1, 0.6, 0.5) before the divide (w = (A - 1)/B = 0.5)
+    p.mistake(point({"1.7", "1", "0.6"}), "no_divide");
+    // the far point: camera (10, 5, -10) -> eye + 10u + 5v - 10w
+    p.mistake(point({"5", "6", "-10"}), "far_point");
+    // 450 read as a canvas row: y_ndc = -0.5, camera (2, -1, -2)
+    p.mistake(point({"3.4", "0", "1.2"}), "y_down");
+    // inv(P) only: the camera point
+    p.mistake(point({"2", "1", "-2"}), "camera_coords");
+    // V instead of V^-1: V (2, 1, -2, 1), p - eye = (-1, 0, -6)
+    p.mistake(point({"2.8", "0", "-5.4"}), "camera_to_world");
+    const json r = p.check(point({"3", "2", "1"}));
+    EXPECT_EQ(r["status"], "wrong") << r.dump();
+    EXPECT_EQ(diag(r), "") << r.dump();
+}
+
+TEST(PickingSheet, TheRayDirectionUpToAPositiveFactor) {
+    const Play p = at("picking", "ray-direction");
+    // d_cam = (0.5·2·1, 0.5·1, -1) = (1, 0.5, -1); d = u + 0.5 v - w
+    p.right(point({"0.2", "0.5", "-1.4", "0"}));
+    p.right(point({"2", "5", "-14", "0"}));            // a positive multiple (the far point minus the near point is 1.6 d)
+    p.mistake(point({"-0.2", "-0.5", "1.4", "0"}), "reversed");
+    p.mistake(point({"-2", "-5", "14", "0"}), "reversed");
+    p.mistake(point({"0.2", "-0.5", "-1.4", "0"}), "y_down");
+    // V's rows applied: (u·d, v·d, w·d) = (0.8 + 0.6, 0.5, 0.6 - 0.8)
+    p.mistake(point({"1.4", "0.5", "-0.2", "0"}), "camera_to_world");
+    // no aspect: d_cam = (0.5, 0.5, -1) -> 0.5u + 0.5v - w
+    p.mistake(point({"-0.2", "0.5", "-1.1", "0"}), "aspect_forgotten");
+}
+
+// The horizon: eye (0, 3, 4) looking at the origin, pitched down by atan(3/4); v = (0, 0.8, -0.6), w = (0, 0.6, 0.8).
+TEST(PickingSheet, TheHorizonOfTheGround) {
+    const Play p = at("picking", "horizon");
+    // (0, 0, -1) in the camera: (0, 0.6, -0.8); P: (0, 0.6, 1.2, 0.8) -> (0, 0.75, 1.5), tan θ / tan 45° = 3/4
+    p.right(point({"0", "3/4", "12/8"}));
+    p.mistake(point({"0", "0.6", "1.2"}), "no_divide");
+    p.mistake(point({"0", "0", "1.5"}), "view_direction");
+    p.mistake(point({"0", "-0.75", "1.5"}), "y_down");
+}
+
 TEST(ViewingSheets, ValidateOverSixVariants) {
-    for (const char* id : {"projection", "camera"}) {
+    for (const char* id : {"projection", "camera", "picking"}) {
         const auto problems = validate_text(text_of(id), 6);
         for (const auto& pr : problems) ADD_FAILURE() << id << ":" << pr.line << ": " << pr.message;
     }
