@@ -9,6 +9,7 @@
 #include "variant.hpp"
 #include "worksheet/engine3d.hpp"
 #include "worksheet/render.hpp"
+#include "viewing/viewing.hpp"
 
 namespace tl::ws {
 using nlohmann::json;
@@ -28,6 +29,8 @@ const std::vector<FigureSpec>& specs() {
         {"rodrigues3d", {"m"}, {"target", "mark"}},
         {"slerp3d", {"first", "then"}, {"t"}},
         {"skeleton3d", {"pose", "m"}, {"start"}},
+        {"projection3d", {"m", "plane"}, {"eye", "mark"}},
+        {"camera3d", {"view", "projection"}, {"m", "mark", "space", "answer", "viewport"}},
     };
     return s;
 }
@@ -49,6 +52,46 @@ Result<double> number_over(const json& v, const Params& params) {
     if (v.is_number()) return v.get<double>();
     if (v.is_string()) return eval_over(v.get<std::string>(), params);
     return Result<double>::fail("must be a number or arithmetic over the parameters (a string)");
+}
+
+const std::vector<std::string> kCameraSpaces = {"world", "camera", "ndc"};
+const std::vector<std::string> kCameraAnswers = {"world", "camera", "ndc", "window", "view", "camera_to_world"};
+
+Vec3 column3(const Mat4& m, int c) { return Vec3(m[c]); }
+json vec_json(Vec3 v) { return json::array({v.x, v.y, v.z}); }
+
+// camera3d: the camera of V and P in the world — the eye, its axes u, v, w, V⁻¹ (camera -> world), (P V)⁻¹
+// (NDC -> world), and the corners of the frustum at near and at far, far pulled in to kFigureFrustumReach
+// times the eye's distance to `mark` (or to kFigureFrustumReach when there is none) so a far of 100 stays drawable.
+Result<json> camera_of(const json& fig, std::optional<Vec3> mark) {
+    using R = Result<json>;
+    auto mat = [](const json& rows) {
+        Mat4 m(1.0);
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) m[c][r] = rows[r][c].get<double>();
+        return m;
+    };
+    const Mat4 V = mat(fig["matrices"]["view"]), P = mat(fig["matrices"]["projection"]);
+    const double dv = glm::determinant(V), dpv = glm::determinant(P * V);
+    if (!std::isfinite(dv) || std::fabs(dv) < 1e-12) return R::fail("the view matrix has no inverse: it is not a camera");
+    if (!std::isfinite(dpv) || std::fabs(dpv) < 1e-12) return R::fail("P V has no inverse: the projection flattens space");
+    const Mat4 to_world = glm::inverse(V), ndc_to_world = glm::inverse(P * V);
+    const Vec3 eye = column3(to_world, 3);
+    const double reach = mark ? kFigureFrustumReach * std::max(1.0, glm::length(*mark - eye)) : kFigureFrustumReach;
+    json near = json::array(), far = json::array();
+    for (const auto& xy : {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)}) {
+        const Vec4 a = ndc_to_world * Vec4(xy.x, xy.y, -1.0, 1.0), b = ndc_to_world * Vec4(xy.x, xy.y, 1.0, 1.0);
+        if (std::fabs(a.w) < 1e-12 || std::fabs(b.w) < 1e-12) return R::fail("P V sends a corner of the frustum to infinity");
+        const Vec3 n3 = Vec3(a) / a.w;
+        Vec3 f3 = Vec3(b) / b.w;
+        const double len = glm::length(f3 - eye);
+        if (len > reach) f3 = eye + (f3 - eye) * (reach / len);
+        near.push_back(vec_json(n3));
+        far.push_back(vec_json(f3));
+    }
+    return json{{"eye", vec_json(eye)}, {"u", vec_json(column3(to_world, 0))}, {"v", vec_json(column3(to_world, 1))},
+                {"w", vec_json(column3(to_world, 2))}, {"to_world", d3::rows_of(to_world, 4)},
+                {"ndc_to_world", d3::rows_of(ndc_to_world, 4)}, {"near", near}, {"far", far}};
 }
 
 }  // namespace
@@ -100,7 +143,7 @@ Result<json> figure_data3d(const Worksheet& ws, const Step& st, const Params& pa
             auto m = d3::eval3(*e, params);
             if (!m) return fail(k, m.error());
             out["matrices"][k] = d3::rows_of(*m, 4);
-        } else if (k == "mark") {
+        } else if (k == "mark" || k == "eye") {
             if (!it->is_array() || it->size() != 3) return fail(k, "must be three coordinates [x, y, z]");
             json pt = json::array();
             for (std::size_t i = 0; i < 3; ++i) {
@@ -108,10 +151,44 @@ Result<json> figure_data3d(const Worksheet& ws, const Step& st, const Params& pa
                 if (!v || !std::isfinite(*v)) return fail(k + "/" + std::to_string(i), v ? "the coordinate is not finite" : v.error());
                 pt.push_back(*v);
             }
-            out["mark"] = pt;
+            out[k] = pt;
         }
     }
     if (!spec) return out;
+    if (st.figure.contains("plane")) {
+        auto z = number_over(st.figure["plane"], params);
+        if (!z) return fail("plane", z.error());
+        if (!std::isfinite(*z)) return fail("plane", "the image plane's z is not finite");
+        out["plane"] = *z;
+    }
+    for (const char* key : {"space", "answer"}) {
+        if (!st.figure.contains(key)) continue;
+        const json& v = st.figure[key];
+        const std::vector<std::string>& allowed = std::string(key) == "space" ? kCameraSpaces : kCameraAnswers;
+        if (!v.is_string() || !std::count(allowed.begin(), allowed.end(), v.get<std::string>()))
+            return fail(key, "must be one of " + joined(allowed));
+        out[key] = v;
+    }
+    if (st.figure.contains("viewport")) {
+        const json& v = st.figure["viewport"];
+        if (!v.is_array() || v.size() != 2) return fail("viewport", "must be the viewport's [width, height] in pixels");
+        json wh = json::array();
+        for (std::size_t i = 0; i < 2; ++i) {
+            auto x = number_over(v[i], params);
+            if (!x) return fail("viewport/" + std::to_string(i), x.error());
+            if (!(*x > 0 && *x <= viewing::kMaxViewportSize))
+                return fail("viewport/" + std::to_string(i), format_number(*x) + " is outside (0, " + format_number(viewing::kMaxViewportSize) + "]");
+            wh.push_back(*x);
+        }
+        out["viewport"] = wh;
+    }
+    if (out.value("answer", std::string()) == "window" && !out.contains("viewport"))
+        return fail("answer", "an answer in window coordinates needs the figure's \"viewport\": [width, height]");
+    if (name == "camera3d") {
+        auto cam = camera_of(out, out.contains("mark") ? std::optional<Vec3>(Vec3(out["mark"][0].get<double>(), out["mark"][1].get<double>(), out["mark"][2].get<double>())) : std::nullopt);
+        if (!cam) return fail(cam.error().rfind("P V", 0) == 0 ? "projection" : "view", cam.error());
+        out["camera"] = *cam;
+    }
     if (st.figure.contains("t")) {
         auto t = number_over(st.figure["t"], params);
         if (!t) return fail("t", t.error());

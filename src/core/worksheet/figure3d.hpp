@@ -6,7 +6,12 @@
 //        "matrices": {"m": 4 rows, "first": …, "then": …, "start": …, "target": …},   // the keys present
 //        "mark": [x, y, z],                    // when present (a point or vector of the figure)
 //        "pose": {"shoulder_r": 30, …},        // skeleton3d: joint angles (degrees) of the CS184 skeleton
-//        "t": 0.5}                             // slerp3d: the interpolation parameter
+//        "t": 0.5,                             // slerp3d: the interpolation parameter
+//        "eye": [x, y, z], "plane": z,         // projection3d: the centre of projection (none: orthographic), image plane
+//        "space": "camera", "answer": "ndc",   // camera3d: where the step's point lives, where its answer lives
+//        "viewport": [w, h],                   // camera3d: for window answers
+//        "camera": {"eye", "u", "v", "w",      // camera3d: the camera in the world (V⁻¹'s columns),
+//                   "to_world", "ndc_to_world", "near": 4 corners, "far": 4 corners}}   V⁻¹, (P V)⁻¹, the frustum
 //   An error names the field: "figure.pose.elbow: not a joint of the skeleton (head, shoulder_l, …)".
 #pragma once
 #include <string>
@@ -25,6 +30,8 @@ bool is_figure3d(const std::string& name);
 
 // |joint angle| of a skeleton3d pose, degrees (the Hierarchy figure's slider range, HIERARCHY_LIMITS).
 inline constexpr double kFigurePoseMaxAbs = 180;
+// camera3d: the frustum is drawn out to this many times the eye's distance to the mark (a far of 100 stays in view).
+inline constexpr double kFigureFrustumReach = 1.6;
 
 // The figure of step `st` of the 3D sheet `ws` in the variant `params`, evaluated (see above).
 // A step without a figure gives {"figure": null}; a figure that is not a 3D step figure gives its matrices only.

@@ -20,7 +20,7 @@ using nlohmann::json;
 
 bool is_figure_expression(const std::string& figure, const std::string& key) {
     if (key == "target") return figure != "ifs-target";   // the IFS target is a library entry's name
-    return key == "m" || key == "first" || key == "then" || key == "start";
+    return key == "m" || key == "first" || key == "then" || key == "start" || key == "view" || key == "projection";
 }
 
 // ---- 1. Rendering texts -----------------------------------------------------------------------------
