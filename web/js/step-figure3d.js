@@ -12,11 +12,20 @@
 //                the matrix the step asks for (a term of the formula, default m), shown as target·v
 //   slerp3d      the orientations `first` and `then`, the slerp path of the body x axis, the orientation at `t`
 //   skeleton3d   CS184's skeleton in the `pose`, the part whose matrix is start·m in colour (others grey)
+//   projection3d the eye (`eye`; none: orthographic, projectors along z), the image plane z = `plane`, the step's
+//                point p (or `mark` for a matrix step) and its projector; after Check m p (orange) and the
+//                student's point, or the student's matrix applied to p (blue)
+//   camera3d     the camera of `view` and `projection` in the world (the core's camera: eye, axes u v w, the
+//                frustum from near to far, far pulled in), the target `mark`, the step's point in its `space`;
+//                after Check the target m p and the student's point taken back to the world from the `answer`
+//                space (camera: V⁻¹; ndc, window: (P V)⁻¹, z clamped to the far plane for points at infinity),
+//                a direction as a ray from the eye, a view matrix (or its inverse) as the camera it describes
 //
 // After Check, showAnswer(verdict) draws the student's answer as read by the core (verdict.value) in blue
 // beside the target in orange, and says how far apart they are (data-answer on the figure: "match" | "differs").
+// An edit of the answer after Check clears the drawn answer and says so (clearAnswer(note): data-answer "stale").
 //
-// mount(container, { core3d, step, data }) -> { unmount(), showAnswer(verdict), clearAnswer(), state() }
+// mount(container, { core3d, step, data }) -> { unmount(), showAnswer(verdict), clearAnswer(note), snapshot(), state() }
 //   data: the wsFigure3d answer ({ ok, figure, matrices, mark, pose, t } or { ok: false, error, field })
 import { createPlot3d, colour, model4 } from './plot3d.js';
 import * as rot from './core3d.js';
@@ -78,7 +87,7 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
   if (!data || !data.ok) {
     wrap.remove();
     caption.textContent = `(This step's figure could not be drawn: ${data ? data.error : 'no figure data'}.)`;
-    return { unmount() { root.remove(); }, showAnswer() {}, clearAnswer() {}, state: () => ({ ok: false }) };
+    return { unmount() { root.remove(); }, showAnswer() {}, clearAnswer() {}, snapshot: () => [], state: () => ({ ok: false }) };
   }
   const M = data.matrices || {};
   const kind = data.figure;
@@ -245,20 +254,142 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
     return labels;
   }
 
+  // ---- projection3d -----------------------------------------------------------------------------------
+  function projSubject() {   // the step's point (or direction), else the figure's mark
+    const f = Array.isArray(step.from) ? step.from.map(Number) : data.mark ? [...data.mark, 1] : [1, 1, 2];
+    return f.length === 3 ? [...f, 1] : f;
+  }
+  function projImage(M4, p) {   // where M4 sends p, as a point of space (null when at infinity)
+    const h = apply4(M4, p);
+    return Math.abs(h[3]) < 1e-12 ? null : [h[0] / h[3], h[1] / h[3], h[2] / h[3]];
+  }
+  function projReach() {
+    const p = projSubject(), img = projImage(M.m, p);
+    const pts = [p.slice(0, 3), img || [0, 0, 0], data.eye || [0, 0, 0]];
+    if (answer && answer.point) pts.push(affine(answer.point));
+    return Math.max(2, ...pts.map(norm)) * 1.1;
+  }
+  function drawProjection(p) {
+    const R = projReach();
+    const labels = addWorld(p, R);
+    const z = data.plane, S = Math.min(R, Math.max(1.5, R * 0.8));
+    p.addLines([-S, -S, z, S, -S, z, S, S, z, -S, S, z, -S, -S, z], ...colour(C.axis, 0.7), 2);
+    labels.push({ at: [S, S, z], text: `image plane z = ${formatNumber(z, { decimals: 2 })}`, className: 'ws3-axis' });
+    const subj = projSubject(), dir = subj[3] === 0, raw = subj.slice(0, 3);
+    const eye = data.eye || null;
+    const img = projImage(M.m, subj);
+    if (eye) { p.addPoint(...eye, 12, ...colour(C.v)); labels.push({ at: eye, text: 'eye', className: 'ws3-v' }); }
+    if (dir) {
+      p.addArrow(0, 0, 0, ...raw, 3, ...colour(C.v));
+      labels.push({ at: raw, text: 'd', className: 'ws3-v' });
+      if (eye && img) p.addSegments([...eye, ...img], ...colour(C.before), 1.5);   // the line through the eye along d
+    } else {
+      p.addPoint(...raw, 11, ...colour(C.v));
+      labels.push({ at: raw, text: 'p', className: 'ws3-v' });
+      if (img) p.addSegments(eye ? [...eye, ...(norm(sub(img, eye)) > norm(sub(raw, eye)) ? img : raw)] : [...raw, ...img], ...colour(C.before), 1.5);
+    }
+    if (answer && img) {
+      p.addPoint(...img, 13, ...colour(C.target, 0.8));
+      labels.push({ at: img, text: 'target', className: 'ws3-target' });
+      const a = answer.point ? affine(answer.point) : answer.matrix ? projImage(answer.matrix, subj) : null;
+      if (a) { p.addPoint(...a, 10, ...colour(C.answer)); labels.push({ at: a, text: 'yours', className: 'ws3-answer' }); }
+    }
+    return labels;
+  }
+
+  // ---- camera3d -----------------------------------------------------------------------------------------
+  const cam = data.camera || null;
+  const camSubject = () => (Array.isArray(step.from) ? (step.from.length === 3 ? [...step.from.map(Number), 1] : step.from.map(Number)) : null);
+  const clampNdc = (q) => [q[0], q[1], Math.max(-1, Math.min(1, q[2])), 1];
+  // a point or direction of `space` in the world: { at } or { dir }
+  function toWorld(h, space) {
+    if (!cam) return null;
+    if (space === 'window') {
+      const [W, H] = data.viewport || [1, 1];
+      return toWorld([2 * h[0] / W - 1, 2 * h[1] / H - 1, 2 * h[2] - 1, 1], 'ndc');
+    }
+    if (space === 'ndc') {
+      const q = Math.abs(h.length > 3 ? h[3] : 1) < 1e-12 ? null : affine(h.length > 3 ? h : [...h, 1]);
+      if (!q) return null;
+      const w = apply4(cam.ndc_to_world, clampNdc(q));
+      return Math.abs(w[3]) < 1e-12 ? null : { at: [w[0] / w[3], w[1] / w[3], w[2] / w[3]] };
+    }
+    const v = h.length > 3 ? h : [...h, 1];
+    const w = space === 'camera' ? apply4(cam.to_world, v) : v;
+    if (Math.abs(w[3]) < 1e-12) return { dir: w.slice(0, 3) };
+    return { at: affine(w) };
+  }
+  const camScale = () => (data.mark && cam ? Math.max(1, norm(sub(data.mark, cam.eye))) : 3);
+  function putWorld(p, labels, wpt, hex, size, text, cls) {
+    if (!wpt) return;
+    if (wpt.at) { p.addPoint(...wpt.at, size, ...colour(hex)); labels.push({ at: wpt.at, text, className: cls }); return; }
+    const n = norm(wpt.dir);
+    if (n < 1e-12) return;
+    const tip = cam.eye.map((x, i) => x + (wpt.dir[i] / n) * camScale() * 1.2);
+    p.addArrow(...cam.eye, ...tip, 3, ...colour(hex));
+    labels.push({ at: tip, text, className: cls });
+  }
+  function camAxes(p, eye, u, v, w, alpha = 1, s = 0.3 * camScale()) {
+    [u, v, w].forEach((a, k) => p.addArrow(...eye, ...eye.map((x, i) => x + a[i] * s), 3, ...colour(AXIS_HUE[k], alpha)));
+  }
+  function camReach() {
+    if (!cam) return 3;
+    const pts = [cam.eye, ...cam.far, ...(data.mark ? [data.mark] : [])];
+    const c = pts.reduce((a, q) => a.map((x, i) => x + q[i] / pts.length), [0, 0, 0]);
+    return { c, r: Math.max(2, ...pts.map((q) => norm(sub(q, c)))) };
+  }
+  function drawCamera(p) {
+    if (!cam) return [];
+    const labels = addWorld(p, 1.5);
+    camAxes(p, cam.eye, cam.u, cam.v, cam.w, answer && answer.camera ? 0.4 : 1);
+    labels.push({ at: cam.eye, text: 'eye', className: 'ws3-v' });
+    const [n, f] = [cam.near, cam.far];
+    const ring = (q) => [...q[0], ...q[1], ...q[2], ...q[3], ...q[0]];
+    p.addLines(ring(n), ...colour(C.axis), 2);
+    p.addLines(ring(f), ...colour(C.axis, 0.5), 1.5);
+    p.addSegments(f.flatMap((q) => [...cam.eye, ...q]), ...colour(C.axis, 0.45), 1);
+    labels.push({ at: n[2], text: 'near', className: 'ws3-axis' });
+    if (data.mark) { p.addPoint(...data.mark, 11, ...colour(C.then)); labels.push({ at: data.mark, text: 'target', className: 'ws3-then' }); }
+    const subj = camSubject();
+    if (subj) putWorld(p, labels, toWorld(subj, data.space || 'world'), C.v, 11, subj[3] === 0 ? 'd' : 'p', 'ws3-v');
+    if (answer) {
+      const space = data.answer || 'world';
+      if (subj && M.m) putWorld(p, labels, toWorld(apply4(M.m, subj), space), C.target, 13, 'target', 'ws3-target');
+      if (answer.point) putWorld(p, labels, toWorld(answer.point, space), C.answer, 10, 'yours', 'ws3-answer');
+      if (answer.camera) {
+        camAxes(p, answer.camera.eye, ...answer.camera.axes, 1, 0.36 * camScale());
+        labels.push({ at: answer.camera.eye, text: 'your camera', className: 'ws3-answer' });
+      }
+    }
+    return labels;
+  }
+  // the camera a student's view matrix (world -> camera: rows u, v, w, eye = −Rᵀ t) or its inverse (columns) describes
+  function answerCamera(rows) {
+    const R = rows3(rows), t = tr4(rows);
+    if (data.answer === 'view') return { eye: [0, 1, 2].map((i) => -(R[0][i] * t[0] + R[1][i] * t[1] + R[2][i] * t[2])), axes: [R[0], R[1], R[2]] };
+    if (data.answer === 'camera_to_world') return { eye: t, axes: [0, 1, 2].map((k) => [R[0][k], R[1][k], R[2][k]]) };
+    return null;
+  }
+
   const VIEWS = {
     rotation3d: () => ({ yaw: 32, pitch: 22, dist: M.then ? 7.2 : 5.2, at: [0, 0, 0] }),
     point3d: () => ({ yaw: 32, pitch: 24, dist: reach() * 2.4, at: [0, 0, 0] }),
     rodrigues3d: () => ({ yaw: 35, pitch: 20, dist: Math.max(5, norm(data.mark || [0, 1, 0]) * 3), at: [0, 0, 0] }),
     slerp3d: () => ({ yaw: 32, pitch: 28, dist: 5.4, at: [0, 0, 0] }),
     skeleton3d: () => ({ yaw: 20, pitch: 10, dist: 26, at: [-1.5, 8, 0] }),
+    projection3d: () => ({ yaw: 58, pitch: 18, dist: projReach() * 2.6, at: [0, 0, (data.plane || 0) / 2] }),
+    // from the camera's side (yaw 65° round from behind it), so the frustum is seen open, not end on
+    camera3d: () => { const r = camReach(); return { yaw: cam ? Math.atan2(cam.w[0], cam.w[2]) * 180 / Math.PI + 65 : 35, pitch: 25, dist: r.r * 2.4, at: r.c }; },
   };
-  const DRAW = { rotation3d: drawRotation, point3d: drawPoint, rodrigues3d: drawRodrigues, slerp3d: drawSlerp, skeleton3d: drawSkeleton };
+  const DRAW = { rotation3d: drawRotation, point3d: drawPoint, rodrigues3d: drawRodrigues, slerp3d: drawSlerp, skeleton3d: drawSkeleton, projection3d: drawProjection, camera3d: drawCamera };
   const CAPTIONS = {
     rotation3d: () => `The letter F turned by the step's rotation (orange)${M.start ? ', from the grey orientation before it' : ''}${M.then ? '; beside it, teal, the other order' : ''}; purple: its axis.`,
     point3d: () => `The frame moved by M (its x, y, z axes in red, green, blue) and the ${pointFrom().length > 3 && pointFrom()[3] === 0 ? 'direction d' : 'point p'} (dark).`,
     rodrigues3d: () => `The axis k (purple), v (dark) and the circle its tip turns on about k${M.target ? '; the step asks for one term of the formula, shown acting on v' : ''}.`,
     slerp3d: () => `The orientations a (grey) and b (teal) and the slerp path of the body x axis (purple) between them.`,
     skeleton3d: () => `The skeleton in the step's pose; in colour the part the step is about${skeleton && skeleton.part ? ` (${skeleton.part.part.replace('_', ' ')})` : ''} with its frame.`,
+    projection3d: () => `${data.eye ? `The eye at ${pt(data.eye)}` : 'An eye at infinity (orthographic: the projectors are parallel to z)'}, the image plane z = ${formatNumber(data.plane, { decimals: 2 })} (purple), the ${projSubject()[3] === 0 ? 'direction d' : 'point p'} (dark) and its projector (grey).`,
+    camera3d: () => `The camera at the eye with its axes u, v, w (red, green, blue), its view volume from the near rectangle to the far one (purple; far drawn nearer when it is far away)${data.mark ? ', the target (teal)' : ''}${camSubject() ? `, and the step's ${camSubject()[3] === 0 ? 'direction (from the eye)' : 'point'} (dark)` : ''}.`,
   };
   const legend = () => (answer ? ' After Check: orange is the target, blue your answer.' : '');
 
@@ -283,6 +414,7 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
     const value = verdict && verdict.value;
     if (!value || !DRAW[kind]) return;
     answer = null;
+    if (kind === 'projection3d' || kind === 'camera3d') { showViewingAnswer(verdict, value); draw(); return; }
     if (Array.isArray(value.point)) {
       answer = { point: value.point.map(Number) };
       const from = pointFrom();
@@ -301,6 +433,33 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
     }
     draw();
   }
+  // projection3d / camera3d: a point is compared with the target where the step's answer lives; a matrix by the
+  // core's verdict (a projective matrix is right up to a factor) and its largest entry difference from m.
+  function showViewingAnswer(verdict, value) {
+    const right = verdict.status === 'correct';
+    if (Array.isArray(value.point)) {
+      answer = { point: value.point.map(Number) };
+      const subj = kind === 'camera3d' ? camSubject() : projSubject();
+      const tgt = subj && M.m ? apply4(M.m, subj) : null;
+      const dirAnswer = answer.point.length > 3 && answer.point[3] === 0;
+      const a = dirAnswer ? answer.point.slice(0, 3) : affine(answer.point);
+      const t = !tgt ? null : dirAnswer ? tgt.slice(0, 3) : Math.abs(tgt[3]) < 1e-12 ? null : affine(tgt);
+      const d = t ? (dirAnswer ? 180 / Math.PI * Math.acos(Math.max(-1, Math.min(1, dot(a, t) / Math.max(1e-12, norm(a) * norm(t))))) : norm(sub(a, t))) : NaN;
+      if (right || (Number.isFinite(d) && d < (dirAnswer ? STEP_FIGURE3D_LIMITS.MATCH_DEG : STEP_FIGURE3D_LIMITS.MATCH_DIST))) say(`Your ${dirAnswer ? 'direction' : 'point'} ${pt(a)} (blue) is the target (orange).`, 'match');
+      else if (Number.isFinite(d)) say(dirAnswer ? `Your direction ${pt(a)} (blue) is ${deg(d)} away from the target's (orange).` : `Your point ${pt(a)} (blue) is ${formatNumber(d, { decimals: 3 })} away from the target (orange).`, 'differs');
+      else say(`Your point ${pt(a)} is drawn in blue.`, 'differs');
+      return;
+    }
+    if (Array.isArray(value.matrix) && value.matrix.length === 4) {
+      answer = { matrix: value.matrix };
+      if (kind === 'camera3d') { const c = answerCamera(value.matrix); if (c) answer.camera = c; }
+      const goal = M.m || null;
+      const e = goal ? Math.max(...goal.flatMap((r, i) => r.map((x, j) => Math.abs(x - value.matrix[i][j])))) : NaN;
+      if (right) say(kind === 'camera3d' && answer.camera ? 'Your matrix is the camera’s (blue axes on the eye).' : 'Your matrix is right: it sends p where the target goes.', 'match');
+      else say(`${kind === 'camera3d' && answer.camera ? 'Your matrix describes the blue camera. ' : kind === 'projection3d' ? 'Your matrix sends p to the blue point. ' : ''}${Number.isFinite(e) ? `Its entries differ from the target's by up to ${formatNumber(e, { decimals: 3 })}.` : ''}`.trim(), 'differs');
+    }
+  }
+
   // How far the student's rotation (or matrix) is from the target: the angle between them when both are
   // rotations (the core's quaternion angle), else the largest entry difference.
   function compare(rows, goal) {
@@ -338,7 +497,13 @@ export async function mount(container, { core3d, step = {}, data } = {}) {
   return {
     unmount() { plot.destroy(); root.remove(); },
     showAnswer,
-    clearAnswer() { if (!answer) return; answer = null; say('', ''); draw(); },
+    // the student edited the answer after Check: the drawn answer goes, `note` says why (data-answer = "stale")
+    clearAnswer(note = '') { if (!answer && !diffState) return; answer = null; say(note, note ? 'stale' : ''); draw(); },
+    // the figure as pictures for the print view: drawn and copied in the same task (WebGL keeps no buffer)
+    snapshot() {
+      if (!plot.gl || !plot.redraw()) return [];
+      try { return [plot.canvas.toDataURL('image/png')]; } catch (e) { return []; }
+    },
     state: () => ({ ok: true, figure: kind, answer: diffState, frames: Number(plot.element.dataset.frames || 0) }),
   };
 }

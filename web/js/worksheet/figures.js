@@ -23,4 +23,6 @@ export const STEP_FIGURES = {
   rodrigues3d: at('../step-figure3d.js'),
   slerp3d: at('../step-figure3d.js'),
   skeleton3d: at('../step-figure3d.js'),
+  projection3d: at('../step-figure3d.js'),
+  camera3d: at('../step-figure3d.js'),
 };
