@@ -28,7 +28,7 @@ import { h, vh, isInt, parseJson, coreError, renderSegments, fetchText } from '.
 import * as progress from './progress.js';
 import { fitToWorksheet } from './progress-decode.js';
 import { notifyResize, embedCodeBox } from './embed.js';
-import { buildPrintView, capturePrintFigures, fillPrintFigure } from './print.js';
+import { buildPrintView, capturePrintFigures, fillPrintFigure, missingPrintFigure } from './print.js';
 import { STEP_FIGURES } from './figures.js';
 import { ID_RE, loadIndex, mountList, importControl } from './list.js';
 import { StepView } from './step.js';
@@ -473,7 +473,11 @@ class Player {
   async print() {
     this.preparePrintSync();
     this.setNotice('Preparing the printable worksheet (drawing the figures)…');
-    await capturePrintFigures(this.ws, this.core, STEP_FIGURES, this.printImages, (i, imgs) => fillPrintFigure(this.printView, i, imgs));
+    // a 3D sheet's figures are drawn by the 3D module from the core's numbers of the step (as on screen)
+    const options = (i) => (this.space === '3d' && typeof this.wsCore.wsFigure3d === 'function'
+      ? { core3d: this.wsCore, step: this.ws.steps[i], data: parseJson(this.wsCore.wsFigure3d(this.text, this.rec.seed, i)) } : {});
+    await capturePrintFigures(this.ws, this.core, STEP_FIGURES, this.printImages, (i, imgs) => fillPrintFigure(this.printView, i, imgs),
+      { options, onMissing: (i) => missingPrintFigure(this.printView, i) });
     this.setNotice('');
     window.print();
   }

@@ -3,6 +3,7 @@
 //   buildPrintView(section, ws, { renderSegments, images })   every step: prompt, "try this" list, figure slot,
 //        and the empty answer space of its kind (an empty n×n grid, a point's brackets, ruled lines, boxes)
 //   fillPrintFigure(section, stepIndex, [dataURL…])              put static pictures into a step's figure slot
+//   missingPrintFigure(section, stepIndex)                        a plain note where a figure could not be drawn
 //   capturePrintFigures(ws, core, figures, cache, onImages)       mount each step's figure off-screen, let it
 //        draw, copy its canvases with toDataURL (preserveDrawingBuffer is on), unmount; cached per step
 // The screen never shows this section (worksheet.css); the print stylesheet hides everything else.
@@ -129,6 +130,13 @@ function fill(slot, imgs) {
   });
 }
 
+// A figure that could not be made into a picture: a plain note instead (the figure is on the screen page).
+export function missingPrintFigure(section, stepIndex) {
+  const slot = section.querySelector(`.wsp-step[data-step="${stepIndex}"] .wsp-figure`);
+  if (!slot) return;
+  slot.replaceChildren(el('p', 'wsp-figure-note', '(This step has a figure on the worksheet’s page; it is not printed here. Sketch the situation the prompt describes.)'));
+}
+
 export function fillPrintFigure(section, stepIndex, imgs) {
   const slot = section.querySelector(`.wsp-step[data-step="${stepIndex}"] .wsp-figure`);
   if (slot && imgs && imgs.length) fill(slot, imgs);
@@ -141,7 +149,10 @@ const frames = (n) => new Promise((resolve) => {
 
 // Mount every step's figure (not yet cached) in an off-screen box the size of the print column,
 // copy its canvases, unmount. One at a time, so only one extra WebGL context lives at once.
-export async function capturePrintFigures(ws, core, figures, cache, onImages) {
+// `options(i)` adds to step i's mount options (a 3D sheet: the 3D module, the step and its wsFigure3d numbers);
+// a figure with snapshot() (the WebGL step figures) draws and copies itself; one that cannot be drawn leaves a
+// plain note in its slot (`onMissing(i)`), never an error.
+export async function capturePrintFigures(ws, core, figures, cache, onImages, { options = () => ({}), onMissing = () => {} } = {}) {
   const host = el('div', 'wsp-offscreen');
   host.setAttribute('aria-hidden', 'true');
   document.body.append(host);
@@ -157,15 +168,18 @@ export async function capturePrintFigures(ws, core, figures, cache, onImages) {
         const params = new URLSearchParams();
         params.set('fig', fig.figure);
         for (const [k, v] of Object.entries(fig)) if (k !== 'figure') params.set(k, typeof v === 'object' ? JSON.stringify(v) : String(v));
-        handle = await mod.mount(box, { core, params, embed: true, worksheet: true, print: true });
+        handle = await mod.mount(box, Object.assign({ core, params, embed: true, worksheet: true, print: true }, options(i)));
         await frames(3);
-        const imgs = [];
-        for (const c of box.querySelectorAll('canvas')) {
-          try { if (c.width && c.height) imgs.push(c.toDataURL('image/png')); } catch (e) { /* skip */ }
+        const imgs = handle && handle.snapshot ? handle.snapshot() : [];
+        if (!(handle && handle.snapshot)) {
+          for (const c of box.querySelectorAll('canvas')) {
+            try { if (c.width && c.height) imgs.push(c.toDataURL('image/png')); } catch (e) { /* skip */ }
+          }
         }
-        if (imgs.length) { cache.set(i, imgs); onImages(i, imgs); }
+        if (imgs.length) { cache.set(i, imgs); onImages(i, imgs); } else onMissing(i);
       } catch (e) {
         console.warn(`print: figure of step ${i + 1} could not be drawn`, e);
+        onMissing(i);
       } finally {
         if (handle && handle.unmount) { try { handle.unmount(); } catch (e) { /* ignore */ } }
         box.remove();

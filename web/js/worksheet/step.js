@@ -184,6 +184,12 @@ export class StepView {
 
   captureFigure() {
     if (!this.figureEl) return;
+    // a WebGL figure keeps no drawing buffer between frames: it draws and copies itself in one go
+    if (this.figureHandle && this.figureHandle.snapshot) {
+      const shot = this.figureHandle.snapshot();
+      if (shot.length) { this.p.printImages.set(this.i, shot); fillPrintFigure(this.p.printView, this.i, shot); }
+      return;
+    }
     const imgs = [];
     for (const c of this.figureEl.querySelectorAll('canvas')) {
       try { if (c.width && c.height) imgs.push(c.toDataURL('image/png')); } catch (e) { /* tainted or lost */ }
@@ -194,8 +200,15 @@ export class StepView {
   // ---- 4. Check ----------------------------------------------------------------------------------------------
   // An edit after a verdict that was not "correct": the edited cell loses its mark and the feedback,
   // which speaks of the answer as it was, goes (once; the next Check says what the new answer is).
+  // After any Check, a figure's drawn answer is cleared (with a note) on the first edit.
   edited(target) {
     if (this.answer.edited) this.answer.edited(target);
+    // a step figure that draws the checked answer (the 3D step figures) clears it: it no longer is what the
+    // cells say, and the figure says so until the next Check draws the new answer
+    if (this.lastVerdict) {
+      this.lastVerdict = null;
+      if (this.figureHandle && this.figureHandle.clearAnswer) this.figureHandle.clearAnswer('You changed your answer after Check: Check again to draw it beside the target.');
+    }
     if (!this.staleOnEdit) return;
     this.staleOnEdit = false;
     this.feedback.className = 'ws-feedback';
