@@ -50,10 +50,28 @@ export const FIGURE_PARAMS = Object.freeze({
   slerp: ['from', 'to', 't', 'flip', 'order'],
   hierarchy: ['pose', 'preset', 'step', 'flat'],
   projection: ['d', 'pt'],
+  vanishing: ['preset', 'yaw', 'pitch', 'zoom'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
 export const DECOMP_MODES = Object.freeze(['svd', 'polar', 'eigen']);
+// #fig=vanishing: the presets and the bounds of its angles (the core's kVanishingMaxYaw/MaxPitch) and of its zoom.
+export const VANISHING_PARAMS = Object.freeze({ presets: ['one', 'two', 'three'], yaw: [-180, 180], pitch: [-60, 60], zoom: [1, 8] });
+// One #fig=vanishing parameter -> { ok: true, value } | { ok: false, error: { code, message } }.
+export function decodeVanishingParam(k, v) {
+  if (k === 'preset') {
+    return VANISHING_PARAMS.presets.includes(v) ? { ok: true, value: v }
+      : { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: `is not one of ${VANISHING_PARAMS.presets.join(', ')}` } };
+  }
+  if (!['yaw', 'pitch', 'zoom'].includes(k)) return { ok: true, value: v };   // fig: the router's
+  const [lo, hi] = VANISHING_PARAMS[k];
+  const x = /^\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\s*$/.test(v) ? Number(v) : NaN;
+  if (!Number.isFinite(x) || x < lo || x > hi) {
+    const what = k === 'zoom' ? 'a zoom' : 'an angle in degrees';
+    return { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: `is not ${what} from ${lo} to ${hi}` } };
+  }
+  return { ok: true, value: x === 0 ? 0 : x };
+}
 
 export function shown(v) {
   const s = String(v);
@@ -160,7 +178,8 @@ export function decodeHash(hash) {
         }
       }
       const check = k === 'chain' ? decodeChain(v).error
-        : k === 'decomp' && !DECOMP_MODES.includes(v) && { code: HASH_ERR.BAD_VALUE, message: `is not one of ${DECOMP_MODES}` };
+        : k === 'decomp' && !DECOMP_MODES.includes(v) && { code: HASH_ERR.BAD_VALUE, message: `is not one of ${DECOMP_MODES}` }
+        || (name === 'vanishing' && view === 'figure' && decodeVanishingParam(k, v).error);
       if (check) {
         problems.push({ code: check.code, param: k, value: shown(v), message: `The link's ${k}=${shown(v)} ${check.message}; it was ignored.` });
         continue;

@@ -52,9 +52,9 @@ const std::vector<VanishingPreset>& vanishing_presets() {
 
 const std::vector<LineFamily>& vanishing_scene() {
     static const std::vector<LineFamily> fams = [] {
-        LineFamily z{"z", "along the road", Vec3(0, 0, -1), {}};
-        LineFamily x{"x", "across the road", Vec3(1, 0, 0), {}};
-        LineFamily y{"y", "vertical", Vec3(0, 1, 0), {}};
+        LineFamily z{"z", "along the road", "the lines along the road", Vec3(0, 0, -1), {}};
+        LineFamily x{"x", "across the road", "the lines across the road", Vec3(1, 0, 0), {}};
+        LineFamily y{"y", "vertical", "the vertical lines", Vec3(0, 1, 0), {}};
         // the road: x in [-2, 2], from z = 4 (behind the eye) to z = -40; centre dashes 2 long every 4
         z.segments.push_back({Vec3(-2, 0, 4), Vec3(-2, 0, -40)});
         z.segments.push_back({Vec3(2, 0, 4), Vec3(2, 0, -40)});
@@ -166,7 +166,7 @@ json vanishing_figure(double yaw, double pitch) {
             vj["picture_direction"] = v2(dir / glm::length(dir));
             vj["in_frame"] = false;
             infinite.push_back(f.key);
-            notes.push_back("the lines " + f.name + " are parallel to the image plane (w = 0 for d): they stay parallel in "
+            notes.push_back(f.lines + " are parallel to the image plane (w = 0 for d): they stay parallel in "
                             "the picture, their vanishing point is at infinity");
         } else {
             vpic = picture(vp.ndc);
@@ -174,7 +174,7 @@ json vanishing_figure(double yaw, double pitch) {
             vj["picture_direction"] = nullptr;
             vj["in_frame"] = in_frame(*vpic);
             finite.push_back(f.key);
-            notes.push_back(std::string("the lines ") + f.name + " meet at their vanishing point" +
+            notes.push_back(f.lines + " meet at their vanishing point" +
                             (vp.behind ? " (d points behind the camera: this is the vanishing point of −d, the "
                                          "lines' visible halves run away from it)"
                                        : "") +

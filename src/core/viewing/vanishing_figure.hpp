@@ -59,7 +59,7 @@ const std::vector<VanishingPreset>& vanishing_presets();
 
 // A family of parallel lines of the scene: its direction and its segments (world).
 struct LineFamily {
-    std::string key, name;
+    std::string key, name, lines;   // "z", "along the road", "the lines along the road" (for sentences)
     Vec3 d{0.0};
     std::vector<std::pair<Vec3, Vec3>> segments;
 };
