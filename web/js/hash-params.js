@@ -55,22 +55,12 @@ export const FIGURE_PARAMS = Object.freeze({
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
 export const DECOMP_MODES = Object.freeze(['svd', 'polar', 'eigen']);
-// #fig=vanishing: the presets and the bounds of its angles (the core's kVanishingMaxYaw/MaxPitch) and of its zoom.
-export const VANISHING_PARAMS = Object.freeze({ presets: ['one', 'two', 'three'], yaw: [-180, 180], pitch: [-60, 60], zoom: [1, 8] });
-// One #fig=vanishing parameter -> { ok: true, value } | { ok: false, error: { code, message } }.
+// #fig=vanishing's presets and bounds (yaw, pitch as the core's kVanishingMaxYaw/MaxPitch); one param -> { ok, value } | { ok, error }
+export const VANISHING_PARAMS = Object.freeze({ preset: ['one', 'two', 'three'], yaw: [-180, 180], pitch: [-60, 60], zoom: [1, 8] });
 export function decodeVanishingParam(k, v) {
-  if (k === 'preset') {
-    return VANISHING_PARAMS.presets.includes(v) ? { ok: true, value: v }
-      : { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: `is not one of ${VANISHING_PARAMS.presets.join(', ')}` } };
-  }
-  if (!['yaw', 'pitch', 'zoom'].includes(k)) return { ok: true, value: v };   // fig: the router's
-  const [lo, hi] = VANISHING_PARAMS[k];
-  const x = /^\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\s*$/.test(v) ? Number(v) : NaN;
-  if (!Number.isFinite(x) || x < lo || x > hi) {
-    const what = k === 'zoom' ? 'a zoom' : 'an angle in degrees';
-    return { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: `is not ${what} from ${lo} to ${hi}` } };
-  }
-  return { ok: true, value: x === 0 ? 0 : x };
+  const r = VANISHING_PARAMS[k], x = r && /^[+-]?(\d+\.?\d*|\.\d+)$/.test(v) ? Number(v) : NaN;
+  if (k === 'preset' ? r.includes(v) : !r || (x >= r[0] && x <= r[1])) return { ok: true, value: k === 'preset' || !r ? v : x + 0 };
+  return { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: k === 'preset' ? `is not one of ${r.join(', ')}` : `is not ${k === 'zoom' ? 'a zoom' : 'an angle in degrees'} from ${r[0]} to ${r[1]}` } };
 }
 
 export function shown(v) {
