@@ -50,10 +50,18 @@ export const FIGURE_PARAMS = Object.freeze({
   slerp: ['from', 'to', 't', 'flip', 'order'],
   hierarchy: ['pose', 'preset', 'step', 'flat'],
   projection: ['d', 'pt'],
+  vanishing: ['preset', 'yaw', 'pitch', 'zoom'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
 export const DECOMP_MODES = Object.freeze(['svd', 'polar', 'eigen']);
+// #fig=vanishing's presets and bounds (yaw, pitch as the core's kVanishingMaxYaw/MaxPitch); one param -> { ok, value } | { ok, error }
+export const VANISHING_PARAMS = Object.freeze({ preset: ['one', 'two', 'three'], yaw: [-180, 180], pitch: [-60, 60], zoom: [1, 8] });
+export function decodeVanishingParam(k, v) {
+  const r = VANISHING_PARAMS[k], x = r && /^[+-]?(\d+\.?\d*|\.\d+)$/.test(v) ? Number(v) : NaN;
+  if (k === 'preset' ? r.includes(v) : !r || (x >= r[0] && x <= r[1])) return { ok: true, value: k === 'preset' || !r ? v : x + 0 };
+  return { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: k === 'preset' ? `is not one of ${r.join(', ')}` : `is not ${k === 'zoom' ? 'a zoom' : 'an angle in degrees'} from ${r[0]} to ${r[1]}` } };
+}
 
 export function shown(v) {
   const s = String(v);
@@ -160,7 +168,8 @@ export function decodeHash(hash) {
         }
       }
       const check = k === 'chain' ? decodeChain(v).error
-        : k === 'decomp' && !DECOMP_MODES.includes(v) && { code: HASH_ERR.BAD_VALUE, message: `is not one of ${DECOMP_MODES}` };
+        : k === 'decomp' && !DECOMP_MODES.includes(v) && { code: HASH_ERR.BAD_VALUE, message: `is not one of ${DECOMP_MODES}` }
+        || (name === 'vanishing' && view === 'figure' && decodeVanishingParam(k, v).error);
       if (check) {
         problems.push({ code: check.code, param: k, value: shown(v), message: `The link's ${k}=${shown(v)} ${check.message}; it was ignored.` });
         continue;
