@@ -50,6 +50,8 @@ export const FIGURE_PARAMS = Object.freeze({
   slerp: ['from', 'to', 't', 'flip', 'order'],
   hierarchy: ['pose', 'preset', 'step', 'flat'],
   projection: ['d', 'pt'],
+  pipeline: ['stage', 'vertex', 'm', 'eye', 'target', 'up', 'fovy', 'near', 'far', 'w', 'h'],
+  ffd: ['n', 'p'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);

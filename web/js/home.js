@@ -22,6 +22,8 @@ export function mount(container) {
         <li><a href="#fig=slerp"><strong>Interpolating rotations</strong> — Euler angles, matrix lerp and slerp; q and −q</a></li>
         <li><a href="#fig=hierarchy"><strong>Hierarchy</strong> — a skeleton drawn with a matrix stack, step by step</a></li>
         <li><a href="#fig=projection"><strong>Projection</strong> — the image plane at z = d or the eye at −d, and d → ∞ (orthographic)</a></li>
+        <li><a href="#fig=pipeline"><strong>Pipeline</strong> — one object from object space to world, eye, clip, NDC and the screen, step by step</a></li>
+        <li><a href="#fig=ffd"><strong>Free-form deformation</strong> — a lattice bends straight lines; affine and projective maps keep them</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>
         <li><a href="#ws=index"><strong>Worksheets</strong> — checked exercises that name your mistake</a></li>
