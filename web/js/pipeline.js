@@ -264,7 +264,12 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     v3.now();
     return true;
   }
-  function setStage(s) { if (s >= 0 && s < PIPELINE_STAGES.length && s !== inp.stage) update({ stage: s }); }
+  // The window is a flat rectangle: seen head-on there (y up), from the side again when leaving it.
+  function faceView(s) {
+    if (s === 5) Object.assign(v3.view, { yaw: 0, pitch: 0 });
+    else if (inp.stage === 5) Object.assign(v3.view, { yaw: 35, pitch: 20 });
+  }
+  function setStage(s) { if (s >= 0 && s < PIPELINE_STAGES.length && s !== inp.stage) { faceView(s); update({ stage: s }); } }
   $('.pl-next').addEventListener('click', () => setStage(inp.stage + 1));
   $('.pl-back').addEventListener('click', () => setStage(inp.stage - 1));
   root.addEventListener('keydown', (e) => {
@@ -327,6 +332,7 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     nc[k] = createNumberControl(core, $('.pl-proj'), { id: `pl-${k}`, label, min, max, step, unit, value: inp[k], onChange: (v) => { if (!update({ [k]: v })) nc[k].set(inp[k]); } });
   }
 
+  if (inp.stage === 5) Object.assign(v3.view, { yaw: 0, pitch: 0 });
   if (!update({})) update({ ...PIPELINE_DEFAULTS });
   last.object.points.forEach((q, i) => sel.append(new Option(`v${i} ${vecText(q, 2)}`, String(i))));
   sel.value = String(inp.vertex);
