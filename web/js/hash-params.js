@@ -51,6 +51,8 @@ export const FIGURE_PARAMS = Object.freeze({
   hierarchy: ['pose', 'preset', 'step', 'flat'],
   projection: ['d', 'pt'],
   vanishing: ['preset', 'yaw', 'pitch', 'zoom'],
+  pipeline: ['stage', 'vertex', 'm', 'eye', 'target', 'up', 'fovy', 'near', 'far', 'w', 'h'],
+  ffd: ['n', 'p'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
