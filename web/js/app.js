@@ -26,14 +26,11 @@ const FIGURES = {
   hierarchy: './hierarchy.js',
   projection: './projection.js',
   vanishing: './vanishing.js',
-};
-// run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
-const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'vanishing']);
   pipeline: './pipeline.js',
   ffd: './ffd.js',
 };
 // run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
-const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'pipeline', 'ffd']);
+const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'vanishing', 'pipeline', 'ffd']);
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 
