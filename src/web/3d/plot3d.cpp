@@ -155,10 +155,24 @@ void Plot3D::setView(double yaw, double pitch, double distance, double fovy, boo
     cam_.set_distance(distance);
     cam_.set_fovy(fovy * kDeg);
     ortho_ = ortho;
+    fixed_ = false;
 }
 
 void Plot3D::setTarget(double x, double y, double z) {
     if (finite_small(x) && finite_small(y) && finite_small(z)) cam_.set_target(Vec3d(x, y, z));
+    fixed_ = false;
+}
+
+bool Plot3D::setMatrices(val view, val proj) {
+    std::array<float, 16> unused;
+    Mat4 v(1.0), p(1.0);
+    if (!js_model(view, unused, &v) || !js_model(proj, unused, &p)) return false;
+    fixed_view_ = v;
+    fixed_proj_ = p;
+    // an affine P (last row 0 0 0 1) is orthographic: the mesh shader lights along -z then
+    fixed_ortho_ = p[0][3] == 0 && p[1][3] == 0 && p[2][3] == 0 && p[3][3] == 1;
+    fixed_ = true;
+    return true;
 }
 
 val Plot3D::view() const {
@@ -184,6 +198,7 @@ val Plot3D::cameraAxes() const {
 
 // The orthographic view shows at the target's distance what the perspective one shows there.
 void Plot3D::update_matrices() {
+    if (fixed_) { view_m_ = fixed_view_; proj_m_ = fixed_proj_; return; }
     const double aspect = static_cast<double>(width_) / std::max(1, height_);
     view_m_ = cam_.view();
     if (!ortho_) { proj_m_ = cam_.projection(aspect); return; }
@@ -332,7 +347,7 @@ bool Plot3D::render() {
         glBindVertexArray(mesh_vao_);
         glUniformMatrix4fv(um_view_, 1, GL_FALSE, glm::value_ptr(view));
         glUniformMatrix4fv(um_proj_, 1, GL_FALSE, glm::value_ptr(proj));
-        glUniform1f(um_ortho_, ortho_ ? 1.0f : 0.0f);
+        glUniform1f(um_ortho_, (fixed_ ? fixed_ortho_ : ortho_) ? 1.0f : 0.0f);
         glDepthMask(opaque ? GL_TRUE : GL_FALSE);
         for (const MeshItem& it : meshes_) {
             if ((it.color[3] >= 1.0f) != opaque) continue;
@@ -401,8 +416,8 @@ val Plot3D::unproject(double px, double py) const {
     Vec3d o(a / a.w), e(b / b.w);
     Vec3d d = e - o;
     const double len = glm::length(d);
-    d = len > 0 && std::isfinite(len) ? d / len : -Vec3d(cam_.view()[0][2], cam_.view()[1][2], cam_.view()[2][2]);
-    if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z))) o = cam_.eye();
+    d = len > 0 && std::isfinite(len) ? d / len : -Vec3d(view_m_[0][2], view_m_[1][2], view_m_[2][2]);
+    if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z))) o = Vec3d(glm::inverse(view_m_)[3]);
     val r = val::object();
     r.set("origin", vec3_js(o));
     r.set("direction", vec3_js(d));
@@ -420,6 +435,8 @@ EMSCRIPTEN_BINDINGS(tl_plot3d) {
         .function("destroy", &Plot3D::destroy)
         .function("setView", &Plot3D::setView)
         .function("setTarget", &Plot3D::setTarget)
+        .function("setMatrices", &Plot3D::setMatrices)
+        .function("useOrbit", &Plot3D::useOrbit)
         .function("view", &Plot3D::view)
         .function("cameraAxes", &Plot3D::cameraAxes)
         .function("setBackground", &Plot3D::setBackground)

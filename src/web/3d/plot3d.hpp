@@ -16,6 +16,13 @@
 //                                  distance to [0.05, 1000], fovy to [5, 120]; ortho: an orthographic view
 //                                  showing at the target what the perspective one shows there
 //   p.setTarget(x, y, z)           the point the camera orbits and looks at
+//                                  (setView and setTarget go back to the orbit camera after setMatrices)
+//   p.setMatrices(view16, proj16) -> bool   draw with these world -> eye and eye -> clip matrices (4 rows
+//                                  each, as the core prints them) instead of the orbit camera, until setView,
+//                                  setTarget or useOrbit; GL clips to the given view volume (a figure's camera
+//                                  view). The picture is stretched to the canvas: give the canvas P's aspect.
+//                                  false (and nothing changed) for matrices that are not 16 finite numbers
+//   p.useOrbit()                   back to the orbit camera
 //   p.view() -> {yaw, pitch, distance, fovy, ortho, target: [x, y, z]}
 //   p.cameraAxes() -> {eye: [..], right: [..], up: [..], back: [..]}   world coordinates, unit axes
 //   p.setBackground(r, g, b)
@@ -71,6 +78,8 @@ public:
 
     void setView(double yaw, double pitch, double distance, double fovy, bool ortho);
     void setTarget(double x, double y, double z);
+    bool setMatrices(emscripten::val view, emscripten::val proj);
+    void useOrbit() { fixed_ = false; }
     emscripten::val view() const;
     emscripten::val cameraAxes() const;
     void setBackground(double r, double g, double b);
@@ -97,6 +106,8 @@ private:
     void push_polyline(const std::vector<double>& p, bool pairs, const Rgba& c, double width);
     void update_matrices();
     Mat4 view_m_{1.0}, proj_m_{1.0};
+    bool fixed_ = false, fixed_ortho_ = false;   // setMatrices: the given matrices instead of the orbit camera
+    Mat4 fixed_view_{1.0}, fixed_proj_{1.0};
 
     GlContext ctx_;
     ContextWatch watch_;
