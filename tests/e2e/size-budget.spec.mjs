@@ -29,7 +29,7 @@ const BUDGET = 326 * 1024;
 // singular M, the recovery after a trap in the core): none of them is in the figures' first download.
 const LAZY = ['compose-chain.js', 'decompose-figure.js', 'invert-singular.js', 'core-recovery.js'];
 // The 3D half: fetched only when a 3D view (or 3D worksheet) opens.
-const FIGURES_3D = ['rotate3d', 'rodrigues', 'slerp', 'hierarchy'];
+const FIGURES_3D = ['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'camera'];
 const ONLY_3D = ['transformlab3d.wasm', 'transformlab3d.mjs', 'wasm3d.js', 'plot3d.js', 'core3d.js'];
 
 // The wasm and JS files a fresh page fetched for `hash` (site-relative paths).

@@ -25,9 +25,10 @@ const FIGURES = {
   slerp: './slerp.js',
   hierarchy: './hierarchy.js',
   projection: './projection.js',
+  camera: './camera.js',
 };
 // run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
-const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection']);
+const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'camera']);
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 

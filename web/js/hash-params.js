@@ -50,6 +50,7 @@ export const FIGURE_PARAMS = Object.freeze({
   slerp: ['from', 'to', 't', 'flip', 'order'],
   hierarchy: ['pose', 'preset', 'step', 'flat'],
   projection: ['d', 'pt'],
+  camera: ['kind', 'eye', 'target', 'up', 'fovy', 'aspect', 'near', 'far', 'lrbt', 't'],
 });
 export const WORKSHEET_PARAMS = Object.freeze(['ws', 'step', 'seed']);
 export const COMPOSE_DEFAULT_POINT = Object.freeze([1, 1]);
@@ -72,6 +73,21 @@ export function decodePoint(text) {
     return { ok: false, error: { code: HASH_ERR.BAD_VALUE, message: `is outside the plane the figure shows: each coordinate must be between −${lim} and ${lim}` } };
   }
   return { ok: true, value: p.map((x) => (x === 0 ? 0 : x)) };  // no -0
+}
+
+// "x,y,z" (n numbers separated by commas, each decimal and within ±maxAbs) -> { ok: true, value: [..] } |
+// { ok: false, error } (the text without the parameter name: "is not 3 numbers …"); #fig=camera's eye, target,
+// up, lrbt and its single numbers (n = 1). The core checks what they mean (near > 0, up not along the view …).
+export function decodeNumberList(text, n, maxAbs) {
+  if (typeof text !== 'string') return { ok: false, error: 'is not text' };
+  const parts = text.split(',');
+  const re = /^\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\s*$/;
+  if (parts.length !== n || !parts.every((p) => re.test(p))) {
+    return { ok: false, error: n === 1 ? 'is not a number' : `is not ${n} numbers separated by commas` };
+  }
+  const v = parts.map(Number);
+  if (!v.every((x) => Number.isFinite(x) && Math.abs(x) <= maxAbs)) return { ok: false, error: `has a number outside −${maxAbs}…${maxAbs}` };
+  return { ok: true, value: v.map((x) => (x === 0 ? 0 : x)) };
 }
 
 // chain=F1;F2;…: the factors as written (leftmost first), split at semicolons outside brackets (a matrix

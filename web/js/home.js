@@ -21,6 +21,7 @@ export function mount(container) {
         <li><a href="#fig=rodrigues"><strong>Rodrigues</strong> — a turn about any axis as three terms acting on v</a></li>
         <li><a href="#fig=slerp"><strong>Interpolating rotations</strong> — Euler angles, matrix lerp and slerp; q and −q</a></li>
         <li><a href="#fig=hierarchy"><strong>Hierarchy</strong> — a skeleton drawn with a matrix stack, step by step</a></li>
+        <li><a href="#fig=camera"><strong>Camera</strong> — look-at, the frustum or the ortho box, the camera's picture, picking, and the morph into the NDC cube</a></li>
         <li><a href="#fig=projection"><strong>Projection</strong> — the image plane at z = d or the eye at −d, and d → ∞ (orthographic)</a></li>
         <li><a href="#fig=ifs"><strong>IFS 2D</strong> — the chaos game, Sierpinski, fern, dragon</a></li>
         <li><a href="#fig=ifs3d"><strong>IFS 3D</strong> — tetrahedron, Menger sponge, as points and cubes</a></li>

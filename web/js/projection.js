@@ -13,6 +13,7 @@
 import { evalNumber } from './core.js';
 import { formatEntry } from './display.js';
 import { el, vecText, num, linkCss, load3d, call3d, createView3d, createNumberControl, colour } from './fig3d-util.js';
+import { createDepthPanel } from './depth-panel.js';
 
 // Limits: the core's kProjectionFigureMaxD (d in (0, 1000] or ∞) is checked by the core; the stops are the slider's.
 export const PROJECTION_STOPS = Object.freeze([0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 20, Infinity]);
@@ -102,17 +103,7 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
       </section>
     </div>
     <p class="caption pj-legend"></p>
-    <section class="pj-depth" aria-labelledby="pj-depth-title">
-      <h2 id="pj-depth-title">Depth after the divide: z_ndc against the distance −z_eye</h2>
-      <p class="f3-note">gluPerspective's z_ndc = (f + n)/(f − n) + 2 f n / ((f − n) z_eye) goes from −1 at near to 1 at far, always
-        increasing: two points never swap (their order is kept), but most of the range is used up close to the eye, so a
-        depth-buffer step covers more and more distance toward far. The grey line is the orthographic (linear) depth.</p>
-      <div class="pj-depth-row">
-        <div class="pj-depth-controls"></div>
-        <div class="pj-slot-d"></div>
-      </div>
-      <p class="pj-depth-read pj-point" aria-live="polite"></p>
-    </section>`;
+    <div class="pj-depth-slot"></div>`;
   container.append(root);
   const $ = (s) => root.querySelector(s);
   if (problems.length) { $('.pj-problem').textContent = `The link has a problem: ${problems.join('; ')}.`; $('.pj-problem').hidden = false; }
@@ -243,10 +234,10 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   update(d, pt);
   showD(d);
 
-  // ---- the depth panel ----
+  // ---- the depth panel (depth-panel.js, shared with camera.js) ----
   const dp = { near: 1, far: 20, a: 12, b: 13 };
-  let depth = null;
-  const dc = $('.pj-depth-controls');
+  const panel = createDepthPanel($('.pj-depth-slot'), m3, { prefix: 'pj', names: { a: 'A', b: 'B' } });
+  const dc = panel.controls;
   const ctl = {};
   const names = { near: 'near n', far: 'far f', a: 'distance of A', b: 'distance of B' };
   for (const [k, min, max, step] of [['near', 0.1, 10, 0.1], ['far', 1, 100, 1], ['a', 0.1, 100, 0.1], ['b', 0.1, 100, 0.1]]) {
@@ -257,26 +248,6 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   dmsg.setAttribute('role', 'alert');
   dmsg.hidden = true;
   dc.append(dmsg);
-  const vd = createView3d($('.pj-slot-d'), m3, { label: 'z_ndc against the eye distance, with the points A and B', yaw: 0, pitch: 0, dist: 3.6, fovy: 40, fitHalfWidth: 2.7, draw: (p) => drawDepth(p) });
-  vd.canvas.closest('.f3-canvas-wrap').classList.add('f3-wide');
-  const X = (dist) => (4 * (dist - depth.near)) / (depth.far - depth.near) - 2;   // distance -> drawing x in [-2, 2]
-  function drawDepth(p) {
-    if (!depth) return;
-    const rgba = colour;
-    p.addLines([-2, -1, 0, 2, -1, 0, 2, 1, 0, -2, 1, 0, -2, -1, 0], ...rgba('#5c6675'), 1.5);
-    p.addSegments([-2, 0, 0, 2, 0, 0], ...rgba('#9aa3b2', 0.6), 1);
-    p.addLines(depth.curve.flatMap(([x, , o]) => [X(x), o, 0]), ...rgba('#9aa3b2'), 2);
-    p.addLines(depth.curve.flatMap(([x, z]) => [X(x), z, 0]), ...rgba(C.box), 3);
-    const lab = [{ at: [-2, -1.08, 0], text: `near ${num(depth.near, 3)}` }, { at: [1.6, -1.08, 0], text: `far ${num(depth.far, 3)}` },
-      { at: [-2.35, 1, 0], text: '1' }, { at: [-2.4, -1, 0], text: '−1' }];
-    for (const [k, c] of [['a', C.pick], ['b', C.image]]) {
-      const q = depth[k], x = X(-q.z_eye);
-      p.addSegments([x, -1, 0, x, q.z_ndc, 0, x, q.z_ndc, 0, -2, q.z_ndc, 0], ...rgba(c, 0.8), 1.5);
-      p.addPoint(x, q.z_ndc, 0, 10, ...rgba(c));
-      lab.push({ at: [x, q.z_ndc, 0], text: k.toUpperCase() });
-    }
-    return lab;
-  }
   function setDepth(k, x) {
     const next = { ...dp, [k]: x };
     const r = call3d(m3, 'figDepth', next.near, next.far, next.a, next.b);
@@ -290,17 +261,11 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     dmsg.hidden = true;
     delete root.dataset.depthError;
     Object.assign(dp, next);
-    depth = r.j;
-    const a = depth.a, b = depth.b;
-    $('.pj-depth-read').textContent = `A at ${num(dp.a)}: z_ndc = ${num(a.z_ndc, 6)} (one 24-bit step ≈ ${num(a.eye_step_24bit, 6)}); `
-      + `B at ${num(dp.b)}: z_ndc = ${num(b.z_ndc, 6)} (step ≈ ${num(b.eye_step_24bit, 6)}). `
-      + (depth.order_kept ? 'The order is kept: the nearer point has the smaller z_ndc.' : 'The order is not kept.');
-    $('.pj-depth-read').dataset.orderKept = String(depth.order_kept);
-    vd.now();
+    panel.show(r.j);
   }
   setDepth('near', dp.near);
   return {
     state: () => ({ d, pt, ...last }),
-    unmount() { vs.destroy(); va.destroy(); vd.destroy(); root.remove(); },
+    unmount() { vs.destroy(); va.destroy(); panel.destroy(); root.remove(); },
   };
 }
