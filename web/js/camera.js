@@ -148,8 +148,8 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
   });
 
   // ---- the three views ----
-  const vw = createView3d($('.cam-slot-w'), m3, { label: 'The world: the scene, the camera with its axes, its view volume', yaw: 40, pitch: 24, dist: 12, fovy: 40,
-    target: [0.8, 1, 1], draw: (p) => drawWorld(p), onView: () => placeHandles(), fitHalfWidth: 4.5 });
+  const vw = createView3d($('.cam-slot-w'), m3, { label: 'The world: the scene, the camera with its axes, its view volume', yaw: 80, pitch: 30, dist: 14, fovy: 40,
+    target: [1.5, 1.2, 2], draw: (p) => drawWorld(p), onView: () => placeHandles(), fitHalfWidth: 4.5 });
   const handles = {};
   for (const [k, c] of [['eye', C.eye], ['target', C.target]]) {
     handles[k] = createHandle(vw, { name: `the ${k}: drag, or arrow keys and PageUp/PageDown (Shift: faster)`, color: c,
