@@ -7,7 +7,7 @@ import { execFileSync } from 'node:child_process';
 import os from 'node:os';
 import { labTest } from './harness.mjs';
 
-const FIG3D = ['rotate3d', 'rodrigues', 'slerp', 'hierarchy'];
+const FIG3D = ['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'camera'];
 
 labTest('bench.html reports chaos-game throughput, preview fps, cube fps and the rotations figure while dragged', '', async ({ page, lab }) => {
   // wait for the end, but stop at once on a page error (a broken module never sets benchDone)

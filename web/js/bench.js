@@ -10,7 +10,7 @@
 //   cubes_count, cubes_triangles, cubes_build_ms               Menger level 4 as one mesh of its visible faces
 //   cubes_fps, cubes_sent_triangles                            orbiting at the full level (800×600)
 //   cubes_moving_fps, cubes_moving_sent_triangles              orbiting while the camera moves (level 3 mesh)
-//   F_drag_fps               the 3D figure F (rotate3d, rodrigues, slerp, hierarchy), mounted 1000 px wide, while
+//   F_drag_fps               the 3D figure F (rotate3d, rodrigues, slerp, hierarchy, camera), mounted 1000 px wide, while
 //                            dragged: frames per second with one input per frame (rotate3d: a pointer move on
 //                            the object; rodrigues: on the axis handle; slerp: a t slider step; hierarchy: a
 //                            left-shoulder slider step) — each: the core's numbers, the fields, the 3D view
@@ -42,6 +42,7 @@ function startWorker() {
 // The 3D figures of the bench: what is dragged in each (the main interaction of the figure).
 //   rotate3d   the object (arcball on the canvas)          rodrigues  the tip of the axis k (a handle)
 //   slerp      the t slider                                 hierarchy  the left shoulder's slider
+//   camera     the eye (a handle in the world view: V, P·V, the camera's picture, the morph and the NDC view follow)
 const FIG3D_BENCH = [
   { key: 'rotate3d', name: 'Rotations in 3D', module: './rotate3d.js', params: 'e=30,20,10', canvas: '.rot3-panel canvas', drag: 'canvas',
     key1: { sel: '.rot3-panel canvas', key: 'ArrowRight' } },
@@ -49,6 +50,8 @@ const FIG3D_BENCH = [
     handle: '.f3-handle', key1: { sel: '.f3-handle', key: 'ArrowRight' } },
   { key: 'slerp', name: 'Interpolating rotations', module: './slerp.js', params: '', canvas: '.f3-slot canvas', drag: 'range', range: '#sl-t-range' },
   { key: 'hierarchy', name: 'Hierarchy', module: './hierarchy.js', params: '', canvas: '.f3-slot canvas', drag: 'range', range: '#hi-j-shoulder_l' },
+  { key: 'camera', name: 'Camera', module: './camera.js', params: '', canvas: '.cam-world canvas', drag: 'handle', handle: '.cam-h-eye',
+    key1: { sel: '.cam-h-eye', key: 'ArrowRight' } },
 ];
 const DRAG_FRAMES = 60;
 const drawsOf = (canvas) => Number(canvas.parentElement.dataset.frames || 0);
@@ -312,6 +315,9 @@ const LABELS = {
   hierarchy_drag_fps: ['Hierarchy: dragging the left shoulder slider', 'frames/s'],
   hierarchy_step_ms: ['Hierarchy: one shoulder step (core, program, stack, draw)', 'ms'],
   hierarchy_orbit_fps: ['Hierarchy: turning the view', 'frames/s'],
+  camera_drag_fps: ['Camera: dragging the eye (three views and the matrices follow)', 'frames/s'],
+  camera_step_ms: ['Camera: one eye step (core, matrices, three views)', 'ms'],
+  camera_orbit_fps: ['Camera: turning the world view', 'frames/s'],
   points_per_run: ['points per timed run on this thread', ''],
   points_per_workers_run: ['points per timed run over all workers', ''],
   histogram: ['histogram', ''],
