@@ -318,6 +318,9 @@ export async function mount(container, { params = new URLSearchParams() } = {}) 
     delete root.dataset.error;
     S = next;
     last = r.j;
+    // long line lists as Float64Array: Plot3D reads them in one copy
+    last.grid = Float64Array.from(last.grid);
+    for (const g of last.morph) g.segments = Float64Array.from(g.segments);
     root.dataset.kind = S.kind;
     if (pickJ && !('t' in patch && Object.keys(patch).length === 1)) { pickJ = null; delete root.dataset.picked; setText($('.cam-pick'), 'The camera moved: pick again.'); }
     cwrap.style.aspectRatio = String(Math.max(0.25, Math.min(4, last.aspect)));

@@ -29,12 +29,18 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 bool finite_small(double v) { return std::isfinite(v) && std::fabs(v) <= kPlot3dMaxAbs; }
 
 // JS array (or typed array) of numbers -> doubles, every one finite and within kPlot3dMaxAbs; false otherwise.
+// A Float64Array is copied in one step (element by element, a long list costs one embind call per number).
 bool js_numbers(const val& v, std::vector<double>& out, unsigned max_len) {
     if (v.isNull() || v.isUndefined()) return false;
     const val len = v["length"];
     if (!len.isNumber()) return false;
     const double n = len.as<double>();
     if (!(n >= 0) || n > max_len) return false;
+    if (v.instanceof(val::global("Float64Array"))) {   // one bulk copy (a figure's long line lists)
+        out = emscripten::convertJSArrayToNumberVector<double>(v);
+        for (double x : out) if (!finite_small(x)) return false;
+        return true;
+    }
     out.resize(static_cast<size_t>(n));
     for (unsigned i = 0; i < out.size(); ++i) {
         const val e = v[i];

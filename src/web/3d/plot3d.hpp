@@ -31,6 +31,8 @@
 //                                  'cylinder', 'cone', 'arrow', 'torus', 'plane', 'letterF'; lit = false:
 //                                  flat colour; a < 1: drawn after the opaque ones, no depth writes
 //   p.addLines(xyz, r, g, b, a, widthPx) -> bool          a polyline through [x0, y0, z0, x1, …]
+//                                  (xyz: an array or a typed array; a Float64Array is read in one copy: faster
+//                                  for long lists)
 //   p.addSegments(xyz, r, g, b, a, widthPx) -> bool       separate segments: points pairwise
 //   p.addArrow(x0, y0, z0, x1, y1, z1, widthPx, r, g, b, a) -> bool   a line with a cone head at the end
 //   p.addPoint(x, y, z, sizePx, r, g, b, a) -> bool        a disc of diameter sizePx
