@@ -42,8 +42,8 @@ namespace tl::viewing {
 // ---- Limits (hostile inputs) ------------------------------------------------------------------------
 constexpr double kCameraMaxCoord = 1000;   // |eye|, |target|, |up|, |l r b t| coordinates: Errc::Range above
 constexpr double kCameraMaxDepth = 1000;   // |near|, |far| at most this: Errc::Range above
-constexpr int kCameraPieces = 16;          // each straight wire is cut into this many pieces for the morph
-constexpr int kCameraRingPieces = 64;      // each of the sphere's great circles
+constexpr int kCameraPieces = 8;           // each straight wire is cut into this many pieces for the morph (a drag: every frame)
+constexpr int kCameraRingPieces = 48;      // each of the sphere's great circles
 
 // The projection of the figure.
 enum class CameraKind { Perspective, Frustum, Orthographic };
