@@ -21,6 +21,7 @@ export function mount(container) {
         <li><a href="#fig=rodrigues"><strong>Rodrigues</strong> — a turn about any axis as three terms acting on v</a></li>
         <li><a href="#fig=slerp"><strong>Interpolating rotations</strong> — Euler angles, matrix lerp and slerp; q and −q</a></li>
         <li><a href="#fig=hierarchy"><strong>Hierarchy</strong> — a skeleton drawn with a matrix stack, step by step</a></li>
+        <li><a href="#fig=camera"><strong>Camera</strong> — look-at, the frustum or the ortho box, the camera's picture, picking, and the morph into the NDC cube</a></li>
         <li><a href="#fig=projection"><strong>Projection</strong> — the image plane at z = d or the eye at −d, and d → ∞ (orthographic)</a></li>
         <li><a href="#fig=vanishing"><strong>Vanishing points</strong> — parallel lines meet at their vanishing point; the horizon; one-, two- and three-point perspective</a></li>
         <li><a href="#fig=pipeline"><strong>Pipeline</strong> — one object from object space to world, eye, clip, NDC and the screen, step by step</a></li>
