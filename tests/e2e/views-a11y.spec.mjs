@@ -24,8 +24,7 @@ const AXE_PATH = '__test-axe.min.js';
 const PHONE = { width: 390, height: 844 };
 const LAPTOP = { width: 1300, height: 1000 };
 
-const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d', 'frame', 'interpret', 'linearity', 'reflect', 'vectors', 'linearity&mode=picture&m=H(0.5,0)', 'solve', 'rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'vanishing', 'pipeline', 'ffd'];
-const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d', 'frame', 'interpret', 'linearity', 'reflect', 'vectors', 'linearity&mode=picture&m=H(0.5,0)', 'solve', 'rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'camera'];
+const FIGURES = ['compose', 'invert', 'classify', 'ifs', 'ifs3d', 'frame', 'interpret', 'linearity', 'reflect', 'vectors', 'linearity&mode=picture&m=H(0.5,0)', 'solve', 'rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'vanishing', 'pipeline', 'ffd', 'camera'];
 // figure states with parts of their own: the chain of factors, the decompositions, a singular M
 const FIGURE_STATES = ['#fig=compose&chain=R(45);T(1,0);S(2,1)', '#fig=classify&m=R(45)%20S(1,2)%20R(-45)&decomp=svd', '#fig=invert&m=S(0,1)'];
 const worksheets = JSON.parse(fs.readFileSync(path.join(SITE, 'worksheets', 'index.json'), 'utf8'));

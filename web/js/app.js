@@ -28,13 +28,10 @@ const FIGURES = {
   vanishing: './vanishing.js',
   pipeline: './pipeline.js',
   ffd: './ffd.js',
-};
-// run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
-const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'vanishing', 'pipeline', 'ffd']);
   camera: './camera.js',
 };
 // run on wasm3d.js alone: no 2D module (core = null); the home page needs no core either
-const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'camera']);
+const CORE3D_ONLY = new Set(['rotate3d', 'rodrigues', 'slerp', 'hierarchy', 'projection', 'vanishing', 'pipeline', 'ffd', 'camera']);
 const WORKSHEETS = './worksheet/player.js';
 const HOME = './home.js';
 
