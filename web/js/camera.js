@@ -38,15 +38,7 @@ function matrixTable(rows, cls, label) {
 const flat = (rows) => rows.flat();
 
 export async function mount(container, { params = new URLSearchParams() } = {}) {
-  linkCss();
-  for (const css of ['projection', 'camera']) {
-    if (document.querySelector(`link[data-${css}-css]`)) continue;
-    const l = document.createElement('link');
-    l.rel = 'stylesheet';
-    l.href = new URL(`../css/${css}.css`, import.meta.url).href;
-    l.dataset[`${css}Css`] = '1';
-    document.head.append(l);
-  }
+  linkCss('projection', 'camera');
   const m3 = await load3d();
   const fig = (s) => call3d(m3, 'figCamera', JSON.stringify(s));
 

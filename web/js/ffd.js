@@ -26,14 +26,7 @@ function matrixTable(rows, cls, label) {
 const bendText = (b) => (b === 0 ? '0 (every straight line stays straight)' : num(b, 4));
 
 export async function mount(container, { params = new URLSearchParams() } = {}) {
-  linkCss();
-  if (!document.querySelector('link[data-ffd-css]')) {
-    const l = document.createElement('link');
-    l.rel = 'stylesheet';
-    l.href = new URL('../css/ffd.css', import.meta.url).href;
-    l.dataset.ffdCss = '1';
-    document.head.append(l);
-  }
+  linkCss('ffd');
   const m3 = await load3d();
   const ask = (n, control) => call3d(m3, 'figFfd', JSON.stringify(control ? { nu: n, nv: n, control } : { nu: n, nv: n }));
 

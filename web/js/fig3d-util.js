@@ -32,15 +32,17 @@ export function setAttr(e, k, v) { if (e.getAttribute(k) !== v) e.setAttribute(k
 export const vecText = (v, d = 3) => `(${v.map((x) => formatCoordinate(x, d)).join(', ')})`;
 export const num = (x, d = 4) => formatNumber(x, { decimals: d });
 
-let cssLinked = false;
-export function linkCss() {
-  if (cssLinked || document.querySelector('link[data-fig3d-css]')) return;
-  const l = document.createElement('link');
-  l.rel = 'stylesheet';
-  l.href = new URL('../css/fig3d.css', import.meta.url).href;
-  l.dataset.fig3dCss = '1';
-  document.head.append(l);
-  cssLinked = true;
+// linkCss(...names): the shared css/fig3d.css and each named figure's own css/<name>.css, each linked once
+// (marked data-<name>-css), e.g. linkCss('camera', 'projection').
+export function linkCss(...names) {
+  for (const name of ['fig3d', ...names]) {
+    if (document.querySelector(`link[data-${name}-css]`)) continue;
+    const l = document.createElement('link');
+    l.rel = 'stylesheet';
+    l.href = new URL(`../css/${name}.css`, import.meta.url).href;
+    l.dataset[`${name}Css`] = '1';
+    document.head.append(l);
+  }
 }
 
 // The 3D module (transformlab3d), loaded once, when a 3D figure opens.

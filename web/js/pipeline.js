@@ -46,14 +46,7 @@ const stageOf = (v) => {
 const typingIn = (t) => t && (t.matches('input, select, textarea, canvas') || t.isContentEditable);
 
 export async function mount(container, { params = new URLSearchParams() } = {}) {
-  linkCss();
-  if (!document.querySelector('link[data-pipeline-css]')) {
-    const l = document.createElement('link');
-    l.rel = 'stylesheet';
-    l.href = new URL('../css/pipeline.css', import.meta.url).href;
-    l.dataset.pipelineCss = '1';
-    document.head.append(l);
-  }
+  linkCss('pipeline');
   const m3 = await load3d();
   const core = m3;   // evalNumber: bindings_core.cpp is in both modules
   const tryCore = (inp) => call3d(m3, 'figPipeline', JSON.stringify(inp));

@@ -41,14 +41,7 @@ function matrixTable(rows, cls, label, hot) {
 }
 
 export async function mount(container, { params = new URLSearchParams() } = {}) {
-  linkCss();
-  if (!document.querySelector('link[data-projection-css]')) {
-    const l = document.createElement('link');
-    l.rel = 'stylesheet';
-    l.href = new URL('../css/projection.css', import.meta.url).href;
-    l.dataset.projectionCss = '1';
-    document.head.append(l);
-  }
+  linkCss('projection');
   const m3 = await load3d();
   const core = m3;   // evalNumber: bindings_core.cpp is in both modules
   const problems = [];

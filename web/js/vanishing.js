@@ -44,14 +44,7 @@ function matrixTable(rows, cls, label) {
 }
 
 export async function mount(container, { params = new URLSearchParams() } = {}) {
-  linkCss();
-  if (!document.querySelector('link[data-vanishing-css]')) {
-    const l = document.createElement('link');
-    l.rel = 'stylesheet';
-    l.href = new URL('../css/vanishing.css', import.meta.url).href;
-    l.dataset.vanishingCss = '1';
-    document.head.append(l);
-  }
+  linkCss('vanishing');
   const m3 = await load3d();
   const first = call3d(m3, 'figVanishing', 0, 0);
   const presets = first.j.presets;

@@ -29,13 +29,6 @@ using nlohmann::json;
 namespace {
 
 json v3(Vec3 v) { return json::array({no_negative_zero(v.x), no_negative_zero(v.y), no_negative_zero(v.z)}); }
-json rows(const Mat4& m) {
-    json r = json::array();
-    for (int i = 0; i < 4; ++i)
-        r.push_back({no_negative_zero(at(m, i, 0)), no_negative_zero(at(m, i, 1)), no_negative_zero(at(m, i, 2)),
-                     no_negative_zero(at(m, i, 3))});
-    return r;
-}
 json flat_rows(const Mat4& m) {
     json r = json::array();
     for (int i = 0; i < 4; ++i)
@@ -312,9 +305,9 @@ json camera_figure(const CameraFigure& c) {
     const Mat4 pv = m->projection * m->view;
     json j;
     j["kind"] = camera_kind_name(c.kind);
-    j["view"] = rows(m->view);
-    j["projection"] = rows(m->projection);
-    j["product"] = rows(pv);
+    j["view"] = matrix_rows_json(m->view);
+    j["projection"] = matrix_rows_json(m->projection);
+    j["product"] = matrix_rows_json(pv);
     const Vec3 u(at(m->view, 0, 0), at(m->view, 0, 1), at(m->view, 0, 2)), v(at(m->view, 1, 0), at(m->view, 1, 1), at(m->view, 1, 2)),
         w(at(m->view, 2, 0), at(m->view, 2, 1), at(m->view, 2, 2));
     j["camera"] = {{"eye", v3(c.eye)}, {"target", v3(c.target)}, {"up", v3(c.up)},  {"right", v3(u)},

@@ -36,14 +36,6 @@ json vec(const double* v, int n) {
 }
 json v3(Vec3 v) { const double a[3] = {v.x, v.y, v.z}; return vec(a, 3); }
 json v4(Vec4 v) { const double a[4] = {v.x, v.y, v.z, v.w}; return vec(a, 4); }
-json rows(const Mat4& m) {
-    json r = json::array();
-    for (int i = 0; i < 4; ++i) {
-        const double row[4] = {at(m, i, 0), at(m, i, 1), at(m, i, 2), at(m, i, 3)};
-        r.push_back(vec(row, 4));
-    }
-    return r;
-}
 json field_error(Errc code, const char* field, const std::string& message, int index = -1) {
     json j = error_json(Error{code, message, -1});
     j["field"] = field;
@@ -211,9 +203,9 @@ json pipeline_figure(const PipelineInput& in) {
                                            {{"points", vol_clip}, {"edges", edges}},
                                            {{"points", cube}, {"edges", edges}},
                                            {{"points", box}, {"edges", edges}}};
-    const json matrices[kPipelineStages] = {json(nullptr), rows(c.model), rows(c.view), rows(c.projection), json(nullptr), rows(W)};
-    const json products[kPipelineStages] = {rows(Mat4(1.0)), rows(c.model), rows(c.view * c.model),
-                                            rows(c.projection * c.view * c.model), json(nullptr), json(nullptr)};
+    const json matrices[kPipelineStages] = {json(nullptr), matrix_rows_json(c.model), matrix_rows_json(c.view), matrix_rows_json(c.projection), json(nullptr), matrix_rows_json(W)};
+    const json products[kPipelineStages] = {matrix_rows_json(Mat4(1.0)), matrix_rows_json(c.model), matrix_rows_json(c.view * c.model),
+                                            matrix_rows_json(c.projection * c.view * c.model), json(nullptr), json(nullptr)};
     json spaces = json::array();
     for (int s = 0; s < kPipelineStages; ++s)
         spaces.push_back({{"name", kStageNames[s]}, {"points", pts[s]}, {"matrix", matrices[s]}, {"product", products[s]},
@@ -227,7 +219,7 @@ json pipeline_figure(const PipelineInput& in) {
     for (const Vec3& p : obj) op.push_back(v3(p));
     j["object"] = {{"points", op}, {"edges", object_edges()}};
     j["spaces"] = spaces;
-    j["viewport_matrix"] = rows(W);
+    j["viewport_matrix"] = matrix_rows_json(W);
     const auto t = trace_point(pl, Vec4(obj[in.vertex], 1.0));   // finite: checked in the loop above
     json tj = trace_json(*t);
     tj["canvas_row"] = t->has_window ? json(no_negative_zero(canvas_y(t->window.y, h))) : json(nullptr);

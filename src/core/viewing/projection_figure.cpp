@@ -26,13 +26,6 @@ json v3(Vec3 v) { return json::array({no_negative_zero(v.x), no_negative_zero(v.
 json v4(Vec4 v) {
     return json::array({no_negative_zero(v.x), no_negative_zero(v.y), no_negative_zero(v.z), no_negative_zero(v.w)});
 }
-json rows(const Mat4& m) {
-    json r = json::array();
-    for (int i = 0; i < 4; ++i)
-        r.push_back({no_negative_zero(at(m, i, 0)), no_negative_zero(at(m, i, 1)), no_negative_zero(at(m, i, 2)),
-                     no_negative_zero(at(m, i, 3))});
-    return r;
-}
 json field_error(Errc code, const char* field, const std::string& message) {
     json j = error_json(Error{code, message, -1});
     j["field"] = field;
@@ -87,13 +80,13 @@ json projection_figure(double d, bool infinite, int point_index) {
     const auto [simg, sw] = images(simple);
     const auto [aimg, aw] = images(alternate);
     const std::string ds = infinite ? std::string("∞") : display_number(d);
-    j["simple"] = {{"name", "P(d)"}, {"matrix", rows(simple)}, {"eye", v3({0, 0, 0})},
+    j["simple"] = {{"name", "P(d)"}, {"matrix", matrix_rows_json(simple)}, {"eye", v3({0, 0, 0})},
                    {"plane_z", infinite ? json(nullptr) : json(d)}, {"image", simg}, {"w", sw},
                    {"note", infinite ? std::string("as d → ∞ the image plane z = d goes to infinity: the last row of P(d) "
                                                    "becomes 0 0 0 0, every w = 0 and there is no picture")
                                      : "the eye at the origin, the image plane z = " + ds +
                                            ": (x, y, z) → (d·x/z, d·y/z, d); the picture grows with d"}};
-    j["alternate"] = {{"name", infinite ? "Po" : "Pa(d)"}, {"matrix", rows(alternate)},
+    j["alternate"] = {{"name", infinite ? "Po" : "Pa(d)"}, {"matrix", matrix_rows_json(alternate)},
                       {"eye", infinite ? json(nullptr) : v3({0, 0, -d})}, {"plane_z", 0}, {"image", aimg}, {"w", aw},
                       {"note", infinite ? std::string("d = ∞: the eye is infinitely far, the projectors are parallel to z "
                                                       "and Pa(d) is the orthographic Po: (x, y, z) → (x, y, 0)")

@@ -20,11 +20,6 @@ double rad(double deg) { return deg * kPi / 180.0; }
 double nz(double v) { return no_negative_zero(v); }
 json v2(Vec2 v) { return json::array({nz(v.x), nz(v.y)}); }
 json v3(Vec3 v) { return json::array({nz(v.x), nz(v.y), nz(v.z)}); }
-json rows(const Mat4& m) {
-    json r = json::array();
-    for (int i = 0; i < 4; ++i) r.push_back({nz(at(m, i, 0)), nz(at(m, i, 1)), nz(at(m, i, 2)), nz(at(m, i, 3))});
-    return r;
-}
 json field_error(Errc code, const char* field, const std::string& message) {
     json j = error_json(Error{code, message, -1});
     j["field"] = field;
@@ -147,8 +142,8 @@ json vanishing_figure(double yaw, double pitch) {
             corners.push_back(v3(kVanishingEye + L * (-w + t * (sx * kVanishingAspect * u + sy * 1.0 * v))));
         j["camera"]["frustum"] = corners;
     }
-    j["view"] = rows(V);
-    j["projection"] = rows(P);
+    j["view"] = matrix_rows_json(V);
+    j["projection"] = matrix_rows_json(P);
     j["frame"] = {{"half_width", kVanishingAspect}, {"half_height", 1.0}};
     json fams = json::array(), notes = json::array();
     std::vector<std::string> finite, infinite;

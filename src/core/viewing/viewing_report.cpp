@@ -22,6 +22,14 @@ json line_json(const Line2& l) {
 }
 }  // namespace
 
+json matrix_rows_json(const Mat4& m) {
+    json r = json::array();
+    for (int i = 0; i < 4; ++i)
+        r.push_back({no_negative_zero(at(m, i, 0)), no_negative_zero(at(m, i, 1)), no_negative_zero(at(m, i, 2)),
+                     no_negative_zero(at(m, i, 3))});
+    return r;
+}
+
 json trace_json(const Trace& t) {
     json j;
     json stages = json::array();

@@ -15,6 +15,7 @@
 //                        "pixel_direction": [x, y] | null}     (the points null at infinity, the directions otherwise)
 //   horizon_json(Horizon) = {"at_infinity": bool, "ndc": line | null, "pixel": line | null}
 //                        line = {"a": a, "b": b, "c": c, "point": [x, y], "direction": [x, y]}   (a x + b y + c = 0)
+//   matrix_rows_json(M) = [[m00, m01, m02, m03], …, [m30, …, m33]]   (the 4 rows, as the core prints them)
 //   depth_json(z_eye, n, f, kind) = {"z_eye": z, "z_ndc": z', "window_depth": (z' + 1)/2, "slope": dz_ndc/dz_eye,
 //                        "eye_step_24bit": |dz_eye| of one 24-bit depth step, "projection": "perspective"|"orthographic"}
 #pragma once
@@ -26,6 +27,7 @@
 
 namespace tl::viewing {
 
+nlohmann::json matrix_rows_json(const Mat4& m);   // the 4 rows of M, -0 as 0
 nlohmann::json trace_json(const Trace& t);
 nlohmann::json viewport_json(const Viewport& vp);
 nlohmann::json ray_json(const Ray& r);

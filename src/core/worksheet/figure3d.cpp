@@ -63,7 +63,8 @@ json vec_json(Vec3 v) { return json::array({v.x, v.y, v.z}); }
 // camera3d: the camera of V and P in the world — the eye, its axes u, v, w, V⁻¹ (camera -> world), (P V)⁻¹
 // (NDC -> world), and the corners of the frustum at near and at far, far pulled in to kFigureFrustumReach
 // times the eye's distance to `mark` (or to kFigureFrustumReach when there is none) so a far of 100 stays drawable.
-Result<json> camera_of(const json& fig, std::optional<Vec3> mark) {
+// On failure *field names the figure field at fault: "view" (V has no inverse) or "projection" (P V has none).
+Result<json> camera_of(const json& fig, std::optional<Vec3> mark, std::string* field) {
     using R = Result<json>;
     auto mat = [](const json& rows) {
         Mat4 m(1.0);
@@ -73,7 +74,9 @@ Result<json> camera_of(const json& fig, std::optional<Vec3> mark) {
     };
     const Mat4 V = mat(fig["matrices"]["view"]), P = mat(fig["matrices"]["projection"]);
     const double dv = glm::determinant(V), dpv = glm::determinant(P * V);
+    *field = "view";
     if (!std::isfinite(dv) || std::fabs(dv) < 1e-12) return R::fail("the view matrix has no inverse: it is not a camera");
+    *field = "projection";
     if (!std::isfinite(dpv) || std::fabs(dpv) < 1e-12) return R::fail("P V has no inverse: the projection flattens space");
     const Mat4 to_world = glm::inverse(V), ndc_to_world = glm::inverse(P * V);
     const Vec3 eye = column3(to_world, 3);
@@ -185,8 +188,9 @@ Result<json> figure_data3d(const Worksheet& ws, const Step& st, const Params& pa
     if (out.value("answer", std::string()) == "window" && !out.contains("viewport"))
         return fail("answer", "an answer in window coordinates needs the figure's \"viewport\": [width, height]");
     if (name == "camera3d") {
-        auto cam = camera_of(out, out.contains("mark") ? std::optional<Vec3>(Vec3(out["mark"][0].get<double>(), out["mark"][1].get<double>(), out["mark"][2].get<double>())) : std::nullopt);
-        if (!cam) return fail(cam.error().rfind("P V", 0) == 0 ? "projection" : "view", cam.error());
+        std::string cam_field;
+        auto cam = camera_of(out, out.contains("mark") ? std::optional<Vec3>(Vec3(out["mark"][0].get<double>(), out["mark"][1].get<double>(), out["mark"][2].get<double>())) : std::nullopt, &cam_field);
+        if (!cam) return fail(cam_field, cam.error());
         out["camera"] = *cam;
     }
     if (st.figure.contains("t")) {
