@@ -18,13 +18,6 @@ using nlohmann::json;
 
 namespace {
 
-Mat4 mat_of(const json& rows) {
-    std::array<double, 16> r{};
-    for (int i = 0; i < 4; ++i)
-        for (int k = 0; k < 4; ++k) r[i * 4 + k] = rows[i][k].get<double>();
-    return from_rows4(r);
-}
-
 // A random valid state of the given kind (seeded rng).
 CameraFigure random_state(std::mt19937_64& rng, CameraKind kind) {
     std::uniform_real_distribution<double> u(0, 1);
@@ -62,7 +55,7 @@ TEST(CameraFigure, MatricesFollowGluLookAtAndGluPerspectiveAndTheProductIsPV) {
     expect_clean(j);
     // gluLookAt by hand: w = (eye - target)/|.|, u = up x w / |.|, v = w x u; rows u, v, w with -dot(., eye).
     const Vec3 w = glm::normalize(c.eye - c.target), u = glm::normalize(glm::cross(c.up, w)), v = glm::cross(w, u);
-    const Mat4 V = mat_of(j["view"]);
+    const Mat4 V = mat_from_rows(j["view"]);
     for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(at(V, 0, k), u[k], 1e-12);
         EXPECT_NEAR(at(V, 1, k), v[k], 1e-12);
@@ -72,14 +65,14 @@ TEST(CameraFigure, MatricesFollowGluLookAtAndGluPerspectiveAndTheProductIsPV) {
     EXPECT_NEAR(at(V, 2, 3), -glm::dot(w, c.eye), 1e-12);
     // gluPerspective: f = cot(fovy / 2).
     const double f = 1 / std::tan(30 * 3.14159265358979323846 / 180), n = 1, F = 20;
-    const Mat4 P = mat_of(j["projection"]);
+    const Mat4 P = mat_from_rows(j["projection"]);
     EXPECT_NEAR(at(P, 0, 0), f / 1.5, 1e-12);
     EXPECT_NEAR(at(P, 1, 1), f, 1e-12);
     EXPECT_NEAR(at(P, 2, 2), (F + n) / (n - F), 1e-12);
     EXPECT_NEAR(at(P, 2, 3), 2 * F * n / (n - F), 1e-12);
     EXPECT_EQ(at(P, 3, 2), -1);
     EXPECT_EQ(at(P, 3, 3), 0);
-    EXPECT_LT(max_diff(mat_of(j["product"]), P * V), 1e-12);
+    EXPECT_LT(max_diff(mat_from_rows(j["product"]), P * V), 1e-12);
     EXPECT_NEAR(j["aspect"].get<double>(), 1.5, 1e-12);
     EXPECT_EQ(j["kind"], "perspective");
     EXPECT_EQ(j["objects"].size(), 4u);
@@ -94,7 +87,7 @@ TEST(CameraFigure, CornersGoToTheCubeCornersForEveryKind) {
             const CameraFigure c = random_state(rng, kind);
             const json j = camera_figure(c);
             ASSERT_FALSE(j.contains("error")) << j;
-            const Mat4 pv = mat_of(j["product"]);
+            const Mat4 pv = mat_from_rows(j["product"]);
             for (int i = 0; i < 8; ++i) {
                 const json& p = j["corners"][i];
                 const Vec4 clip = pv * Vec4(p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), 1.0);
@@ -120,7 +113,7 @@ TEST(CameraFigure, MorphIsTheWorldAtZeroTheCubeAtOneAndStraightBetween) {
             const json jt = camera_figure(c);
             ASSERT_FALSE(j0.contains("error")) << j0;
             expect_clean(jt);
-            const Mat4 pv = mat_of(j0["product"]);
+            const Mat4 pv = mat_from_rows(j0["product"]);
             ASSERT_EQ(j0["morph"].size(), 6u);
             for (size_t g = 0; g < j0["morph"].size(); ++g) {
                 const json &s0 = j0["morph"][g]["segments"], &s1 = j1["morph"][g]["segments"], &st = jt["morph"][g]["segments"];
@@ -154,7 +147,7 @@ TEST(CameraFigure, PickAtTheAimPixelOfEachObjectNamesIt) {
     CameraFigure c;
     const double W = 600, H = 400;
     const json j = camera_figure(c);
-    const Mat4 pv = mat_of(j["product"]);
+    const Mat4 pv = mat_from_rows(j["product"]);
     for (const json& o : j["objects"]) {
         const Vec4 clip = pv * Vec4(o["centre"][0].get<double>(), o["centre"][1].get<double>(), o["centre"][2].get<double>(), 1.0);
         const double px = (clip.x / clip.w + 1) / 2 * W, py = H - (clip.y / clip.w + 1) / 2 * H;

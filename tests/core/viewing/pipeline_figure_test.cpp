@@ -15,12 +15,6 @@ using namespace tl::viewing::vtest;
 using nlohmann::json;
 
 namespace {
-Mat4 mat(const json& rows) {
-    std::array<double, 16> a{};
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) a[r * 4 + c] = rows[r][c];
-    return from_rows4(a);
-}
 Vec4 h4(const json& p) { return p.size() == 4 ? Vec4(p[0], p[1], p[2], p[3]) : Vec4(p[0], p[1], p[2], 1.0); }
 // A random input whose F stays in front of the eye: a random rigid-ish M near the origin, an eye 4..9 away.
 PipelineInput random_input(std::mt19937_64& rng) {
@@ -57,13 +51,13 @@ TEST(PipelineFigure, EachSpaceIsThePreviousTimesItsMatrix) {
         ASSERT_TRUE(j["all_in_front"].get<bool>());
         const json& sp = j["spaces"];
         ASSERT_EQ(sp.size(), 6u);
-        const Mat4 M = mat(sp[1]["matrix"]), V = mat(sp[2]["matrix"]), P = mat(sp[3]["matrix"]), W = mat(sp[5]["matrix"]);
+        const Mat4 M = mat_from_rows(sp[1]["matrix"]), V = mat_from_rows(sp[2]["matrix"]), P = mat_from_rows(sp[3]["matrix"]), W = mat_from_rows(sp[5]["matrix"]);
         // the matrices are the viewing core's own
         EXPECT_LT(max_diff(M, from_rows4(in.model)), 1e-15);
         EXPECT_LT(max_diff(V, *look_at(in.eye, in.target, in.up)), 1e-12);
         EXPECT_LT(max_diff(P, *perspective(in.fovy, in.width / in.height, in.near, in.far)), 1e-12);
-        EXPECT_LT(max_diff(mat(sp[3]["product"]), P * V * M), 1e-9);
-        EXPECT_LT(max_diff(mat(sp[2]["product"]), V * M), 1e-12);
+        EXPECT_LT(max_diff(mat_from_rows(sp[3]["product"]), P * V * M), 1e-9);
+        EXPECT_LT(max_diff(mat_from_rows(sp[2]["product"]), V * M), 1e-12);
         const Viewport vp = *make_viewport(0, 0, in.width, in.height);
         for (int i = 0; i < kPipelineVertices; ++i) {
             const Vec4 o = h4(sp[0]["points"][i]), wo = h4(sp[1]["points"][i]), e = h4(sp[2]["points"][i]),
@@ -94,7 +88,7 @@ TEST(PipelineFigure, TheViewVolumeBecomesTheCubeAndTheWindowBox) {
     const json j = pipeline_figure(PipelineInput{});
     ASSERT_FALSE(j.contains("error")) << j;
     const json& sp = j["spaces"];
-    const Mat4 Vinv = glm::inverse(mat(sp[2]["matrix"])), P = mat(sp[3]["matrix"]);
+    const Mat4 Vinv = glm::inverse(mat_from_rows(sp[2]["matrix"])), P = mat_from_rows(sp[3]["matrix"]);
     for (int i = 0; i < 8; ++i) {
         const Vec4 e = h4(sp[2]["volume"]["points"][i]), c = h4(sp[3]["volume"]["points"][i]);
         EXPECT_LT(diff4(h4(sp[1]["volume"]["points"][i]), Vinv * e), 1e-9);

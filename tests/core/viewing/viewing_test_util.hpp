@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -30,6 +31,13 @@ inline Mat4 random_view(std::mt19937_64& rng) {
     }
 }
 
+// The 4x4 matrix of a figure's JSON rows [[m00, m01, m02, m03], …] (the inverse of matrix_rows_json).
+inline Mat4 mat_from_rows(const nlohmann::json& rows) {
+    std::array<double, 16> a{};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) a[r * 4 + c] = rows[r][c].get<double>();
+    return from_rows4(a);
+}
 // The largest entry-wise difference of two 4x4 matrices.
 inline double max_diff(const Mat4& a, const Mat4& b) {
     double d = 0;
