@@ -111,33 +111,29 @@ labTest('Menger level 4: while the mesh goes to WebGL (the page thread is busy) 
   await ready(page);
   await page.getByLabel('Cubes (deterministic level k)').check();
   await page.waitForFunction(() => /level 3: 8,000 cubes/.test(document.getElementById('ifs3d-status').textContent));
-  // a heartbeat finds the page thread's stalls; what the bar said (and whether a frame was painted
-  // with it) is noted as it changes
+  // What the bar said in each painted frame is noted as it changes, and when the status first names
+  // level 4 (a mutation record: it comes in the task that handed the mesh to WebGL, after the upload).
   await page.evaluate(() => {
-    window.__log = { gaps: [], texts: [] };
-    let last = performance.now();
-    const beat = () => {
-      const now = performance.now();
-      if (now - last > 150) window.__log.gaps.push({ start: last, ms: now - last, shownBefore: window.__shownAt });
-      last = now;
-      window.__shownAt = window.ifsBusy.shown ? window.ifsBusy.text : '';
-      setTimeout(beat, 5);
-    };
-    beat();
+    window.__log = { texts: [], level4At: Infinity };
     let painted = '';
     const frame = () => { const t = window.ifsBusy.shown ? document.getElementById('ifs3d-busy-text').textContent : ''; if (t !== painted) { painted = t; window.__log.texts.push({ t: performance.now(), text: t }); } requestAnimationFrame(frame); };
     requestAnimationFrame(frame);
+    const status = document.getElementById('ifs3d-status');
+    new MutationObserver(() => {
+      if (window.__log.level4At === Infinity && /level 4: 160,000 cubes/.test(status.textContent)) window.__log.level4At = performance.now();
+    }).observe(status, { childList: true, characterData: true, subtree: true });
   });
   await page.getByLabel('Level k', { exact: true }).focus();
   await page.keyboard.press('ArrowRight');
   await page.waitForFunction(() => /level 4: 160,000 cubes as one mesh of 382,656 visible triangles/.test(document.getElementById('ifs3d-status').textContent), null, { timeout: 60000 });
   await page.waitForTimeout(300);
   const log = await page.evaluate(() => window.__log);
+  // The upload and first frame hold the page thread (about 1 s on a slow SwiftShader, a few tens of ms
+  // on a fast one): the bar saying so was painted before they began, and the mesh went to WebGL after.
   const handing = log.texts.find((x) => /Showing level 4: handing 382,656 triangles to WebGL/.test(x.text));
   assert.ok(handing, `a frame showed the bar saying the mesh goes to WebGL: ${JSON.stringify(log.texts)}`);
-  // the page thread's stall of the upload and first frame comes while the bar says that
-  const stalls = log.gaps.filter((g) => /handing 382,656 triangles to WebGL/.test(g.shownBefore || ''));
-  assert.ok(stalls.length > 0, `the upload stalls the page thread with the bar saying so: ${JSON.stringify(log.gaps)}`);
+  assert.ok(log.level4At < Infinity && log.level4At > handing.t,
+    `the mesh was handed to WebGL after that frame was painted: painted at ${handing.t}, level 4 at ${log.level4At}`);
   assert.ok(!(await page.evaluate(() => window.ifsBusy.shown)), 'the bar is gone once level 4 is drawn');
   lab.expectNoErrors();
 });
