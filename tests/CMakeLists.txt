@@ -8,11 +8,17 @@ include(GoogleTest)
 # 10.2 s of CPU at -O3, 5.6 s at -O1) and gains nothing, since what they test — tlcore, the tool —
 # keeps the build type's -O3. The sanitizer build compiles everything at -O1 already, so every test is
 # known to pass at that level. TL_TEST_OPT= (empty) keeps the build type's flags.
+# The test programs are unity builds: 16 test files per translation unit, so gtest's, GLM's and
+# nlohmann-json's headers and templates are compiled once per batch, not once per file (8 worksheet
+# test files: 18 s of CPU in one unit against 64 s apart). Each test file keeps its own names in a
+# namespace named after it (t_<file>), so helpers of the same name in two files never meet, whatever
+# batch they fall in; a new test file does the same.
 set(TL_TEST_OPT "-O1" CACHE STRING "optimisation flag appended for the test programs' own sources (empty: the build type's)")
 function(tl_test_program target)
   if(TL_TEST_OPT AND NOT TL_SANITIZE)
     target_compile_options(${target} PRIVATE ${TL_TEST_OPT})
   endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
 endfunction()
 
 # ---- unit tests of the core --------------------------------------------------------------------

@@ -1,9 +1,8 @@
-// camera3d.hpp — the 3D viewing matrices of the lecture, on GLM (double precision):
-//   look_at(eye, target, up)       world → camera (view) matrix, camera looks down its −z axis
-//   perspective(fovy, aspect, n, f) camera → clip space (OpenGL convention: z_ndc ∈ [−1, 1])
-//   OrbitCamera                     yaw / pitch / distance around a target → eye → view matrix
-// Column vectors, p' = M p, GLM column-major storage (m[col][row]). Bad parameters (eye on the
-// target, non-positive aspect, near ≥ far, …) give an error Result, never NaN.
+// camera3d.hpp — the 3D renderers' orbit camera, on GLM (double precision):
+//   OrbitCamera   yaw / pitch / distance around a target → eye → view matrix and projection
+// Its matrices are the viewing module's (viewing/viewing.hpp look_at and perspective: gluLookAt and
+// gluPerspective, one implementation for the figures, the worksheets and the renderers).
+// Column vectors, p' = M p, GLM column-major storage (m[col][row]).
 #pragma once
 #include <glm/glm.hpp>
 
@@ -15,18 +14,9 @@ using Mat4 = glm::dmat4;
 using Vec3d = glm::dvec3;
 using Vec4d = glm::dvec4;
 
-// The view matrix V = R · T(−eye): rows of R are the camera axes u (right), v (up), w (backward,
-// w = normalize(eye − target)). Error when eye == target or up is (nearly) parallel to the view
-// direction, or any input is not finite.
-Result<Mat4> look_at(Vec3d eye, Vec3d target, Vec3d up);
-
-// The perspective projection of gluPerspective: fovy (radians, vertical field of view, 0 < fovy < π),
-// aspect = width / height > 0, 0 < near < far. Points at −near map to z_ndc = −1, at −far to +1.
-Result<Mat4> perspective(double fovy_radians, double aspect, double near_plane, double far_plane);
-
 // An orbit camera: the eye sits on a sphere of radius `distance` around `target`, at longitude
 // `yaw` (about the world y axis, 0 = on the +z axis) and latitude `pitch` (clamped to ±89°, so the
-// view direction never becomes parallel to the world up axis y and look_at always succeeds).
+// view direction never becomes parallel to the world up axis y and viewing::look_at always succeeds).
 class OrbitCamera {
 public:
     OrbitCamera() = default;

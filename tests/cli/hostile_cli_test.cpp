@@ -15,6 +15,8 @@
 
 #include "cli_util.hpp"
 
+namespace t_hostile_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using tl::test::quote;
 using tl::test::run_cli;
 using CliRun = tl::test::Run;
@@ -317,3 +319,4 @@ TEST(HostileCli, ValidateOfAThousandStepsIsQuick) {
     // quadratic, 800 steps took 50 s on the shared 2-core machine; linear, 1600 take about 1 s
     EXPECT_LT(s, 20.0);
 }
+}  // namespace t_hostile_cli_test

@@ -14,6 +14,8 @@
 
 #include "cli_util.hpp"
 
+namespace t_ifs_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using tl::test::run_cli;
 
 namespace {
@@ -540,3 +542,4 @@ TEST(CliHostile, FilesPastTheReaderLimitsExitTwoWithTheLine) {
     EXPECT_EQ(z.code, 2);
     EXPECT_NE(z.err.find("5242880 bytes, more than the 4 MiB"), std::string::npos) << z.err;   // the tool refuses it before reading
 }
+}  // namespace t_ifs_cli_test

@@ -9,6 +9,8 @@
 
 #include "cli_util.hpp"
 
+namespace t_rotation_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using tl::test::run_cli;
 
@@ -88,3 +90,4 @@ TEST(RotationCli, NotARotation) {
     expect_bad(run_cli({"rotation", "Rz(90", "--json"}), "bad expression");
     expect_bad(run_cli({"rotation", "Rz(90)", "--tol", "2"}), "--tol must be between 0 and 1");
 }
+}  // namespace t_rotation_cli_test

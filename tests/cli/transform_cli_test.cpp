@@ -9,6 +9,8 @@
 
 #include "cli_util.hpp"
 
+namespace t_transform_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using tl::test::run_cli;
 using nlohmann::json;
 
@@ -378,3 +380,4 @@ TEST(TransformCli, ThreeDExpressionsEvalApplyInvertClassifyDecompose) {
     ASSERT_EQ(s.code, 0) << s.err;
     EXPECT_EQ(json::parse(s.out)["point"][2], 2.0);
 }
+}  // namespace t_transform_cli_test

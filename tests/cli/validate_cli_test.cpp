@@ -10,6 +10,8 @@
 
 #include "cli_util.hpp"
 
+namespace t_validate_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace fs = std::filesystem;
 using tl::test::run_cli;
 
@@ -164,3 +166,4 @@ TEST(ValidateCli, HugeExpressionChainsAreRefusedCleanly) {
     EXPECT_EQ(all.code, 2) << all.err.substr(0, 400);
     fs::remove_all(dir);
 }
+}  // namespace t_validate_cli_test

@@ -12,6 +12,8 @@
 
 #include "cli_util.hpp"
 
+namespace t_viewing_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using tl::test::run_cli;
 
@@ -175,3 +177,4 @@ TEST(ViewingCli, VanishBadInputsNameTheArgument) {
     expect_bad(run_cli({"vanish", "--proj", kPersp, "--viewport", "0", "0", "100", "0", "1", "0", "-1"}), "--viewport HEIGHT");
     expect_bad(run_cli({"vanish", "1", "0", "-1"}), "--proj");                                  // required
 }
+}  // namespace t_viewing_cli_test

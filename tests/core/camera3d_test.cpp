@@ -1,5 +1,5 @@
-// camera3d_test.cpp — look_at, perspective and the orbit camera: agreement with GLM's own
-// matrices, the geometric properties the lecture states, and the bad inputs.
+// camera3d_test.cpp — the orbit camera: its matrices against GLM's own, the eye on its sphere, the
+// clamps, garbage ignored, and frame() fitting a sphere at every aspect.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "camera3d.hpp"
+
+namespace t_camera3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
 namespace {
 using tl::Mat4;
@@ -24,58 +26,19 @@ Vec3d apply(const Mat4& m, Vec3d p) {
 }
 }  // namespace
 
-TEST(Camera3d, LookAtMatchesGlm) {
-    const Vec3d eye(3, 2, 5), target(0.5, -1, 0.25), up(0, 1, 0);
-    auto v = tl::look_at(eye, target, up);
-    ASSERT_TRUE(v.ok()) << v.error();
-    expect_mat_near(v.value(), glm::lookAtRH(eye, target, up));
-}
-
-TEST(Camera3d, LookAtPutsEyeAtOriginAndTargetOnNegativeZ) {
-    const Vec3d eye(-2, 4, 1), target(1, 0, -3);
-    auto v = tl::look_at(eye, target, Vec3d(0, 0, 1));
-    ASSERT_TRUE(v.ok());
-    Vec3d e = apply(v.value(), eye);
-    EXPECT_NEAR(glm::length(e), 0.0, 1e-12);
-    Vec3d t = apply(v.value(), target);
-    EXPECT_NEAR(t.x, 0.0, 1e-12);
-    EXPECT_NEAR(t.y, 0.0, 1e-12);
-    EXPECT_NEAR(t.z, -glm::length(target - eye), 1e-12);
-    // the rotation part is orthonormal with det +1
-    glm::dmat3 r(v.value());
-    expect_mat_near(Mat4(glm::transpose(r) * r), Mat4(1.0));
-    EXPECT_NEAR(glm::determinant(r), 1.0, 1e-12);
-}
-
-TEST(Camera3d, LookAtRejectsDegenerateInput) {
-    EXPECT_FALSE(tl::look_at(Vec3d(1, 1, 1), Vec3d(1, 1, 1), Vec3d(0, 1, 0)).ok());
-    auto par = tl::look_at(Vec3d(0, 5, 0), Vec3d(0, 0, 0), Vec3d(0, 1, 0));
-    ASSERT_FALSE(par.ok());
-    EXPECT_NE(par.error().find("parallel"), std::string::npos);
-    EXPECT_FALSE(tl::look_at(Vec3d(0, 0, 1), Vec3d(0, 0, 0), Vec3d(0, 0, 0)).ok());
-    EXPECT_FALSE(tl::look_at(Vec3d(NAN, 0, 1), Vec3d(0, 0, 0), Vec3d(0, 1, 0)).ok());
-}
-
-TEST(Camera3d, PerspectiveMatchesGlmAndMapsNearFarToMinusOnePlusOne) {
-    const double fovy = 50.0 * kPi / 180.0, aspect = 16.0 / 9.0, n = 0.5, f = 40.0;
-    auto p = tl::perspective(fovy, aspect, n, f);
-    ASSERT_TRUE(p.ok()) << p.error();
-    expect_mat_near(p.value(), glm::perspectiveRH_NO(fovy, aspect, n, f));
-    EXPECT_NEAR(apply(p.value(), Vec3d(0, 0, -n)).z, -1.0, 1e-12);
-    EXPECT_NEAR(apply(p.value(), Vec3d(0, 0, -f)).z, 1.0, 1e-12);
-    // the top of the frustum at depth d is y = d tan(fovy/2): it lands on y_ndc = 1
-    const double d = 7.0;
-    EXPECT_NEAR(apply(p.value(), Vec3d(0, d * std::tan(fovy / 2), -d)).y, 1.0, 1e-12);
-    EXPECT_NEAR(apply(p.value(), Vec3d(d * std::tan(fovy / 2) * aspect, 0, -d)).x, 1.0, 1e-12);
-}
-
-TEST(Camera3d, PerspectiveRejectsBadParameters) {
-    EXPECT_FALSE(tl::perspective(0.0, 1.0, 0.1, 10).ok());
-    EXPECT_FALSE(tl::perspective(kPi, 1.0, 0.1, 10).ok());
-    EXPECT_FALSE(tl::perspective(1.0, 0.0, 0.1, 10).ok());
-    EXPECT_FALSE(tl::perspective(1.0, 1.0, 0.0, 10).ok());
-    EXPECT_FALSE(tl::perspective(1.0, 1.0, 5.0, 5.0).ok());
-    EXPECT_FALSE(tl::perspective(1.0, 1.0, 0.1, INFINITY).ok());
+// The orbit camera's matrices are gluLookAt with up = +y and gluPerspective (viewing::look_at and
+// viewing::perspective, tested against GLM in viewing/viewing_test.cpp): here against GLM directly.
+TEST(Camera3d, OrbitViewAndProjectionAreGluLookAtAndGluPerspective) {
+    tl::OrbitCamera cam;
+    cam.set_target(Vec3d(0.5, -1, 0.25));
+    cam.set_distance(6.0);
+    cam.set_angles(0.7, -0.4);
+    expect_mat_near(cam.view(), glm::lookAtRH(cam.eye(), cam.target(), Vec3d(0, 1, 0)));
+    const double n = std::max(cam.distance() * 0.01, 1e-4), f = cam.distance() * 10.0 + 10.0;
+    expect_mat_near(cam.projection(16.0 / 9.0), glm::perspectiveRH_NO(cam.fovy(), 16.0 / 9.0, n, f));
+    // the eye maps to the origin, the target onto the -z axis at its distance
+    EXPECT_NEAR(glm::length(apply(cam.view(), cam.eye())), 0.0, 1e-12);
+    EXPECT_NEAR(apply(cam.view(), cam.target()).z, -6.0, 1e-12);
 }
 
 TEST(Camera3d, OrbitEyeLiesOnTheSphereAndViewLooksAtTarget) {
@@ -143,7 +106,8 @@ TEST(Camera3d, FrameFitsTheSphereInTheFieldOfView) {
     EXPECT_GT(cam.distance(), std::sqrt(3.0) / 2);
     // landscape keeps the vertical field of view of gluPerspective; portrait widens it
     const double n = std::max(cam.distance() * 0.01, 1e-4), f = cam.distance() * 10.0 + 10.0;
-    expect_mat_near(cam.projection(16.0 / 9.0), tl::perspective(cam.fovy(), 16.0 / 9.0, n, f).value());
+    expect_mat_near(cam.projection(16.0 / 9.0), glm::perspectiveRH_NO(cam.fovy(), 16.0 / 9.0, n, f));
     const double a = 0.5;
-    expect_mat_near(cam.projection(a), tl::perspective(2 * std::atan(std::tan(cam.fovy() / 2) / a), a, n, f).value());
+    expect_mat_near(cam.projection(a), glm::perspectiveRH_NO(2 * std::atan(std::tan(cam.fovy() / 2) / a), a, n, f));
 }
+}  // namespace t_camera3d_test

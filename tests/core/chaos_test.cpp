@@ -9,6 +9,8 @@
 #include "ifs_file.hpp"
 #include "ifs_test_util.hpp"
 
+namespace t_chaos_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -492,3 +494,4 @@ TEST(ChaosBounded, RestartsOfARareBlowUpStayWithinTheBudget) {
     ASSERT_TRUE(b.ok()) << b.error();
     EXPECT_TRUE(frame_view(b.value(), 64, 64).valid());   // (a flat box: every point is on the x axis)
 }
+}  // namespace t_chaos_test

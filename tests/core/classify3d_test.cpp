@@ -8,6 +8,8 @@
 #include "classify3d.hpp"
 #include "report3d.hpp"
 
+namespace t_classify3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -164,3 +166,4 @@ TEST(Classify3d, PageApiReadsSixteenNumbers) {
     EXPECT_EQ(d["translation"][0], 1.0);
     EXPECT_NEAR(d["scale_factors"][0].get<double>(), 4, 1e-15);
 }
+}  // namespace t_classify3d_test

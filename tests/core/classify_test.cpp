@@ -7,6 +7,8 @@
 
 #include "transform2d.hpp"
 
+namespace t_classify_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -221,3 +223,4 @@ TEST(Classify, TolSetsTheOneRule) {
     EXPECT_EQ(classify(p, 1e-6).kind, Kind::Degenerate);
     EXPECT_TRUE(has(classify(translate(1, 2)), "cross-ratios"));
 }
+}  // namespace t_classify_test

@@ -12,6 +12,8 @@
 #include "ifs_file.hpp"
 #include "ifs_test_util.hpp"
 
+namespace t_cube_mesh_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -339,3 +341,4 @@ TEST(CubeMesh, CubeLevelOfEqualRatiosIsTheFixedLevel) {
     ASSERT_TRUE(d.ok());
     EXPECT_EQ(d.value().size(), 2u);                     // the box split once; its two images are points
 }
+}  // namespace t_cube_mesh_test

@@ -8,6 +8,8 @@
 #include "decompose3d.hpp"
 #include "report3d.hpp"
 
+namespace t_decompose3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -129,3 +131,4 @@ TEST(Decompose3d, SingularAndHugeAndTiny) {
     ASSERT_TRUE(o);
     EXPECT_TRUE(std::isfinite(o->scale_factors[0]));
 }
+}  // namespace t_decompose3d_test

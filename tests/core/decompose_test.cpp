@@ -7,6 +7,8 @@
 
 #include "transform2d.hpp"
 
+namespace t_decompose_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -137,3 +139,4 @@ TEST(Decompose, RankOnePolarFactorIsARotationAndSaysSo) {
         EXPECT_EQ(d->sigma2, 0);
     }
 }
+}  // namespace t_decompose_test

@@ -7,6 +7,8 @@
 
 #include "display.hpp"
 
+namespace t_display_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 TEST(Display, TwelveSignificantDigitsAndShortestSpelling) {
@@ -81,3 +83,4 @@ TEST(Display, QuotedTextIsBoundedAndNeverCutInsideACharacter) {
     const std::string qa = display_quoted(accents);
     EXPECT_EQ(qa.substr(0, kQuotedBytes + 4), "\"" + std::string(kQuotedBytes - 1, 'a') + "…\"") << qa;
 }
+}  // namespace t_display_test

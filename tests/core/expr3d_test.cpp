@@ -11,6 +11,8 @@
 #include "rotation/expmap.hpp"
 #include "rotation/quaternion.hpp"
 
+namespace t_expr3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -171,3 +173,4 @@ TEST(Expr3d, PropertyEveryRotationSpellingAgrees) {
         EXPECT_LT(max_diff(r, ev3("Q(" + f(-q.w) + ", " + f(-q.x) + ", " + f(-q.y) + ", " + f(-q.z) + ")")), 1e-12);
     }
 }
+}  // namespace t_expr3d_test

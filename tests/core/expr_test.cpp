@@ -9,6 +9,8 @@
 
 #include "expr.hpp"
 
+namespace t_expr_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -593,3 +595,4 @@ TEST(ExprLimits, HandBuiltTreesTooDeepToWalkAreRefusedByEvaluate) {
     e.args[0] = number_literal(2);
     EXPECT_TRUE(evaluate(e).ok());
 }
+}  // namespace t_expr_test

@@ -6,6 +6,8 @@
 
 #include "figures3d.hpp"
 
+namespace t_figures3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using nlohmann::json;
 
@@ -121,3 +123,4 @@ TEST(Figures3d, SlerpBadRequestNamesTheField) {
     EXPECT_EQ(slerp_figure(R"({"from":{"euler":[0,0,0]},"to":{"euler":[0,0,0]},"axis":5})")["field"], "axis");
     EXPECT_TRUE(slerp_figure(R"({"from":{"euler":[0,0,0]},"to":{"quat":[1,0,0]}})").contains("error"));
 }
+}  // namespace t_figures3d_test

@@ -5,6 +5,8 @@
 #include "hierarchy.hpp"
 #include "hierarchy_figure.hpp"
 
+namespace t_hierarchy_figure_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using nlohmann::json;
 
@@ -70,3 +72,4 @@ TEST(HierarchyFigure, BadInputNamesTheFieldAndLine) {
     EXPECT_EQ(hierarchy_figure(skeleton(), "{}", "")["field"], "program");   // joints with no value: a run error
     EXPECT_EQ(hierarchy_figure(skeleton(), pose_with("head", 0).dump(), "[1]")["field"], "base");
 }
+}  // namespace t_hierarchy_figure_test

@@ -7,6 +7,8 @@
 
 #include "hierarchy.hpp"
 
+namespace t_hierarchy_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::hierarchy;
 
@@ -298,3 +300,4 @@ TEST(Hierarchy, RunJsonForThePage) {
     EXPECT_TRUE(nlohmann::json::parse(run_json("draw box\n", "[1]")).contains("error"));
     EXPECT_TRUE(nlohmann::json::parse(run_json("draw box\n", "{\"a\": \"x\"}")).contains("error"));
 }
+}  // namespace t_hierarchy_test

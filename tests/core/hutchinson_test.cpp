@@ -11,6 +11,8 @@
 #include "ifs_file.hpp"
 #include "ifs_test_util.hpp"
 
+namespace t_hutchinson_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -354,3 +356,4 @@ TEST(Adaptive, CountingMatchesDrawing) {
     EXPECT_EQ(over.code(), Errc::Budget) << over.error();   // callers branch on the code, never the text
     EXPECT_NE(over.error().find("needs more than"), std::string::npos) << over.error();
 }
+}  // namespace t_hutchinson_test

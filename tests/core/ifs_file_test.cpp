@@ -11,6 +11,8 @@
 #include "ifs_file.hpp"
 #include "ifs_test_util.hpp"
 
+namespace t_ifs_file_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::test;
 
@@ -349,3 +351,4 @@ TEST(IfsReadLimits, TheFileReaderReadsNoMoreThanTheLimit) {
     EXPECT_EQ(big.code(), Errc::Budget);
     std::remove(path.c_str());
 }
+}  // namespace t_ifs_file_test

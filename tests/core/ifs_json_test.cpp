@@ -7,6 +7,8 @@
 #include "ifs_file.hpp"
 #include "ifs_json.hpp"
 
+namespace t_ifs_json_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using nlohmann::json;
 
@@ -143,3 +145,4 @@ TEST(IfsJson, RowsBeyondTheMapLimitAndUnboundedIfsCarryTheirCodes) {
     EXPECT_FALSE(pts["ok"].get<bool>());
     EXPECT_EQ(pts["code"], "degenerate");
 }
+}  // namespace t_ifs_json_test

@@ -6,6 +6,8 @@
 
 #include "ifs_file.hpp"
 
+namespace t_ifs_library_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -98,3 +100,4 @@ TEST(Library, SimilarityDimensions) {
     EXPECT_FALSE(similarity_dimension(entry(f2, "maple")).has_value());
     EXPECT_FALSE(similarity_dimension(entry(f3, "fern3d")).has_value());
 }
+}  // namespace t_ifs_library_test

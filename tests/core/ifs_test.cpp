@@ -6,6 +6,8 @@
 
 #include "ifs.hpp"
 
+namespace t_ifs_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -388,3 +390,4 @@ TEST(Contraction, HugeAndTinyEntriesDoNotOverflow) {
     EXPECT_DOUBLE_EQ(contraction_factor(IfsMap::from_2d(0, -1e-300, 1e-300, 0, 0, 0), 2), 1e-300);
     EXPECT_NEAR(contraction_factor(IfsMap::from_3d({0, 0, 2e200, 0, 1e200, 0, 1e190, 0, 0, 0, 0, 0}), 3) / 2e200, 1.0, 1e-12);
 }
+}  // namespace t_ifs_test

@@ -7,6 +7,8 @@
 #include "ifs_test_util.hpp"
 #include "ifs_view.hpp"
 
+namespace t_ifs_view_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -119,3 +121,4 @@ TEST(RenderIfsHistogram, UnboundedOrOutOfRangeIfsFailWithTheirCodeForEveryAlgori
         EXPECT_NE(f.error().find("map 1: number 5 (e) = 1e300 is too large"), std::string::npos) << f.error();
     }
 }
+}  // namespace t_ifs_view_test

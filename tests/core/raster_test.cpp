@@ -9,6 +9,8 @@
 #include "ifs_test_util.hpp"
 #include "raster.hpp"
 
+namespace t_raster_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -98,3 +100,4 @@ TEST(RenderShaded, AHuge3DMapIsRefusedForPointsAndBoxes) {
     EXPECT_EQ(boxes.code(), Errc::Degenerate);
     EXPECT_NE(boxes.error().find("map 1 stretches by 1e300"), std::string::npos) << boxes.error();
 }
+}  // namespace t_raster_test

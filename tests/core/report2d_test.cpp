@@ -6,6 +6,8 @@
 
 #include "report2d.hpp"
 
+namespace t_report2d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using nlohmann::json;
 
@@ -158,3 +160,4 @@ TEST(Report2d, ExtremeInputsGiveNoNanInfOrStrayNull) {
         }
     EXPECT_GT(reports, errors);  // most extreme inputs still get an answer
 }
+}  // namespace t_report2d_test

@@ -11,6 +11,8 @@
 #include "linalg.hpp"
 #include "transform2d.hpp"
 
+namespace t_solve_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -321,3 +323,4 @@ TEST(PointPairText, ReadsExpressionsAndNamesWhatIsWrong) {
     ASSERT_FALSE(huge.ok());
     EXPECT_LT(huge.error().size(), 600u);
 }
+}  // namespace t_solve_test

@@ -9,6 +9,8 @@
 #include "ifs_file.hpp"
 #include "tonemap.hpp"
 
+namespace t_tonemap_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -188,3 +190,4 @@ TEST(FastTonemap, EmptyHistogramIsBackgroundOnly) {
     EXPECT_EQ(fast, tonemap(h, o));
     EXPECT_EQ(fast, std::vector<uint8_t>(64, 255));   // paper white, alpha 255
 }
+}  // namespace t_tonemap_test

@@ -8,6 +8,8 @@
 
 #include "transform2d.hpp"
 
+namespace t_transform2d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -250,3 +252,4 @@ TEST(Transform2d, ApplyTellsDirectionsFromNothing) {
     EXPECT_FALSE(far.at_infinity);
     EXPECT_EQ(far.point.x, 1e12 + 1);
 }
+}  // namespace t_transform2d_test

@@ -7,6 +7,8 @@
 
 #include "transform3d.hpp"
 
+namespace t_transform3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 
 namespace {
@@ -386,3 +388,4 @@ TEST(Transform3d, RelativeSingularValues) {
     EXPECT_NEAR(conditioning(translate3(1e12, 0, 0) * scale3(1, 2, 4)).rcond, 0.25, 1e-15);
     EXPECT_EQ(conditioning(translate3(1e12, 0, 0)).rank, 4);
 }
+}  // namespace t_transform3d_test

@@ -7,6 +7,8 @@
 
 #include "variant.hpp"
 
+namespace t_variant_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl::ws;
 
 namespace {
@@ -210,3 +212,4 @@ TEST(Variant, HugeChainsAreRefusedWithShortMessages) {
     ASSERT_FALSE(deep.ok());
     EXPECT_NE(deep.error().find("more than 200 levels"), std::string::npos) << deep.error();
 }
+}  // namespace t_variant_test

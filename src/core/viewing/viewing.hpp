@@ -7,8 +7,7 @@
 // at z_ndc = -1, far at +1); window coordinates as glViewport + glDepthRange(0, 1): x to the right and
 // y UP from the viewport's lower-left corner (canvas_y() flips to a canvas' y down), depth in [0, 1].
 // Angles in degrees. Every function here is pure; bad input is an error Result naming the parameter,
-// never NaN or Inf. These live in tl::viewing because camera3d.hpp has tl::look_at/tl::perspective of
-// its own (radians, for the renderers' orbit camera).
+// never NaN or Inf. The renderers' orbit camera (camera3d.hpp) takes its matrices from here too.
 #pragma once
 #include <optional>
 #include <string>

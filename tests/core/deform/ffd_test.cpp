@@ -9,6 +9,8 @@
 
 #include "deform/ffd.hpp"
 
+namespace t_ffd_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::ffd;
 using nlohmann::json;
@@ -191,3 +193,4 @@ TEST(Ffd, BadInputsAreNamed) {
     EXPECT_FALSE(d["projective"]["ok"].get<bool>());
     expect_clean(d);
 }
+}  // namespace t_ffd_test

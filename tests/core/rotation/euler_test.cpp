@@ -10,6 +10,8 @@
 #include "rotation/quaternion.hpp"
 #include "rotation_test_util.hpp"
 
+namespace t_euler_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using tl::test::angle_diff;
 using tl::test::kSamples;
@@ -285,3 +287,4 @@ TEST(Euler, NoNaNFromMatricesALittleOffARotation) {
         }
     }
 }
+}  // namespace t_euler_test

@@ -178,6 +178,8 @@ TEST(ExpMap, NoNaNFromMatricesALittleOffARotation) {
 #include "rotation/euler.hpp"
 #include "transform3d.hpp"
 
+namespace t_expmap_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 TEST(ExpMap, AgreesWithTheFourByFourEngine) {
     RandomRotations rr(25);
     for (int n = 0; n < kSamples; ++n) {
@@ -191,3 +193,4 @@ TEST(ExpMap, AgreesWithTheFourByFourEngine) {
             ASSERT_LT(max_diff(euler_to_matrix(EulerOrder{{a, (a + 1) % 3, a}, true}, {deg, 0, 0}), axes[a]), 1e-15) << deg;
     }
 }
+}  // namespace t_expmap_test

@@ -10,6 +10,8 @@
 #include "rotation/quaternion.hpp"
 #include "rotation_test_util.hpp"
 
+namespace t_quaternion_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using tl::test::finite3;
 using tl::test::finiteq;
@@ -285,3 +287,4 @@ TEST(Quaternion, NoNaNFromOddInputs) {
     EXPECT_TRUE(finiteq(slerp(Quat{0, 0, 0, 0}, Quat{}, 0.5)));
     EXPECT_TRUE(std::isfinite(angle_between(Quat{0, 0, 0, 0}, Quat{})));
 }
+}  // namespace t_quaternion_test

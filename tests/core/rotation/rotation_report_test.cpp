@@ -14,6 +14,8 @@
 #include "rotation/rotation_report.hpp"
 #include "rotation_test_util.hpp"
 
+namespace t_rotation_report_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using nlohmann::json;
 using tl::test::kSamples;
@@ -213,3 +215,4 @@ TEST(RotationJson, NoNullFromAMatrixALittleOffARotation) {
         ASSERT_TRUE(all_numbers(json::parse(rotation_json(m))));
     }
 }
+}  // namespace t_rotation_report_test

@@ -11,6 +11,8 @@
 #include "viewing/viewing.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_camera_figure_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -243,3 +245,4 @@ TEST(CameraFigure, NoNaNForWiresThroughTheEyePlaneOrTheEye) {
                 expect_clean(p);
             }
 }
+}  // namespace t_camera_figure_test

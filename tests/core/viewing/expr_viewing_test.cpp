@@ -9,6 +9,8 @@
 #include "viewing/viewing.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_expr_viewing_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using tl::viewing::vtest::max_diff;
 
@@ -97,3 +99,4 @@ TEST(ExprViewing, ABadArgumentIsAnErrorAtItsColumn) {
     EXPECT_NE(eval_transform3d("perspective(0, 1, 1, 10)").error().find("fovy_deg"), std::string::npos);
     EXPECT_NE(eval_transform3d("lookat(0, 0, 5, 0, 0, 0, 0, 0, 1)").error().find("up"), std::string::npos);
 }
+}  // namespace t_expr_viewing_test

@@ -12,6 +12,8 @@
 #include "viewing/picking.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_picking_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -194,3 +196,4 @@ TEST(ViewingPick, BadInputsAreRefusedNamingTheObject) {
     big.spheres.pop_back();
     EXPECT_TRUE(pick(r, big).ok());
 }
+}  // namespace t_picking_test

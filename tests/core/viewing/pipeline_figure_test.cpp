@@ -9,6 +9,8 @@
 #include "viewing/pipeline_figure.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_pipeline_figure_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -203,3 +205,4 @@ TEST(PipelineFigure, InputsFromJson) {
     EXPECT_EQ(err["field"], "vertex");
     EXPECT_FALSE(pipeline_input_from_json(json::array(), in, err));
 }
+}  // namespace t_pipeline_figure_test

@@ -7,6 +7,8 @@
 #include "viewing/projection_figure.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_projection_figure_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
 using nlohmann::json;
@@ -109,3 +111,4 @@ TEST(DepthFigure, BadNearFarAndPointsAreRefusedNamingTheField) {
     EXPECT_EQ(depth_figure(1, 10, 2, 11)["field"], "b");
     EXPECT_EQ(depth_figure(1, 10, std::nan(""), 2)["code"], "range");
 }
+}  // namespace t_projection_figure_test

@@ -11,6 +11,8 @@
 #include "viewing/vanishing_figure.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_vanishing_figure_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -188,3 +190,4 @@ TEST(VanishingFigure, BadAnglesAreNamed) {
     EXPECT_FALSE(vanishing_figure(180, 60).contains("error"));
     EXPECT_FALSE(vanishing_figure(-180, -60).contains("error"));
 }
+}  // namespace t_vanishing_figure_test

@@ -10,6 +10,8 @@
 #include "viewing/vanishing.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_vanishing_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -149,3 +151,4 @@ TEST(ViewingVanishing, BadInputsAreRefused) {
     EXPECT_EQ(horizon({0, 1, 0}, Mat4(0.0)).code(), Errc::Degenerate);
     EXPECT_NE(vanishing_point({0, 0, 0}, pv).error().find("direction"), std::string::npos);
 }
+}  // namespace t_vanishing_test

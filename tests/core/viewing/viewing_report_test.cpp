@@ -8,6 +8,8 @@
 #include "viewing/viewing_report.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_viewing_report_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -94,3 +96,4 @@ TEST(ViewingReport, RaysHitsVanishingPointsHorizonsDepth) {
     EXPECT_EQ(depth_json(0, 1, 10).code(), Errc::Invalid);
     EXPECT_EQ(viewport_json(*make_viewport(0, 0, 10, 20))["y_axis"], "up");
 }
+}  // namespace t_viewing_report_test

@@ -14,6 +14,8 @@
 #include "viewing/viewing.hpp"
 #include "viewing_test_util.hpp"
 
+namespace t_viewing_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::viewing;
 using namespace tl::viewing::vtest;
@@ -529,3 +531,4 @@ TEST(ViewingTrace, BadInputsAreRefused) {
     EXPECT_TRUE(z->divide.vanishes);
     EXPECT_EQ(z->notes.size(), 1u);
 }
+}  // namespace t_viewing_test

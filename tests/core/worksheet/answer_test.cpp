@@ -7,6 +7,8 @@
 #include "worksheet/answer.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_answer_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::ws;
 using namespace tl::ws::test;
@@ -38,3 +40,4 @@ TEST(Answer, PolicyItemsAreTheLanguagesNamesAndTheShortcutKinds) {
         EXPECT_NE(std::find(items.begin(), items.end(), name), items.end()) << name;
     EXPECT_EQ(items.size(), 22u);
 }
+}  // namespace t_answer_test

@@ -39,6 +39,8 @@
 #include "worksheet/api.hpp"
 #include "worksheet/model.hpp"
 
+namespace t_api_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace {
 using nlohmann::json;
 
@@ -144,3 +146,4 @@ TEST(VerdictGolden, EveryStoredAnswerGetsTheSameVerdict) {
 }
 
 }  // namespace
+}  // namespace t_api_test

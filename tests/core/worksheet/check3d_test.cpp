@@ -16,6 +16,8 @@
 #include "worksheet/space3d.hpp"
 #include "worksheet/validate.hpp"
 
+namespace t_check3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -297,3 +299,4 @@ TEST(Verdict3d, ThePlayerGetsTheCellsOfEachKind) {
     EXPECT_EQ(j["steps"][4]["size"], 4);
     EXPECT_EQ(j["steps"][4]["prompt"][1]["matrix"].size(), 4u) << j["steps"][4]["prompt"].dump();
 }
+}  // namespace t_check3d_test

@@ -10,6 +10,8 @@
 #include "worksheet/api.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_check_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -187,3 +189,4 @@ TEST(CheckerInput, HintAndSolutionOffersFollowAttempts) {
     EXPECT_FALSE(check_step(ws, 1, 0, wrong, 1)["offer_solution"].get<bool>());
     EXPECT_TRUE(check_step(ws, 1, 0, wrong, 2)["offer_solution"].get<bool>());  // 3rd (solution_after = 3)
 }
+}  // namespace t_check_test

@@ -10,6 +10,8 @@
 #include "worksheet/compare.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_compare_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -61,3 +63,4 @@ TEST(Compare, TheOppositeDirectionIsDiagnosed) {
     EXPECT_NE(diag_msg(r).find("positive factor"), std::string::npos) << diag_msg(r);
     EXPECT_TRUE(check_step(ws, 1, 0, {{"point", {"2", "4", "0"}}})["correct"].get<bool>());
 }
+}  // namespace t_compare_test

@@ -10,6 +10,8 @@
 #include "worksheet/diagnose.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_diagnose_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -112,5 +114,4 @@ TEST(Diagnosis, UnknownWrongAnswerHasNoDiagnosis) {
     EXPECT_TRUE(r["diagnosis"].is_null());
     EXPECT_EQ(r["wrong_cells"].size(), 3u);
 }
-
-
+}  // namespace t_diagnose_test

@@ -14,6 +14,8 @@
 #include "worksheet/render.hpp"
 #include "worksheet/validate.hpp"
 
+namespace t_figure3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -114,3 +116,4 @@ TEST(Figure3d, TheSixSheetsGiveEveryStepAFigure) {
         }
     }
 }
+}  // namespace t_figure3d_test

@@ -16,6 +16,8 @@
 #include "worksheet/render.hpp"
 #include "worksheet/validate.hpp"
 
+namespace t_figure3d_viewing_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -177,3 +179,4 @@ TEST(Figure3dViewing, EveryViewingStepHasAViewingFigure) {
         }
     }
 }
+}  // namespace t_figure3d_viewing_test

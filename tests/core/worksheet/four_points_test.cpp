@@ -13,6 +13,8 @@
 #include "worksheet/solution.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_four_points_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl::ws;
 using namespace tl::ws::test;
@@ -92,3 +94,4 @@ TEST(FourPoints, TheIntroSaysWhichStepsTakeAnExpression) {
         else if (s.kind == StepKind::Matrix) EXPECT_TRUE(has(ws.intro, "step " + std::to_string(k + 1) + "'s map is projective")) << n << ": " << ws.intro;
     }
 }
+}  // namespace t_four_points_test

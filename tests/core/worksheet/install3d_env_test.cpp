@@ -5,6 +5,8 @@
 
 #include "worksheet/space3d.hpp"
 
+namespace t_install3d_env_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace {
 class Install3d : public ::testing::Environment {
 public:
@@ -12,3 +14,4 @@ public:
 };
 [[maybe_unused]] ::testing::Environment* const kInstall3d = ::testing::AddGlobalTestEnvironment(new Install3d);
 }  // namespace
+}  // namespace t_install3d_env_test

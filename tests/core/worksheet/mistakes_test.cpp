@@ -5,6 +5,8 @@
 #include "expr.hpp"
 #include "worksheet/mistakes.hpp"
 
+namespace t_mistakes_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::ws;
 
@@ -99,3 +101,4 @@ TEST(MistakeRewrites, FactorsAreNamedFromTheTree) {
     EXPECT_EQ(noun_factor(parse("S(2,2)")), "the scale S(2, 2)");
     EXPECT_EQ(noun_factor(parse("Rl(10)")), "the reflection Rl(10)");
 }
+}  // namespace t_mistakes_test

@@ -15,6 +15,8 @@
 #include "worksheet/space3d.hpp"
 #include "worksheet/validate.hpp"
 
+namespace t_model3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -130,3 +132,4 @@ TEST(Model3d, WithoutThe3dEngineEveryEntryPointSaysSo) {
     json h = hints(l.ws, 1, 0);
     EXPECT_FALSE(h["ok"].get<bool>());
 }
+}  // namespace t_model3d_test

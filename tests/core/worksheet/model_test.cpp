@@ -15,6 +15,8 @@
 #include "worksheet/validate.hpp"
 #include "worksheet/model.hpp"
 
+namespace t_model_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace tl::ws;
@@ -153,3 +155,4 @@ TEST(Worksheet, AnswersAreTypedAndParsedOnceAtLoad) {
     EXPECT_NE(bad.problems[0].message.find("unknown name 'ty'"), std::string::npos) << bad.problems[0].message;
     EXPECT_GT(bad.problems[0].line, 1);
 }
+}  // namespace t_model_test

@@ -6,6 +6,8 @@
 #include "worksheet/validate.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_policy_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::ws;
 using namespace tl::ws::test;
@@ -99,3 +101,4 @@ TEST(Policy, TheValidatorReportsAShortcutThePolicyLetsThrough) {
     EXPECT_NE(problem_text(problems[0]).find("the shortcut inv(T(3, 1)) is not refused (it passes)"), std::string::npos)
         << problem_text(problems[0]);
 }
+}  // namespace t_policy_test

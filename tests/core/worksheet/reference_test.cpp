@@ -6,6 +6,8 @@
 #include "worksheet/reference.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_reference_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::ws;
 using namespace tl::ws::test;
@@ -61,3 +63,4 @@ TEST(Reference, AMissingParameterValueIsAnErrorNotAGuess) {
     ASSERT_FALSE(ref.ok());
     EXPECT_EQ(ref.code(), Errc::NotFound);
 }
+}  // namespace t_reference_test

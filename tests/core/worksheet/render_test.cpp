@@ -15,6 +15,8 @@
 #include "worksheet/model.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_render_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace tl::ws;
@@ -76,4 +78,4 @@ TEST(Worksheet, CompositionBeginsWithTheLectureExample) {
     json r = json::parse(ws_check(text, 1, first_matrix, R"J({"cells": [["2","0","6"],["0","2","2"],["0","0","1"]]})J"));
     EXPECT_EQ(r["diagnosis"]["id"], "reversed_order");
 }
-
+}  // namespace t_render_test

@@ -22,6 +22,8 @@
 #include "worksheet/reference.hpp"
 #include "worksheet/render.hpp"
 
+namespace t_sheets_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace {
 using nlohmann::json;
 using namespace tl;
@@ -375,3 +377,4 @@ TEST(SheetText, TheLecturesNumbersAreClaimedOnlyByComposition) {
 }
 
 }  // namespace
+}  // namespace t_sheets_test

@@ -10,6 +10,8 @@
 #include "worksheet/solution.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_solution_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl;
 using namespace tl::ws;
@@ -69,3 +71,4 @@ TEST(Solution, AffineSolveWithFourPairsListsTheAffineSystem) {
     for (const auto& e : box["equations"]) EXPECT_EQ(e.get<std::string>().find("g\xC2\xB7"), std::string::npos) << e;
     EXPECT_EQ(box["equations"][0], "a\xC2\xB7" "0 + b\xC2\xB7" "0 + c = 1");
 }
+}  // namespace t_solution_test

@@ -16,6 +16,8 @@
 #include "worksheet/model.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_validate_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace tl::ws;
@@ -86,3 +88,4 @@ TEST(Worksheet, ReadmeExampleIsValid) {
     ASSERT_TRUE(l.ok());
     EXPECT_EQ(l.ws.steps.size(), 4u);
 }
+}  // namespace t_validate_test

@@ -5,6 +5,8 @@
 #include "worksheet/verdict.hpp"
 #include "ws_test_util.hpp"
 
+namespace t_verdict_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using namespace tl;
 using namespace tl::ws;
 using namespace tl::ws::test;
@@ -54,3 +56,4 @@ TEST(Verdict, OffersFollowWrongAttemptsFromTheWorksheet) {
     EXPECT_FALSE(second["offer_solution"].get<bool>());
     EXPECT_TRUE(check_step(ws, 1, 0, wrong, 2)["offer_solution"].get<bool>());  // 3rd: solution_after = 3
 }
+}  // namespace t_verdict_test

@@ -21,6 +21,8 @@
 #include "worksheet/model.hpp"
 #include "worksheet/validate.hpp"
 
+namespace t_viewing_sheets_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
+
 using nlohmann::json;
 using namespace tl::ws;
 using namespace tl::ws::test;
@@ -229,3 +231,4 @@ TEST(ViewingSheets, ValidateOverSixVariants) {
         for (const auto& pr : problems) ADD_FAILURE() << id << ":" << pr.line << ": " << pr.message;
     }
 }
+}  // namespace t_viewing_sheets_test
