@@ -59,6 +59,14 @@ target_compile_options(tlcore_usage INTERFACE -ffp-contract=off)
 
 add_library(tlcore_hot OBJECT ${TL_CORE_HOT_SOURCES})
 add_library(tlcore STATIC ${TL_CORE_SOURCES} $<TARGET_OBJECTS:tlcore_hot>)
+# Natively the core is a unity build (8 sources per translation unit: the GLM and nlohmann-json
+# headers and templates once per batch). No two core sources define the same name at namespace scope,
+# even in an unnamed namespace; shared helpers live in headers (numbers.hpp, report2d.hpp's
+# field_error_json, viewing_report.hpp's vec_json, render.hpp's rendered_text). The wasm build keeps one
+# object per source: its size budget is measured against that.
+if(NOT EMSCRIPTEN)
+  set_target_properties(tlcore tlcore_hot PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 target_link_libraries(tlcore_hot PUBLIC tlcore_usage)
 target_link_libraries(tlcore PUBLIC tlcore_usage)
 foreach(t tlcore tlcore_hot)

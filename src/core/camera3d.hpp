@@ -1,7 +1,7 @@
 // camera3d.hpp — the 3D renderers' orbit camera, on GLM (double precision):
 //   OrbitCamera   yaw / pitch / distance around a target → eye → view matrix and projection
-// Its matrices are the viewing module's (viewing/viewing.hpp look_at and perspective: gluLookAt and
-// gluPerspective, one implementation for the figures, the worksheets and the renderers).
+// Its matrices are gluLookAt and gluPerspective, written out in camera3d.cpp without error messages (the
+// camera's own state is always valid); the lecture's checked versions are viewing/viewing.hpp's.
 // Column vectors, p' = M p, GLM column-major storage (m[col][row]).
 #pragma once
 #include <glm/glm.hpp>
@@ -16,7 +16,7 @@ using Vec4d = glm::dvec4;
 
 // An orbit camera: the eye sits on a sphere of radius `distance` around `target`, at longitude
 // `yaw` (about the world y axis, 0 = on the +z axis) and latitude `pitch` (clamped to ±89°, so the
-// view direction never becomes parallel to the world up axis y and viewing::look_at always succeeds).
+// view direction never becomes parallel to the world up axis y and the view matrix is always defined).
 class OrbitCamera {
 public:
     OrbitCamera() = default;

@@ -1,6 +1,7 @@
 // classify.cpp — classes and preserved properties of a 2D transform (classify.hpp), decided by the
 // scale-free measures of transform2d.hpp section 5.
 #include "classify.hpp"
+#include "numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace tl {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 
 double atan2_deg(double y, double x) { return wrap_deg(std::atan2(y, x) * (180.0 / kPi)); }

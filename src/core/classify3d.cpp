@@ -21,11 +21,6 @@ Classification degenerate3(const Mat4& m, double tol) {
     return c;
 }
 
-double max_abs3(const Mat3& m) {
-    double s = 0;
-    for (double v : to_rows(m)) s = std::max(s, std::fabs(v));
-    return s;
-}
 
 // "(x, y, z)" in short numbers, noise next to the largest coordinate shown as 0 (as display_point in 2D)
 std::string point3(Vec3 p) {
@@ -39,11 +34,11 @@ std::string point3(Vec3 p) {
 // the origin", "a rotation combined with a reflection (det < 0)".
 std::string orthogonal_phrase(const Mat3& r, bool reflection) {
     if (!reflection) {
-        if (max_abs3(r - Mat3(1.0)) <= 1e-9) return "";
+        if (max_abs(r - Mat3(1.0)) <= 1e-9) return "";
         const AxisAngle aa = log_map(r);  // the angle in [0, 180] about the axis (right-handed)
         return "a rotation by " + display_short(aa.angle_deg) + "° about " + point3(aa.axis);
     }
-    if (max_abs3(r - glm::transpose(r)) <= 1e-9) {
+    if (max_abs(r - glm::transpose(r)) <= 1e-9) {
         const double tr = at(r, 0, 0) + at(r, 1, 1) + at(r, 2, 2);
         if (std::fabs(tr + 3) <= 1e-9) return "a point reflection through the origin";
         if (std::fabs(tr - 1) <= 1e-9) {
@@ -105,7 +100,7 @@ Classification classify(const Mat4& m, double tol) {
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) set(a, i, j, at(m, i, j) / w);
         const Vec3 t(at(m, 0, 3) / w, at(m, 1, 3) / w, at(m, 2, 3) / w);
-        const double sa = max_abs3(a);
+        const double sa = max_abs(a);
         if (!std::isfinite(sa) || !std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z)) {
             c.kind = Kind::Affine;
             c.is_affine = true;
@@ -125,7 +120,7 @@ Classification classify(const Mat4& m, double tol) {
         c.reflection = det_n < 0;
         c.is_similarity = sv[2] >= 1 - 2 * tol;
         c.is_rigid = c.is_similarity && std::fabs(scale - 1) <= tol;
-        const bool ident = max_abs3(a - Mat3(1.0)) <= tol && no_translation;
+        const bool ident = max_abs(a - Mat3(1.0)) <= tol && no_translation;
         if (ident) c.kind = Kind::Identity;
         else if (c.is_rigid) c.kind = Kind::Rigid;
         else if (c.is_similarity) c.kind = Kind::Similarity;

@@ -2,6 +2,7 @@
 // (decompose.hpp). The 2x2 is scaled to its largest entry for the computation, so that nothing overflows
 // or underflows in between, and the results are scaled back.
 #include "decompose.hpp"
+#include "numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace tl {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 
 bool finite_result(const Decomposition& r) {

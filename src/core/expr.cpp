@@ -10,6 +10,7 @@
 //   6. Printer (canonical spelling; parse(print(x)) gives the same tree)
 //   7. Public API
 #include "expr.hpp"
+#include "numbers.hpp"
 
 #include "rotation/euler.hpp"
 #include "rotation/expmap.hpp"
@@ -30,7 +31,6 @@ namespace tl {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // ---- 1. Numbers as text ----------------------------------------------------------------------------
 

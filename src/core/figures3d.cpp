@@ -21,17 +21,6 @@ json rows_json(const Mat3& m) {
     for (int r = 0; r < 3; ++r) rows.push_back({clean(at(m, r, 0)), clean(at(m, r, 1)), clean(at(m, r, 2))});
     return rows;
 }
-double max_abs3(const Mat3& m) {
-    double best = 0;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) best = std::max(best, std::abs(m[c][r]));
-    return best;
-}
-json field_error(Errc code, const std::string& field, const std::string& message) {
-    json j = error_json(Error{code, message, -1});
-    j["field"] = field;
-    return j;
-}
 bool finite_within(Vec3 v, double lim) {
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(v[i]) || std::abs(v[i]) > lim) return false;
@@ -98,13 +87,13 @@ double kept_arc(const Quat& a, const Quat& b) { return 2 * std::acos(std::clamp(
 }  // namespace
 
 json rodrigues_figure(Vec3 k, double alpha_deg, Vec3 v) {
-    if (!finite_within(k, kFigureVectorMaxAbs)) return field_error(Errc::Range, "k", within_text("kx, ky, kz", kFigureVectorMaxAbs));
+    if (!finite_within(k, kFigureVectorMaxAbs)) return field_error_json(Errc::Range, "k", within_text("kx, ky, kz", kFigureVectorMaxAbs));
     if (!std::isfinite(alpha_deg) || std::abs(alpha_deg) > kFigureAngleMaxAbs)
-        return field_error(Errc::Range, "alpha", "α must be a finite number of degrees within ±" +
+        return field_error_json(Errc::Range, "alpha", "α must be a finite number of degrees within ±" +
                                                      std::to_string(static_cast<int>(kFigureAngleMaxAbs)));
-    if (!finite_within(v, kFigureVectorMaxAbs)) return field_error(Errc::Range, "v", within_text("vx, vy, vz", kFigureVectorMaxAbs));
+    if (!finite_within(v, kFigureVectorMaxAbs)) return field_error_json(Errc::Range, "v", within_text("vx, vy, vz", kFigureVectorMaxAbs));
     auto unit = unit_axis(k);
-    if (!unit) return field_error(unit.code(), "k", unit.error());
+    if (!unit) return field_error_json(unit.code(), "k", unit.error());
     const Vec3 u = *unit;
     const Angle a = Angle::deg(alpha_deg);
     const RodriguesTerms terms = rodrigues_terms(a, u);
@@ -118,7 +107,7 @@ json rodrigues_figure(Vec3 k, double alpha_deg, Vec3 v) {
     j["terms"] = {{"cos", rows_json(terms.cos_term)}, {"axis", rows_json(terms.axis_term)}, {"cross", rows_json(terms.cross_term)}};
     j["sum"] = rows_json(sum);
     j["R"] = rows_json(r);
-    j["sum_minus_R"] = clean(max_abs3(sum - r));
+    j["sum_minus_R"] = clean(max_abs(sum - r));
     j["v"] = vec_json(v);
     j["k_dot_v"] = clean(glm::dot(u, v));
     j["cos_v"] = vec_json(cos_v);
@@ -132,26 +121,26 @@ json rodrigues_figure(Vec3 k, double alpha_deg, Vec3 v) {
 
 json slerp_figure(const std::string& request) {
     const json in = json::parse(request, nullptr, false);
-    if (in.is_discarded() || !in.is_object()) return field_error(Errc::Syntax, "request", "the request is not a JSON object");
+    if (in.is_discarded() || !in.is_object()) return field_error_json(Errc::Syntax, "request", "the request is not a JSON object");
     // every key read by type first: json::value() would throw on a wrong type
     const json oj = in.contains("order") ? in["order"] : json("XYZ");
-    if (!oj.is_string()) return field_error(Errc::Invalid, "order", "the Euler order is text such as XYZ or zyx");
+    if (!oj.is_string()) return field_error_json(Errc::Invalid, "order", "the Euler order is text such as XYZ or zyx");
     auto order = parse_euler_order(oj.get<std::string>());
-    if (!order) return field_error(order.code(), "order", order.error());
+    if (!order) return field_error_json(order.code(), "order", order.error());
     auto a = read_end(in.contains("from") ? in["from"] : json(), *order);
-    if (!a) return field_error(a.code(), "from", a.error());
+    if (!a) return field_error_json(a.code(), "from", a.error());
     auto b = read_end(in.contains("to") ? in["to"] : json(), *order);
-    if (!b) return field_error(b.code(), "to", b.error());
+    if (!b) return field_error_json(b.code(), "to", b.error());
     const json tj = in.contains("t") ? in["t"] : json(0.0);
     if (!tj.is_number() || !std::isfinite(tj.get<double>()) || tj.get<double>() < 0 || tj.get<double>() > 1)
-        return field_error(Errc::Range, "t", "t must be a number from 0 to 1");
+        return field_error_json(Errc::Range, "t", "t must be a number from 0 to 1");
     const double t = tj.get<double>();
     const json fj = in.contains("flip") ? in["flip"] : json(false);
-    if (!fj.is_boolean()) return field_error(Errc::Invalid, "flip", "flip is true or false");
+    if (!fj.is_boolean()) return field_error_json(Errc::Invalid, "flip", "flip is true or false");
     const bool flip = fj.get<bool>();
     const json aj = in.contains("axis") ? in["axis"] : json(0);
     const long long axis = aj.is_number_integer() ? aj.get<long long>() : -1;
-    if (axis < 0 || axis > 2) return field_error(Errc::Range, "axis", "the traced body axis is 0 (x), 1 (y) or 2 (z)");
+    if (axis < 0 || axis > 2) return field_error_json(Errc::Range, "axis", "the traced body axis is 0 (x), 1 (y) or 2 (z)");
     const Quat qa = a->q;
     const Quat qb = flip ? Quat{-b->q.w, -b->q.x, -b->q.y, -b->q.z} : b->q;
 
@@ -180,7 +169,7 @@ json slerp_figure(const std::string& request) {
     const double dl = det3(ml);
     const Mat3 gram = glm::transpose(ml) * ml;
     j["mlerp"] = {{"matrix", rows_json(ml)}, {"det", clean(dl)}, {"columns", {clean(c0), clean(c1), clean(c2)}},
-                  {"rotation", max_abs3(gram - Mat3(1.0)) < 1e-9 && std::abs(dl - 1) < 1e-9}};
+                  {"rotation", max_abs(gram - Mat3(1.0)) < 1e-9 && std::abs(dl - 1) < 1e-9}};
     j["slerp"] = {{"quat", quat_json(qs)}, {"matrix", rows_json(to_matrix(qs))}};
     j["slerp_long"] = {{"quat", quat_json(ql)}, {"matrix", rows_json(to_matrix(ql))}};
 

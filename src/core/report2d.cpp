@@ -127,6 +127,13 @@ json solve_report(const std::vector<PointPair>& pp, const Mat3& solved) {
 
 json error_json(const Error& e) { return json{{"error", e.message}, {"code", errc_name(e.code)}, {"column", e.column}}; }
 
+json field_error_json(Errc code, const std::string& field, const std::string& message, int index) {
+    json j = error_json(Error{code, message, -1});
+    j["field"] = field;
+    if (index >= 0) j["index"] = index;
+    return j;
+}
+
 std::string det_text(const Mat3& m) {
     const double d = det(m);
     if (!std::isfinite(d)) return "too large for double precision (above about 1.8e308)";

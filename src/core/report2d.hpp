@@ -40,6 +40,8 @@ Result<nlohmann::json> decomposition_report(const Mat3& m);
 Result<Mat3> solve_pairs(const std::vector<PointPair>& pairs, double tol = kTol);
 nlohmann::json solve_report(const std::vector<PointPair>& pairs, const Mat3& solved);
 nlohmann::json error_json(const Error& e);
+// error_json plus the input field at fault ("field") and, when index >= 0, which of its entries ("index")
+nlohmann::json field_error_json(Errc code, const std::string& field, const std::string& message, int index = -1);
 
 // det for people: the number, or words when it is beyond double precision ("too large for double precision
 // (above 1.8e308)"), or when it underflows to 0 for an invertible matrix.

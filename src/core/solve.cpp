@@ -102,13 +102,6 @@ Result<void> check_solution(const Mat3& hn, const Mat3& h, const Frame& fs, cons
                                                "): move the points towards the origin or scale them");
 }
 
-Mat3 without_negative_zero(Mat3 h) {
-    for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 3; ++j)
-            if (at(h, k, j) == 0) set(h, k, j, 0.0);
-    return h;
-}
-
 // The 3x3 whose columns are the homogeneous points p1, p2, p3 scaled so that p4 = their sum
 // (maps e1, e2, e3, (1,1,1) to p1..p4). Precondition: no 3 collinear (normalized points).
 Mat3 frame4(const std::vector<Vec2>& p) {

@@ -9,6 +9,7 @@
 //   4. Composition, determinant, inverse
 //   5. Numerics: singular values, conditioning, what a singular matrix collapses onto
 #include "transform2d.hpp"
+#include "numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,11 +29,6 @@ double wrap_deg(double d) {
     if (std::fabs(d) < 1e-12) d = 0;
     return d;
 }
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-}  // namespace
 
 // ---- 1. Types and element access -----------------------------------------------------------------
 Mat3 from_rows(const std::array<double, 9>& r) {
@@ -158,12 +154,6 @@ double det(const Mat3& m) {
 
 namespace {
 
-Mat3 without_negative_zero(Mat3 r) {
-    for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 3; ++j)
-            if (at(r, k, j) == 0) set(r, k, j, 0.0);
-    return r;
-}
 
 // [A t; 0 w]^-1 = [A^-1, -A^-1 t / w; 0, 1/w] (or w times that when 1/w overflows), A^-1 from the 2x2 scaled
 // to its largest entry; the lecture's special cases exactly.
@@ -317,6 +307,13 @@ std::string collapse_text(const Mat3& m, double tol) {
     if (r >= 2) return "it collapses the whole plane onto a line";
     if (r == 1) return "it collapses the whole plane onto a single point";
     return "it is the zero matrix, which sends every point nowhere (w = 0)";
+}
+
+Mat3 without_negative_zero(Mat3 r) {
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j)
+            if (at(r, k, j) == 0) set(r, k, j, 0.0);
+    return r;
 }
 
 }  // namespace tl

@@ -13,6 +13,7 @@
 // GLM stores matrices column-major (m[col][row]); always use at()/set()/from_rows() so that
 // code reads like the lecture: at(M, 0, 2) is the x translation.
 #pragma once
+#include <cmath>
 #include <array>
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ inline void set(Mat3& m, int row, int col, double v) { m[col][row] = v; }
 Mat3 from_rows(const std::array<double, 9>& rows);                          // a b c / d e f / g h i
 std::array<double, 9> to_rows(const Mat3& m);                               // inverse of from_rows
 bool all_finite(const Mat3& m);
+inline bool finite3(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // An angle with its unit said out loud at the call site: Angle::deg(45), Angle::rad(pi / 4).
 struct Angle {
@@ -119,6 +121,7 @@ Conditioning conditioning(const Mat3& m, double tol = kTol);   // precondition: 
 // by one-sided Jacobi on M / max|m_ij| (no overflow, small ones accurate to about 1e-16 of the largest).
 std::array<double, 3> relative_singular_values(const Mat3& m);
 double max_abs(const Mat3& m);                         // largest |entry|
+Mat3 without_negative_zero(Mat3 m);                    // every -0 entry as +0 (for printing and JSON)
 // What a singular matrix does to the plane: "it collapses the whole plane onto a line", "... onto a single
 // point", or "it is the zero matrix, ...".
 std::string collapse_text(const Mat3& m, double tol = kTol);

@@ -8,6 +8,7 @@
 //   4. Determinant and inverse (exact rigid / translation / scale cases, scaled elimination otherwise)
 //   5. Numerics: one-sided Jacobi singular values, conditioning, what a singular matrix collapses onto
 #include "transform3d.hpp"
+#include "numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +20,6 @@
 namespace tl {
 
 namespace {
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 }  // namespace
 
 // ---- 1. Types and element access -----------------------------------------------------------------

@@ -20,9 +20,6 @@ namespace {
 // answer worked from the printed digits.
 std::string fmt(double v) { return display_decimals(v); }
 
-// A text quoted in a message (display.hpp).
-std::string quoted(const std::string& text) { return display_quoted(text); }
-
 // {{linear: A, B, C}}: A·x + B·y + C as a person writes it — a zero term left out, a coefficient 1 or −1
 // not printed ("x", "−y"), a negative term joined with " − " (U+2212), the constant last, "0" when all
 // three are zero: "2x + y + 1", "x − y − 3". The numbers are display_decimals() (display.hpp).
@@ -69,7 +66,6 @@ Result<double> eval_over(const std::string& text, const Params& values) {
 }
 
 namespace {
-
 
 std::uint64_t hash_string(const std::string& s) {
     std::uint64_t h = 1469598103934665603ull;  // FNV-1a
@@ -139,7 +135,7 @@ std::string check_spec(const ParamSpec& s, const Params& earlier) {
         if (s.is_range || !s.choices.empty())
             return "parameter '" + s.name + "': a derived parameter (\"expr\") cannot also have a range or choices";
         auto n = eval_over(s.expr, earlier);
-        if (!n) return "parameter '" + s.name + "': cannot evaluate " + quoted(s.expr) + ": " + n.error();
+        if (!n) return "parameter '" + s.name + "': cannot evaluate " + display_quoted(s.expr) + ": " + n.error();
         return "";
     }
     if (s.is_range) {
@@ -163,8 +159,8 @@ Result<bool> eval_constraint(const std::string& text, const Params& params) {
         if (pos == std::string::npos) continue;
         std::string l = text.substr(0, pos), r = text.substr(pos + std::string(op).size());
         auto lv = eval_over(l, params), rv = eval_over(r, params);
-        if (!lv) return Result<bool>::fail("constraint " + quoted(text) + ": left side: " + lv.error());
-        if (!rv) return Result<bool>::fail("constraint " + quoted(text) + ": right side: " + rv.error());
+        if (!lv) return Result<bool>::fail("constraint " + display_quoted(text) + ": left side: " + lv.error());
+        if (!rv) return Result<bool>::fail("constraint " + display_quoted(text) + ": right side: " + rv.error());
         double a = *lv, b = *rv, eps = 1e-9 * (1 + std::fabs(a) + std::fabs(b));
         std::string o = op;
         if (o == "==") return std::fabs(a - b) <= eps;
@@ -174,7 +170,7 @@ Result<bool> eval_constraint(const std::string& text, const Params& params) {
         if (o == "<") return a < b - eps;
         return a > b + eps;
     }
-    return Result<bool>::fail("constraint " + quoted(text) + " needs one of == != < <= > >=");
+    return Result<bool>::fail("constraint " + display_quoted(text) + " needs one of == != < <= > >=");
 }
 
 Result<Params> generate_params(const std::vector<ParamSpec>& specs, const std::vector<Constraint>& constraints,
@@ -262,7 +258,7 @@ Result<std::string> substitute_text(const std::string& text, const Params& param
         while (!inner.empty() && inner.back() == ' ') inner.pop_back();
         if (!inner.empty() && inner[0] == '=') {
             auto v = eval_over(inner.substr(1), params);
-            if (!v) return Result<std::string>::fail("{{" + (inner.size() <= kQuotedBytes ? inner : quoted(inner)) + "}}: " + v.error());
+            if (!v) return Result<std::string>::fail("{{" + (inner.size() <= kQuotedBytes ? inner : display_quoted(inner)) + "}}: " + v.error());
             out += fmt(*v);
         } else if (inner.rfind("linear:", 0) == 0) {
             auto t = linear_form(inner.substr(7), params);

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "camera3d.hpp"
+#include "numbers.hpp"
 
 namespace t_camera3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
@@ -14,7 +15,7 @@ namespace {
 using tl::Mat4;
 using tl::Vec3d;
 using tl::Vec4d;
-constexpr double kPi = 3.14159265358979323846;
+using tl::kPi;
 
 void expect_mat_near(const Mat4& a, const Mat4& b, double tol = 1e-12) {
     for (int c = 0; c < 4; ++c)

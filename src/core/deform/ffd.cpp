@@ -127,12 +127,6 @@ json lines_json(const std::vector<Polyline>& ls) {
     }
     return a;
 }
-json field_error(Errc code, const char* field, const std::string& message, int index = -1) {
-    json j = error_json(Error{code, message, -1});
-    j["field"] = field;
-    if (index >= 0) j["index"] = index;
-    return j;
-}
 template <class F>
 std::vector<Polyline> mapped(const std::vector<Polyline>& ls, F f) {
     std::vector<Polyline> out;
@@ -161,14 +155,14 @@ json rows(const Mat3& m, int nrows) {
 }  // namespace
 
 json ffd_figure(const json& in) {
-    if (!in.is_object()) return field_error(Errc::Invalid, "input", "the inputs must be a JSON object");
+    if (!in.is_object()) return field_error_json(Errc::Invalid, "input", "the inputs must be a JSON object");
     int n[2] = {3, 3};
     const char* keys[2] = {"nu", "nv"};
     for (int k = 0; k < 2; ++k) {
         if (!in.contains(keys[k])) continue;
         const json& v = in[keys[k]];
         if (!v.is_number_integer() || v.get<long long>() < kMinControl || v.get<long long>() > kMaxControl)
-            return field_error(Errc::Range, keys[k], std::string("the lattice must have ") + std::to_string(kMinControl) + " to " +
+            return field_error_json(Errc::Range, keys[k], std::string("the lattice must have ") + std::to_string(kMinControl) + " to " +
                                                          std::to_string(kMaxControl) + " control points along " + (k ? "y" : "x"));
         n[k] = static_cast<int>(v.get<long long>());
     }
@@ -177,14 +171,14 @@ json ffd_figure(const json& in) {
     if (in.contains("control")) {
         const json& c = in["control"];
         if (!c.is_array() || c.size() != l.points.size())
-            return field_error(Errc::Invalid, "control", "the lattice needs " + std::to_string(l.points.size()) + " control points");
+            return field_error_json(Errc::Invalid, "control", "the lattice needs " + std::to_string(l.points.size()) + " control points");
         for (std::size_t k = 0; k < c.size(); ++k) {
             const json& p = c[k];
             const bool ok = p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number() &&
                             std::isfinite(p[0].get<double>()) && std::isfinite(p[1].get<double>()) &&
                             std::fabs(p[0].get<double>()) <= kMaxAbs && std::fabs(p[1].get<double>()) <= kMaxAbs;
             if (!ok)
-                return field_error(Errc::Range, "control",
+                return field_error_json(Errc::Range, "control",
                                    "control point " + std::to_string(k) + " must be two numbers between −" + display_number(kMaxAbs) +
                                        " and " + display_number(kMaxAbs), static_cast<int>(k));
             l.points[k] = Vec2(p[0].get<double>(), p[1].get<double>());

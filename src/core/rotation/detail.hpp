@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "../transform2d.hpp"
+#include "../numbers.hpp"
 
 namespace tl::rotation_detail {
 
-constexpr double kPi = 3.14159265358979323846;
 inline double rad_to_deg(double r) { return r * (180.0 / kPi); }
 
 // sin and cos of an angle in degrees: sin_deg/cos_deg (exact at multiples of 30 and 45, where they also

@@ -10,7 +10,6 @@ namespace tl {
 
 namespace {
 
-using rotation_detail::kPi;
 
 // Below this arc (radians, on the unit sphere of quaternions) slerp's sin(omega) is too small to divide
 // by and the normalized lerp is used: it differs from slerp by O(omega^3), under 1e-18 here.
@@ -18,7 +17,7 @@ constexpr double kSlerpMinArc = 1e-6;
 // |q| within this of 1 counts as unit for normalize()'s `was_unit`.
 constexpr double kUnitTol = 1e-9;
 
-double max_abs(const Quat& q) {
+double quat_max_abs(const Quat& q) {
     return std::max(std::max(std::fabs(q.w), std::fabs(q.x)), std::max(std::fabs(q.y), std::fabs(q.z)));
 }
 bool finite(const Quat& q) {
@@ -64,7 +63,7 @@ Quat slerp_arc(const Quat& a, const Quat& b, double t) {
 Quat from_xyzw(const std::array<double, 4>& xyzw) { return Quat{xyzw[3], xyzw[0], xyzw[1], xyzw[2]}; }
 
 double norm(const Quat& q) {
-    const double m = max_abs(q);
+    const double m = quat_max_abs(q);
     if (!(m > 0) || !std::isfinite(m)) return m;   // 0, inf or NaN as they are
     const Quat u = scaled(q, 1.0 / m);
     return m * std::sqrt(u.w * u.w + u.x * u.x + u.y * u.y + u.z * u.z);
@@ -143,7 +142,7 @@ Quat conjugate(const Quat& q) { return no_neg_zero(Quat{q.w, -q.x, -q.y, -q.z});
 
 Result<Quat> inverse(const Quat& q) {
     if (!finite(q)) return Result<Quat>::fail("the quaternion has a component that is not a finite number");
-    const double m = max_abs(q);
+    const double m = quat_max_abs(q);
     if (!(m > 0)) return Result<Quat>::fail("the quaternion (0, 0, 0, 0) has no inverse");
     // q* / |q|^2 = (p* / |p|^2) / m with p = q / m: no overflow or underflow of the squares
     const Quat p = scaled(q, 1.0 / m);
@@ -163,7 +162,7 @@ Vec3 rotate(const Quat& q, Vec3 v) {
 }
 
 bool same_rotation(const Quat& a, const Quat& b, double tol) {
-    const double d1 = max_abs(minus(a, b)), d2 = max_abs(plus(a, b));
+    const double d1 = quat_max_abs(minus(a, b)), d2 = quat_max_abs(plus(a, b));
     return d1 <= tol || d2 <= tol;
 }
 

@@ -28,17 +28,11 @@ using nlohmann::json;
 // ---- 1. JSON helpers ------------------------------------------------------------------------------------
 namespace {
 
-json v3(Vec3 v) { return json::array({no_negative_zero(v.x), no_negative_zero(v.y), no_negative_zero(v.z)}); }
 json flat_rows(const Mat4& m) {
     json r = json::array();
     for (int i = 0; i < 4; ++i)
         for (int k = 0; k < 4; ++k) r.push_back(no_negative_zero(at(m, i, k)));
     return r;
-}
-json field_error(Errc code, const std::string& field, const std::string& message) {
-    json j = error_json(Error{code, message, -1});
-    j["field"] = field;
-    return j;
 }
 template <class T>
 Result<T> fail_field(std::string* field, const std::string& name, Errc code, const std::string& message) {
@@ -300,8 +294,8 @@ std::array<Vec3, 8> volume_corners(const CameraFigure& c, const Mat4& view) {
 json camera_figure(const CameraFigure& c) {
     std::string field;
     const auto m = camera_matrices(c, &field);
-    if (!m) return field_error(m.code(), field, m.error());
-    if (!std::isfinite(c.t) || c.t < 0 || c.t > 1) return field_error(Errc::Range, "t", "t (the morph) must be between 0 and 1");
+    if (!m) return field_error_json(m.code(), field, m.error());
+    if (!std::isfinite(c.t) || c.t < 0 || c.t > 1) return field_error_json(Errc::Range, "t", "t (the morph) must be between 0 and 1");
     const Mat4 pv = m->projection * m->view;
     json j;
     j["kind"] = camera_kind_name(c.kind);
@@ -310,8 +304,8 @@ json camera_figure(const CameraFigure& c) {
     j["product"] = matrix_rows_json(pv);
     const Vec3 u(at(m->view, 0, 0), at(m->view, 0, 1), at(m->view, 0, 2)), v(at(m->view, 1, 0), at(m->view, 1, 1), at(m->view, 1, 2)),
         w(at(m->view, 2, 0), at(m->view, 2, 1), at(m->view, 2, 2));
-    j["camera"] = {{"eye", v3(c.eye)}, {"target", v3(c.target)}, {"up", v3(c.up)},  {"right", v3(u)},
-                   {"true_up", v3(v)}, {"back", v3(w)},           {"forward", v3(-w)}};
+    j["camera"] = {{"eye", vec_json(c.eye)}, {"target", vec_json(c.target)}, {"up", vec_json(c.up)},  {"right", vec_json(u)},
+                   {"true_up", vec_json(v)}, {"back", vec_json(w)},           {"forward", vec_json(-w)}};
     // The near rectangle, and the rectangle at the target's distance (what an orthographic view would take).
     double l = c.left, r = c.right, b = c.bottom, t = c.top;
     if (c.kind == CameraKind::Perspective) {
@@ -328,7 +322,7 @@ json camera_figure(const CameraFigure& c) {
     j["aspect"] = std::fabs((r - l) / (t - b));
     const auto corners = volume_corners(c, m->view);
     json cj = json::array(), ej = json::array();
-    for (const Vec3& p : corners) cj.push_back(v3(p));
+    for (const Vec3& p : corners) cj.push_back(vec_json(p));
     for (int i = 0; i < 8; ++i)
         for (int bit = 1; bit < 8; bit <<= 1)
             if (!(i & bit)) ej.push_back({i, i | bit});
@@ -336,7 +330,7 @@ json camera_figure(const CameraFigure& c) {
     j["edges"] = ej;
     json objs = json::array();
     for (const Object& o : objects())
-        objs.push_back({{"name", o.name}, {"mesh", o.mesh}, {"colour", o.colour}, {"model", flat_rows(model_of(o))}, {"centre", v3(o.aim)}});
+        objs.push_back({{"name", o.name}, {"mesh", o.mesh}, {"colour", o.colour}, {"model", flat_rows(model_of(o))}, {"centre", vec_json(o.aim)}});
     j["objects"] = objs;
     json grid = json::array();
     for (const auto& [a, bb] : grid_wires().straight)
@@ -362,7 +356,7 @@ json camera_figure(const CameraFigure& c) {
     group("view volume", "#6b4fa0", vol, true);
     j["morph"] = morph;
     const Vec3 centre = (mo.lo + mo.hi) / 2.0;
-    j["morph_bounds"] = {{"centre", v3(centre)}, {"radius", no_negative_zero(glm::length(mo.hi - mo.lo) / 2)}};
+    j["morph_bounds"] = {{"centre", vec_json(centre)}, {"radius", no_negative_zero(glm::length(mo.hi - mo.lo) / 2)}};
 
     // The depth panel: the box's and the sphere's eye distances, kept inside [near, far].
     if (c.near > 0) {
@@ -378,7 +372,7 @@ json camera_figure(const CameraFigure& c) {
 json camera_figure(const json& request) {
     std::string field;
     const auto c = parse_camera_figure(request, &field);
-    if (!c) return field_error(c.code(), field, c.error());
+    if (!c) return field_error_json(c.code(), field, c.error());
     return camera_figure(*c);
 }
 
@@ -386,27 +380,27 @@ json camera_figure(const json& request) {
 json camera_pick(const CameraFigure& c, double px, double py, double width, double height) {
     std::string field;
     const auto m = camera_matrices(c, &field);
-    if (!m) return field_error(m.code(), field, m.error());
+    if (!m) return field_error_json(m.code(), field, m.error());
     int arg = -1;
     const auto vp = make_viewport(0, 0, width, height, &arg);
-    if (!vp) return field_error(vp.code(), arg == 3 ? "height" : "width", vp.error());
-    if (!std::isfinite(px) || px < 0 || px > width) return field_error(Errc::Range, "px", "the pixel's x must lie in the picture (0 to its width)");
-    if (!std::isfinite(py) || py < 0 || py > height) return field_error(Errc::Range, "py", "the pixel's y must lie in the picture (0 to its height)");
+    if (!vp) return field_error_json(vp.code(), arg == 3 ? "height" : "width", vp.error());
+    if (!std::isfinite(px) || px < 0 || px > width) return field_error_json(Errc::Range, "px", "the pixel's x must lie in the picture (0 to its width)");
+    if (!std::isfinite(py) || py < 0 || py > height) return field_error_json(Errc::Range, "py", "the pixel's y must lie in the picture (0 to its height)");
     const double wy = canvas_y(py, height);   // window y, up
     const auto near_p = unproject(Vec3(px, wy, 0), m->projection, m->view, *vp);
     const auto far_p = unproject(Vec3(px, wy, 1), m->projection, m->view, *vp);
     const auto ray = pixel_ray(px, wy, m->projection, m->view, *vp);
-    if (!near_p || !far_p || !ray) return field_error(Errc::Degenerate, "px", "this pixel has no ray (the projection is singular)");
+    if (!near_p || !far_p || !ray) return field_error_json(Errc::Degenerate, "px", "this pixel has no ray (the projection is singular)");
     const PickScene ps = pick_scene();
     const auto hit = pick(*ray, ps.scene);
-    if (!hit) return field_error(hit.code(), "px", hit.error());
+    if (!hit) return field_error_json(hit.code(), "px", hit.error());
     json j;
     j["pixel"] = {no_negative_zero(px), no_negative_zero(py)};
     j["size"] = {width, height};
     const Vec3 ndc = window_to_ndc(Vec3(px, wy, 0), *vp);
     j["ndc"] = {no_negative_zero(ndc.x), no_negative_zero(ndc.y)};
-    j["near_point"] = v3(*near_p);
-    j["far_point"] = v3(*far_p);
+    j["near_point"] = vec_json(*near_p);
+    j["far_point"] = vec_json(*far_p);
     j["ray"] = ray_json(*ray);
     if (!hit->has_value()) {
         j["hit"] = nullptr;
@@ -414,7 +408,7 @@ json camera_pick(const CameraFigure& c, double px, double py, double width, doub
         const Hit& h = **hit;
         const int obj = h.shape == Shape::Sphere ? ps.sphere_obj[h.index] : h.shape == Shape::Box ? ps.box_obj[h.index] : ps.tri_obj[h.index];
         j["hit"] = {{"name", objects()[obj].name}, {"object", obj}, {"shape", shape_name(h.shape)},
-                    {"t", no_negative_zero(h.t)}, {"point", v3(h.point)}};
+                    {"t", no_negative_zero(h.t)}, {"point", vec_json(h.point)}};
     }
     return j;
 }
@@ -422,7 +416,7 @@ json camera_pick(const CameraFigure& c, double px, double py, double width, doub
 json camera_pick(const json& request, double px, double py, double width, double height) {
     std::string field;
     const auto c = parse_camera_figure(request, &field);
-    if (!c) return field_error(c.code(), field, c.error());
+    if (!c) return field_error_json(c.code(), field, c.error());
     return camera_pick(*c, px, py, width, height);
 }
 

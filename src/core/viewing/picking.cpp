@@ -8,10 +8,6 @@
 #include "../display.hpp"
 
 namespace tl::viewing {
-namespace {
-bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-}  // namespace
-
 Result<Vec3> unproject_ndc(Vec3 ndc, const Mat4& projection, const Mat4& view) {
     if (!finite3(ndc)) return Result<Vec3>::fail(Errc::Invalid, "unproject: the point must have finite coordinates");
     if (!all_finite(projection) || !all_finite(view))

@@ -29,19 +29,6 @@ const std::array<Vec3, kPipelineVertices>& pipeline_object() {
 }
 
 namespace {
-json vec(const double* v, int n) {
-    json a = json::array();
-    for (int k = 0; k < n; ++k) a.push_back(no_negative_zero(v[k]));
-    return a;
-}
-json v3(Vec3 v) { const double a[3] = {v.x, v.y, v.z}; return vec(a, 3); }
-json v4(Vec4 v) { const double a[4] = {v.x, v.y, v.z, v.w}; return vec(a, 4); }
-json field_error(Errc code, const char* field, const std::string& message, int index = -1) {
-    json j = error_json(Error{code, message, -1});
-    j["field"] = field;
-    if (index >= 0) j["index"] = index;
-    return j;
-}
 json object_edges() {
     json e = json::array();
     for (int i = 0; i < 10; ++i) {
@@ -65,16 +52,16 @@ const char* const kVecNames[3] = {"eye", "target", "up"};
 
 // ---- 2. Reading the inputs ----------------------------------------------------------------------------------
 bool pipeline_input_from_json(const json& j, PipelineInput& out, json& error) {
-    if (!j.is_object()) { error = field_error(Errc::Invalid, "input", "the inputs must be a JSON object"); return false; }
+    if (!j.is_object()) { error = field_error_json(Errc::Invalid, "input", "the inputs must be a JSON object"); return false; }
     auto number = [&](const char* key, double& v) {
         if (!j.contains(key)) return true;
-        if (!j[key].is_number()) { error = field_error(Errc::Invalid, key, std::string(key) + " must be a number"); return false; }
+        if (!j[key].is_number()) { error = field_error_json(Errc::Invalid, key, std::string(key) + " must be a number"); return false; }
         v = j[key].get<double>();
         return true;
     };
     auto integer = [&](const char* key, int& v) {
         if (!j.contains(key)) return true;
-        if (!j[key].is_number_integer()) { error = field_error(Errc::Invalid, key, std::string(key) + " must be a whole number"); return false; }
+        if (!j[key].is_number_integer()) { error = field_error_json(Errc::Invalid, key, std::string(key) + " must be a whole number"); return false; }
         const auto x = j[key].get<long long>();
         v = x < -1000000 ? -1000000 : x > 1000000 ? 1000000 : static_cast<int>(x);
         return true;
@@ -83,12 +70,12 @@ bool pipeline_input_from_json(const json& j, PipelineInput& out, json& error) {
         if (!j.contains(key)) return true;
         const json& a = j[key];
         if (!a.is_array() || a.size() != n) {
-            error = field_error(Errc::Invalid, key, std::string(key) + " must be " + std::to_string(n) + " numbers");
+            error = field_error_json(Errc::Invalid, key, std::string(key) + " must be " + std::to_string(n) + " numbers");
             return false;
         }
         for (std::size_t k = 0; k < n; ++k) {
             if (!a[k].is_number()) {
-                error = field_error(Errc::Invalid, key, std::string(key) + " must be " + std::to_string(n) + " numbers", int(k));
+                error = field_error_json(Errc::Invalid, key, std::string(key) + " must be " + std::to_string(n) + " numbers", int(k));
                 return false;
             }
             v[k] = a[k].get<double>();
@@ -113,42 +100,42 @@ struct Checked { Mat4 model, view, projection; Viewport viewport; };
 std::optional<json> check(const PipelineInput& in, Checked& c) {
     const std::string lim = display_number(kPipelineMaxAbs);
     if (in.stage < 0 || in.stage >= kPipelineStages)
-        return field_error(Errc::Range, "stage", "the stage must be 0 (object) to 5 (window)");
+        return field_error_json(Errc::Range, "stage", "the stage must be 0 (object) to 5 (window)");
     if (in.vertex < 0 || in.vertex >= kPipelineVertices)
-        return field_error(Errc::Range, "vertex", "the vertex must be one of the F's 20 (0 to 19)");
+        return field_error_json(Errc::Range, "vertex", "the vertex must be one of the F's 20 (0 to 19)");
     for (int k = 0; k < 16; ++k)
         if (!std::isfinite(in.model[k]) || std::fabs(in.model[k]) > kPipelineMaxAbs)
-            return field_error(Errc::Range, "m",
+            return field_error_json(Errc::Range, "m",
                                "M's entry in row " + std::to_string(k / 4 + 1) + ", column " + std::to_string(k % 4 + 1) +
                                    " must be a number between −" + lim + " and " + lim, k);
     if (in.model[12] != 0 || in.model[13] != 0 || in.model[14] != 0 || in.model[15] != 1)
-        return field_error(Errc::Invalid, "m", "M's last row must be 0 0 0 1 (an affine model matrix)", 12);
+        return field_error_json(Errc::Invalid, "m", "M's last row must be 0 0 0 1 (an affine model matrix)", 12);
     c.model = from_rows4(in.model);
     const Vec3 vs[3] = {in.eye, in.target, in.up};
     for (int v = 0; v < 3; ++v)
         for (int k = 0; k < 3; ++k)
             if (!std::isfinite(vs[v][k]) || std::fabs(vs[v][k]) > kPipelineMaxAbs)
-                return field_error(Errc::Range, kVecNames[v],
+                return field_error_json(Errc::Range, kVecNames[v],
                                    std::string("the ") + kVecNames[v] + "'s coordinates must be numbers between −" + lim +
                                        " and " + lim, k);
     int arg = -1;
     const auto view = look_at(in.eye, in.target, in.up, &arg);
-    if (!view) return field_error(view.code(), kVecNames[arg >= 0 ? std::min(arg / 3, 2) : 0], view.error());
+    if (!view) return field_error_json(view.code(), kVecNames[arg >= 0 ? std::min(arg / 3, 2) : 0], view.error());
     c.view = *view;
     if (!std::isfinite(in.near) || in.near <= 0)
-        return field_error(Errc::Range, "near", "near must be a distance above 0 (in front of the eye)");
+        return field_error_json(Errc::Range, "near", "near must be a distance above 0 (in front of the eye)");
     if (!std::isfinite(in.far) || in.far <= in.near || in.far > kPipelineMaxAbs)
-        return field_error(Errc::Range, "far", "far must be above near (" + display_number(in.near) + ") and at most " + lim);
+        return field_error_json(Errc::Range, "far", "far must be above near (" + display_number(in.near) + ") and at most " + lim);
     for (const auto& [name, v] : {std::pair<const char*, double>{"width", in.width}, {"height", in.height}})
         if (!std::isfinite(v) || v != std::floor(v) || v < kPipelineMinViewport || v > kPipelineMaxViewport)
-            return field_error(Errc::Range, name,
+            return field_error_json(Errc::Range, name,
                                std::string("the viewport ") + name + " must be a whole number of pixels from " +
                                    display_number(kPipelineMinViewport) + " to " + display_number(kPipelineMaxViewport));
     arg = -1;
     const auto proj = perspective(in.fovy, in.width / in.height, in.near, in.far, &arg);
     if (!proj) {
         const char* f = arg == 0 ? "fovy" : arg == 2 ? "near" : arg == 3 ? "far" : "width";
-        return field_error(proj.code(), f, proj.error());
+        return field_error_json(proj.code(), f, proj.error());
     }
     c.projection = *proj;
     c.viewport = *make_viewport(0, 0, in.width, in.height);
@@ -170,16 +157,16 @@ json pipeline_figure(const PipelineInput& in) {
     bool all_front = true, all_inside = true;
     for (const Vec3& p : obj) {
         const auto t = trace_point(pl, Vec4(p, 1.0));
-        if (!t) return field_error(t.code(), "m", t.error());
-        pts[0].push_back(v3(Vec3(t->object)));
-        pts[1].push_back(v3(Vec3(t->world)));
-        pts[2].push_back(v3(Vec3(t->eye)));
-        pts[3].push_back(v4(t->clip));
+        if (!t) return field_error_json(t.code(), "m", t.error());
+        pts[0].push_back(vec_json(Vec3(t->object)));
+        pts[1].push_back(vec_json(Vec3(t->world)));
+        pts[2].push_back(vec_json(Vec3(t->eye)));
+        pts[3].push_back(vec_json(t->clip));
         const bool front = t->divide.side == Side::Front && !t->divide.vanishes;
         all_front = all_front && front;
         all_inside = all_inside && t->divide.inside;
-        pts[4].push_back(front ? v3(t->divide.ndc) : json(nullptr));
-        pts[5].push_back(front && t->has_window ? v3(t->window) : json(nullptr));
+        pts[4].push_back(front ? vec_json(t->divide.ndc) : json(nullptr));
+        pts[5].push_back(front && t->has_window ? vec_json(t->window) : json(nullptr));
     }
 
     // The view volume: the frustum's corners in eye space (near rectangle at z = -n, far at z = -f).
@@ -190,11 +177,11 @@ json pipeline_figure(const PipelineInput& in) {
     for (int i = 0; i < 8; ++i) {
         const double s = (i & 4) ? k : 1.0;
         const Vec4 e((i & 1 ? nr.right : nr.left) * s, (i & 2 ? nr.top : nr.bottom) * s, (i & 4) ? -in.far : -in.near, 1.0);
-        vol_eye.push_back(v3(Vec3(e)));
-        vol_world.push_back(v3(Vec3(Vinv * e)));
-        vol_clip.push_back(v4(c.projection * e));
-        cube.push_back(v3(Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1)));
-        box.push_back(v3(Vec3(i & 1 ? w : 0, i & 2 ? h : 0, i & 4 ? 1 : 0)));
+        vol_eye.push_back(vec_json(Vec3(e)));
+        vol_world.push_back(vec_json(Vec3(Vinv * e)));
+        vol_clip.push_back(vec_json(c.projection * e));
+        cube.push_back(vec_json(Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1)));
+        box.push_back(vec_json(Vec3(i & 1 ? w : 0, i & 2 ? h : 0, i & 4 ? 1 : 0)));
     }
     const json edges = box_edges();
     const json volumes[kPipelineStages] = {json(nullptr),
@@ -216,7 +203,7 @@ json pipeline_figure(const PipelineInput& in) {
     j["vertex"] = in.vertex;
     j["aspect"] = in.width / in.height;
     json op = json::array();
-    for (const Vec3& p : obj) op.push_back(v3(p));
+    for (const Vec3& p : obj) op.push_back(vec_json(p));
     j["object"] = {{"points", op}, {"edges", object_edges()}};
     j["spaces"] = spaces;
     j["viewport_matrix"] = matrix_rows_json(W);

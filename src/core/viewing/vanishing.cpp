@@ -6,7 +6,6 @@
 
 namespace tl::viewing {
 namespace {
-bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 Vec2 unit2(Vec2 v) {
     const double l = glm::length(v);
     return l > 0 ? v / l + 0.0 : Vec2(0.0);

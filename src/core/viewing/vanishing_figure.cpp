@@ -1,6 +1,7 @@
 // vanishing_figure.cpp — the numbers of #fig=vanishing; see vanishing_figure.hpp.
 // Sections: 1. the scene and the presets, 2. the camera, 3. clipping and projecting segments, 4. the JSON.
 #include "vanishing_figure.hpp"
+#include "../numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +16,8 @@ namespace tl::viewing {
 using nlohmann::json;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double rad(double deg) { return deg * kPi / 180.0; }
 double nz(double v) { return no_negative_zero(v); }
-json v2(Vec2 v) { return json::array({nz(v.x), nz(v.y)}); }
-json v3(Vec3 v) { return json::array({nz(v.x), nz(v.y), nz(v.z)}); }
-json field_error(Errc code, const char* field, const std::string& message) {
-    json j = error_json(Error{code, message, -1});
-    j["field"] = field;
-    return j;
-}
 }  // namespace
 
 // ---- 1. The scene and the presets ----------------------------------------------------------------------
@@ -118,17 +111,17 @@ bool in_frame(Vec2 p) { return std::fabs(p.x) <= kVanishingAspect + 1e-12 && std
 // ---- 4. The JSON -----------------------------------------------------------------------------------------
 json vanishing_figure(double yaw, double pitch) {
     if (!std::isfinite(yaw) || std::fabs(yaw) > kVanishingMaxYaw)
-        return field_error(Errc::Range, "yaw", "the yaw must be an angle from −180° to 180°");
+        return field_error_json(Errc::Range, "yaw", "the yaw must be an angle from −180° to 180°");
     if (!std::isfinite(pitch) || std::fabs(pitch) > kVanishingMaxPitch)
-        return field_error(Errc::Range, "pitch", "the pitch must be an angle from −60° to 60°");
+        return field_error_json(Errc::Range, "pitch", "the pitch must be an angle from −60° to 60°");
     const Mat4 V = vanishing_view(yaw, pitch), P = vanishing_projection(), PV = P * V;
     const double yr = rad(yaw), pr = rad(pitch);
     json j;
     j["camera"] = {{"yaw", nz(yaw)},
                    {"pitch", nz(pitch)},
-                   {"eye", v3(kVanishingEye)},
-                   {"dir", v3(Vec3(std::sin(yr) * std::cos(pr), std::sin(pr), -std::cos(yr) * std::cos(pr)))},
-                   {"up", v3(Vec3(0, 1, 0))},
+                   {"eye", vec_json(kVanishingEye)},
+                   {"dir", vec_json(Vec3(std::sin(yr) * std::cos(pr), std::sin(pr), -std::cos(yr) * std::cos(pr)))},
+                   {"up", vec_json(Vec3(0, 1, 0))},
                    {"fovy", kVanishingFovy},
                    {"aspect", kVanishingAspect},
                    {"near", kVanishingNear},
@@ -139,7 +132,7 @@ json vanishing_figure(double yaw, double pitch) {
         const double L = kVanishingFrustumDraw, t = std::tan(rad(kVanishingFovy / 2));
         json corners = json::array();
         for (const auto& [sx, sy] : {std::pair{-1, -1}, std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, 1}})
-            corners.push_back(v3(kVanishingEye + L * (-w + t * (sx * kVanishingAspect * u + sy * 1.0 * v))));
+            corners.push_back(vec_json(kVanishingEye + L * (-w + t * (sx * kVanishingAspect * u + sy * 1.0 * v))));
         j["camera"]["frustum"] = corners;
     }
     j["view"] = matrix_rows_json(V);
@@ -151,21 +144,21 @@ json vanishing_figure(double yaw, double pitch) {
         json fj;
         fj["key"] = f.key;
         fj["name"] = f.name;
-        fj["d"] = v3(f.d);
+        fj["d"] = vec_json(f.d);
         const VanishingPoint vp = *vanishing_point(f.d, PV);   // a perspective PV sends no direction to (0, 0, *, 0)
         json vj = vanishing_json(vp);
         std::optional<Vec2> vpic;
         if (vp.at_infinity) {
             const Vec2 dir = picture(vp.ndc_direction);
             vj["picture"] = nullptr;
-            vj["picture_direction"] = v2(dir / glm::length(dir));
+            vj["picture_direction"] = vec_json(dir / glm::length(dir));
             vj["in_frame"] = false;
             infinite.push_back(f.key);
             notes.push_back(f.lines + " are parallel to the image plane (w = 0 for d): they stay parallel in "
                             "the picture, their vanishing point is at infinity");
         } else {
             vpic = picture(vp.ndc);
-            vj["picture"] = v2(*vpic);
+            vj["picture"] = vec_json(*vpic);
             vj["picture_direction"] = nullptr;
             vj["in_frame"] = in_frame(*vpic);
             finite.push_back(f.key);

@@ -7,7 +7,8 @@
 // at z_ndc = -1, far at +1); window coordinates as glViewport + glDepthRange(0, 1): x to the right and
 // y UP from the viewport's lower-left corner (canvas_y() flips to a canvas' y down), depth in [0, 1].
 // Angles in degrees. Every function here is pure; bad input is an error Result naming the parameter,
-// never NaN or Inf. The renderers' orbit camera (camera3d.hpp) takes its matrices from here too.
+// never NaN or Inf. The renderers' orbit camera (camera3d.hpp) has message-free copies of look_at and
+// perspective of its own (the 2D module, which holds the 3D IFS view, stays inside its size budget).
 #pragma once
 #include <optional>
 #include <string>

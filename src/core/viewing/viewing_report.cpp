@@ -13,14 +13,15 @@ json arr(const double* v, int n) {
     for (int k = 0; k < n; ++k) a.push_back(no_negative_zero(v[k]));
     return a;
 }
-json v2(Vec2 v) { const double a[2] = {v.x, v.y}; return arr(a, 2); }
-json v3(Vec3 v) { const double a[3] = {v.x, v.y, v.z}; return arr(a, 3); }
-json v4(Vec4 v) { const double a[4] = {v.x, v.y, v.z, v.w}; return arr(a, 4); }
 json line_json(const Line2& l) {
     return {{"a", no_negative_zero(l.a)}, {"b", no_negative_zero(l.b)}, {"c", no_negative_zero(l.c)},
-            {"point", v2(l.point)}, {"direction", v2(l.direction)}};
+            {"point", vec_json(l.point)}, {"direction", vec_json(l.direction)}};
 }
 }  // namespace
+
+json vec_json(Vec2 v) { const double a[2] = {v.x, v.y}; return arr(a, 2); }
+json vec_json(Vec3 v) { const double a[3] = {v.x, v.y, v.z}; return arr(a, 3); }
+json vec_json(Vec4 v) { const double a[4] = {v.x, v.y, v.z, v.w}; return arr(a, 4); }
 
 json matrix_rows_json(const Mat4& m) {
     json r = json::array();
@@ -34,7 +35,7 @@ json trace_json(const Trace& t) {
     json j;
     json stages = json::array();
     const std::pair<const char*, Vec4> st[4] = {{"object", t.object}, {"world", t.world}, {"eye", t.eye}, {"clip", t.clip}};
-    for (const auto& s : st) stages.push_back({{"name", s.first}, {"vector", v4(s.second)}});
+    for (const auto& s : st) stages.push_back({{"name", s.first}, {"vector", vec_json(s.second)}});
     j["stages"] = stages;
     const Divided& d = t.divide;
     const bool has_ndc = !d.vanishes && d.side != Side::EyePlane;
@@ -42,12 +43,12 @@ json trace_json(const Trace& t) {
     dv["w"] = no_negative_zero(d.clip.w);
     dv["side"] = side_name(d.side);
     dv["vanishes"] = d.vanishes;
-    dv["ndc"] = has_ndc ? v3(d.ndc) : json(nullptr);
-    dv["direction"] = !d.vanishes && d.side == Side::EyePlane ? v3(d.direction) : json(nullptr);
+    dv["ndc"] = has_ndc ? vec_json(d.ndc) : json(nullptr);
+    dv["direction"] = !d.vanishes && d.side == Side::EyePlane ? vec_json(d.direction) : json(nullptr);
     dv["inside"] = d.inside;
     j["divide"] = dv;
-    j["ndc"] = has_ndc ? v3(d.ndc) : json(nullptr);
-    j["window"] = t.has_window ? v3(t.window) : json(nullptr);
+    j["ndc"] = has_ndc ? vec_json(d.ndc) : json(nullptr);
+    j["window"] = t.has_window ? vec_json(t.window) : json(nullptr);
     j["notes"] = t.notes;
     return j;
 }
@@ -57,23 +58,23 @@ json viewport_json(const Viewport& vp) {
             {"y_axis", "up"}};
 }
 
-json ray_json(const Ray& r) { return {{"origin", v3(r.origin)}, {"direction", v3(r.direction)}}; }
+json ray_json(const Ray& r) { return {{"origin", vec_json(r.origin)}, {"direction", vec_json(r.direction)}}; }
 
 json hit_json(const std::optional<Hit>& h) {
     if (!h) return {{"hit", false}};
     return {{"hit", true}, {"shape", shape_name(h->shape)}, {"index", h->index}, {"t", no_negative_zero(h->t)},
-            {"point", v3(h->point)}};
+            {"point", vec_json(h->point)}};
 }
 
 json vanishing_json(const VanishingPoint& v) {
     json j;
     j["at_infinity"] = v.at_infinity;
     j["behind"] = v.behind;
-    j["homogeneous"] = v4(v.homogeneous);
-    j["ndc"] = v.at_infinity ? json(nullptr) : v2(v.ndc);
-    j["pixel"] = v.at_infinity ? json(nullptr) : v2(v.pixel);
-    j["ndc_direction"] = v.at_infinity ? v2(v.ndc_direction) : json(nullptr);
-    j["pixel_direction"] = v.at_infinity ? v2(v.pixel_direction) : json(nullptr);
+    j["homogeneous"] = vec_json(v.homogeneous);
+    j["ndc"] = v.at_infinity ? json(nullptr) : vec_json(v.ndc);
+    j["pixel"] = v.at_infinity ? json(nullptr) : vec_json(v.pixel);
+    j["ndc_direction"] = v.at_infinity ? vec_json(v.ndc_direction) : json(nullptr);
+    j["pixel_direction"] = v.at_infinity ? vec_json(v.pixel_direction) : json(nullptr);
     return j;
 }
 

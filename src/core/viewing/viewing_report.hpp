@@ -28,6 +28,9 @@
 namespace tl::viewing {
 
 nlohmann::json matrix_rows_json(const Mat4& m);   // the 4 rows of M, -0 as 0
+nlohmann::json vec_json(Vec2 v);                  // [x, y], -0 as 0
+nlohmann::json vec_json(Vec3 v);                  // [x, y, z], -0 as 0
+nlohmann::json vec_json(Vec4 v);                  // [x, y, z, w], -0 as 0
 nlohmann::json trace_json(const Trace& t);
 nlohmann::json viewport_json(const Viewport& vp);
 nlohmann::json ray_json(const Ray& r);

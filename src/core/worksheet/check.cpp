@@ -25,12 +25,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string rendered(const std::string& text, const Params& p) {
-    if (text.empty()) return "";
-    std::string s;
-    for (const auto& g : render_text(text, p)) s += g.value("text", "");
-    return s;
-}
 
 // ---- 1. The verdict's frame ----------------------------------------------------------------------
 // The offers follow from the status: a wrong answer is one more wrong attempt.
@@ -82,7 +76,7 @@ Verdict check_matrix_value(const Step& step, const Reference& ref, const Params&
         if (step.projective && std::fabs(m.scale - 1) > 1e-9)
             v.detail = "your matrix is a multiple of the answer, which is the same projective transform.";
         // "solve it another way": offer the other form
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p);
         // (a numbers-only step still shows, once solved, the expression its matrix is)
         if (step.accept.size() > 1 || !explanation.empty() || (form == "matrix" && ref.expr)) {
             json o;
@@ -153,7 +147,7 @@ Verdict check_point_value(const Step& step, const Reference& ref, const Params& 
     v.wrong_coords = std::vector<int>{};
     if (ok) {
         v.headline = "Correct";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }
@@ -219,7 +213,7 @@ Verdict check_choice(const Step& step, const Reference& ref, const Params& p, co
     v.wrong_options = std::vector<std::string>{};
     if (ok) {
         v.headline = "Correct";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }
@@ -231,7 +225,7 @@ Verdict check_choice(const Step& step, const Reference& ref, const Params& p, co
         if (!std::binary_search(ref.choice.begin(), ref.choice.end(), id)) {
             v.wrong_options->push_back(id);
             for (const auto& op : step.options)
-                if (op.id == id && !op.feedback.empty()) ds.push_back({"option:" + id, rendered(op.feedback, p), ""});
+                if (op.id == id && !op.feedback.empty()) ds.push_back({"option:" + id, rendered_text(op.feedback, p), ""});
         }
     put_diagnoses(v, ds);
     v.headline = "Not yet";

@@ -10,6 +10,7 @@
 //   6. Quaternions, Euler angles, axis-angle / rotation vectors, a rotation's angle
 //   7. check3d(): the path of one answer
 #include "worksheet/engine3d.hpp"
+#include "../numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,15 +30,8 @@ namespace tl::ws::d3 {
 using nlohmann::json;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
 
-std::string rendered(const std::string& text, const Params& p) {
-    if (text.empty()) return "";
-    std::string s;
-    for (const auto& g : render_text(text, p, nullptr, true)) s += g.value("text", "");
-    return s;
-}
 }  // namespace
 
 // ---- 1. Expressions of a 3D sheet --------------------------------------------------------------------
@@ -328,7 +322,7 @@ std::vector<Diagnosis> ordered(std::vector<Diagnosis> found, const Step& step, c
     for (const auto& mk : step.mistakes)
         for (auto& d : found)
             if (d.id == mk.id && !d.id.empty()) {
-                if (!mk.message.empty() && !mk.answer) { d.headline = rendered(mk.message, p); d.detail.clear(); }
+                if (!mk.message.empty() && !mk.answer) { d.headline = rendered_text(mk.message, p, true); d.detail.clear(); }
                 out.push_back(d);
                 d.id.clear();
             }
@@ -506,7 +500,7 @@ std::vector<Cand> matrix_candidates(const Ref3& ref, const Step& step, const Par
     for (const auto& mk : step.mistakes)
         if (mk.answer) {
             auto m = eval3(*mk.answer, p);
-            if (m) out.push_back({{mk.id, rendered(mk.message, p), ""}, *m});
+            if (m) out.push_back({{mk.id, rendered_text(mk.message, p, true), ""}, *m});
         }
     return out;
 }
@@ -523,7 +517,7 @@ Verdict check_matrix_value(const Step& step, const Ref3& ref, const Params& p, c
         v.headline = "Correct";
         if (step.projective && std::fabs(m.scale - 1) > 1e-9)
             v.detail = "your matrix is a multiple of the answer, which is the same projective transform.";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p, true);
         if (form == "matrix" && ref.expr) v.other_way = {{"form", "expression"}, {"text", print(*ref.expr)}, {"explanation", explanation}};
         else if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
@@ -605,7 +599,7 @@ Verdict check_point(const Step& step, const Ref3& ref, const Params& p, const js
         v.headline = "Correct";
         if (proj && std::fabs(m.scale - 1) > 1e-9)
             v.detail = "your coordinates are a multiple of the image: the same " + std::string(ref.direction() ? "direction." : "point.");
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p, true);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }
@@ -640,7 +634,7 @@ Verdict check_point(const Step& step, const Ref3& ref, const Params& p, const js
     for (const auto& mk : step.mistakes)
         if (mk.answer) {
             auto mm = eval3(*mk.answer, p);
-            if (mm && matches(*mm * ref.from)) found.push_back({mk.id, rendered(mk.message, p), ""});
+            if (mm && matches(*mm * ref.from)) found.push_back({mk.id, rendered_text(mk.message, p, true), ""});
         }
     put(v, ordered(found, step, p));
     v.headline = "Not yet";
@@ -723,7 +717,7 @@ Verdict check_quaternion(const Step& step, const Ref3& ref, const Params& p, con
     if (ok) {
         v.headline = "Correct";
         if (!quat_close(g, ref.q, step.tol)) v.detail = "\xE2\x88\x92q is the same rotation as q.";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p, true);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }
@@ -768,7 +762,7 @@ Verdict check_euler(const Step& step, const Ref3& ref, const Params& p, const js
     v.wrong_values = std::vector<int>{};
     if (ok) {
         v.headline = "Correct";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p, true);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }
@@ -826,7 +820,7 @@ Verdict check_axis_angle(const Step& step, const Ref3& ref, const Params& p, con
     v.wrong_values = std::vector<int>{};
     if (ok) {
         v.headline = "Correct";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p, true);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }
@@ -861,7 +855,7 @@ Verdict check_number(const Step& step, const Ref3& ref, const Params& p, const j
     v.value = {{"number", g}};
     if (ok) {
         v.headline = "Correct";
-        const std::string explanation = rendered(step.other_way, p);
+        const std::string explanation = rendered_text(step.other_way, p, true);
         if (!explanation.empty()) v.other_way = {{"form", "text"}, {"explanation", explanation}};
         return v;
     }

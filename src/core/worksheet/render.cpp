@@ -127,6 +127,13 @@ json render_text(const std::string& text, const Params& params, std::string* err
     return segs;
 }
 
+std::string rendered_text(const std::string& text, const Params& params, bool space3d) {
+    if (text.empty()) return "";
+    std::string s;
+    for (const auto& g : render_text(text, params, nullptr, space3d)) s += g.value("text", "");
+    return s;
+}
+
 namespace {
 std::string plain_of(const json& segs) {
     std::string s;

@@ -49,6 +49,8 @@ bool is_figure_expression(const std::string& figure, const std::string& key);
 // (its 4x4 matrix, through the 3D engine: space3d.hpp; an error when it is not installed).
 nlohmann::json render_text(const std::string& text, const Params& params, std::string* error = nullptr,
                            bool space3d = false);
+// The plain text of render_text (its segments' "text" joined; "" for an empty text).
+std::string rendered_text(const std::string& text, const Params& params, bool space3d = false);
 std::string mathml_matrix(const std::vector<std::vector<double>>& rows);  // <math><mrow><mo>[</mo><mtable>…
 std::vector<std::vector<double>> matrix_rows(const Mat3& m);               // rows as printed
 

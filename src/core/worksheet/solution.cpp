@@ -17,12 +17,6 @@ using nlohmann::json;
 namespace {
 json fail(const std::string& msg) { return {{"ok", false}, {"error", msg}}; }
 
-std::string rendered(const std::string& text, const Params& p) {
-    if (text.empty()) return "";
-    std::string s;
-    for (const auto& g : render_text(text, p)) s += g.value("text", "");
-    return s;
-}
 }  // namespace
 
 json product_steps(const Mat3& left, const Mat3& right, const std::string& left_label, const std::string& right_label) {
@@ -137,7 +131,7 @@ json solution(const Worksheet& ws, std::uint32_t variant, int step_index) {
             json labels = json::array();
             for (const auto& id : ref->choice)
                 for (const auto& op : step.options)
-                    if (op.id == id) labels.push_back(rendered(op.label, *params));
+                    if (op.id == id) labels.push_back(rendered_text(op.label, *params));
             out["answer"] = {{"choice", ref->choice}, {"labels", labels}};
             if (ref->how == Reference::Classify || ref->how == Reference::Preserves) out["summary"] = classify(ref->matrix).summary;
             break;

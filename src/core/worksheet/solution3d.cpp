@@ -15,6 +15,7 @@
 //                and the axis from R − Rᵀ]
 //   number:      "answer": {"number": deg}, "formula": ["θ = acos((tr R − 1) / 2) = acos((t − 1) / 2) = θ"]
 #include "worksheet/engine3d.hpp"
+#include "../numbers.hpp"
 
 #include <cmath>
 
@@ -26,7 +27,6 @@ namespace tl::ws::d3 {
 using nlohmann::json;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 json fail(const std::string& msg) { return {{"ok", false}, {"error", msg}}; }
 double clean(double v) { return std::fabs(v) < 1e-15 ? 0.0 : v; }
@@ -136,11 +136,6 @@ json trace_formula(const Ref3& ref) {
                             "\xC2\xB0"});
 }
 
-std::string rendered(const std::string& text, const Params& p) {
-    std::string s;
-    for (const auto& g : render_text(text, p, nullptr, true)) s += g.value("text", "");
-    return s;
-}
 }  // namespace
 
 json solution3d(const Worksheet& ws, std::uint32_t variant, int step_index) {
@@ -163,7 +158,7 @@ json solution3d(const Worksheet& ws, std::uint32_t variant, int step_index) {
                 json labels = json::array();
                 for (const auto& id : c->correct)
                     for (const auto& op : step.options)
-                        if (op.id == id) labels.push_back(rendered(op.label, *params));
+                        if (op.id == id) labels.push_back(rendered_text(op.label, *params, true));
                 out["answer"] = {{"choice", c->correct}, {"labels", labels}};
                 return out;
             }

@@ -4,18 +4,22 @@
 
 #include <cmath>
 
+#include "numbers.hpp"
+#include "rotation/euler.hpp"
 #include "rotation/expmap.hpp"
 #include "rotation/quaternion.hpp"
 #include "rotation_test_util.hpp"
+#include "transform3d.hpp"
+
+namespace t_expmap_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
 using namespace tl;
-using tl::test::finite3;
 using tl::test::kSamples;
 using tl::test::max_diff;
 using tl::test::RandomRotations;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using tl::kPi;
 
 // R = cos a I + (1 - cos a) k k^T + sin a [k]x, written out with the standard library's sin/cos
 Mat3 rodrigues_ref(double deg, Vec3 k) {
@@ -175,11 +179,6 @@ TEST(ExpMap, NoNaNFromMatricesALittleOffARotation) {
 
 // One rotation, two spellings: the exponential map and Euler's coordinate rotations agree with the 4x4
 // engine's Rodrigues and Rx/Ry/Rz (transform3d.hpp).
-#include "rotation/euler.hpp"
-#include "transform3d.hpp"
-
-namespace t_expmap_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
-
 TEST(ExpMap, AgreesWithTheFourByFourEngine) {
     RandomRotations rr(25);
     for (int n = 0; n < kSamples; ++n) {

@@ -13,7 +13,6 @@
 namespace t_quaternion_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
 using namespace tl;
-using tl::test::finite3;
 using tl::test::finiteq;
 using tl::test::kSamples;
 using tl::test::max_diff;

@@ -18,7 +18,6 @@ inline double max_diff(const Mat3& a, const Mat3& b) {
     return d;
 }
 
-inline bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 inline bool finiteq(const Quat& q) {
     return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
