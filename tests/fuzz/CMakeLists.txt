@@ -5,8 +5,8 @@
 # core targets' SOURCES properties (tlcore and its hot object library tlcore_hot, both filled from the
 # one GLOB_RECURSE in the top CMakeLists.txt). The objects cannot be shared with tlcore: the project's
 # native compiler is g++, and libFuzzer with ASan/UBSan needs clang's instrumentation in every object.
-# So each core source is compiled once here by /usr/bin/clang++ into an archive (only the members a
-# target needs are linked), with a depfile so a header change rebuilds what includes it.
+# So the core is compiled once more here by /usr/bin/clang++, in unity batches, into an archive (only
+# the members a target needs are linked), with depfiles so a header change rebuilds what includes it.
 if(TL_SANITIZE)
   return()   # the sanitizer build (tools/build.sh asan) runs the unit and CLI tests only
 endif()
@@ -21,8 +21,8 @@ set(TL_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the ctest runs")
 
 get_target_property(core_sources tlcore SOURCES)
 get_target_property(hot_sources tlcore_hot SOURCES)
-set(TL_FUZZ_CORE ${core_sources} ${hot_sources})
-list(FILTER TL_FUZZ_CORE INCLUDE REGEX "\\.cpp$")   # drops tlcore's $<TARGET_OBJECTS:tlcore_hot> entry
+list(FILTER core_sources INCLUDE REGEX "\\.cpp$")   # drops tlcore's $<TARGET_OBJECTS:tlcore_hot> entry
+list(FILTER hot_sources INCLUDE REGEX "\\.cpp$")
 
 # the core's usage requirements (tlcore_usage) spelled for a plain clang++ command line.
 # -gline-tables-only: a crash report's stack still names file:line:column, and the core compiles in
@@ -30,21 +30,46 @@ list(FILTER TL_FUZZ_CORE INCLUDE REGEX "\\.cpp$")   # drops tlcore's $<TARGET_OB
 set(TL_FUZZ_FLAGS -std=c++17 -O1 -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined
     -ffp-contract=off -DGLM_FORCE_CTOR_INIT -I "${CMAKE_SOURCE_DIR}/src/core" -isystem "${TL_SYSINC}")
 
+# As natively (the top CMakeLists.txt), the core is compiled in unity batches of 8 sources: a generated
+# objects/unity_<k>.cpp includes them (rewritten only when the list changes), the hot sources in batches
+# of their own as tlcore_hot is.
 set(core_objects "")
-foreach(src ${TL_FUZZ_CORE})
-  file(RELATIVE_PATH rel "${CMAKE_SOURCE_DIR}" "${src}")
-  set(obj "${CMAKE_CURRENT_BINARY_DIR}/objects/${rel}.o")
-  get_filename_component(obj_dir "${obj}" DIRECTORY)
-  file(MAKE_DIRECTORY "${obj_dir}")
-  add_custom_command(
-    OUTPUT "${obj}"
-    COMMAND "${TL_CLANGXX}" ${TL_FUZZ_FLAGS} -fsanitize=fuzzer-no-link -MD -MF "${obj}.d" -c "${src}" -o "${obj}"
-    DEPENDS "${src}"
-    DEPFILE "${obj}.d"
-    COMMENT "Compiling ${rel} with clang++ for the fuzz targets"
-    VERBATIM)
-  list(APPEND core_objects "${obj}")
-endforeach()
+set(batch_index 0)
+function(tl_fuzz_unity_batches)
+  set(batch "")
+  set(all ${ARGN})
+  list(LENGTH all n)
+  set(k 0)
+  foreach(src ${all})
+    list(APPEND batch "${src}")
+    math(EXPR k "${k} + 1")
+    list(LENGTH batch len)
+    if(len EQUAL 8 OR k EQUAL n)
+      set(unity "${CMAKE_CURRENT_BINARY_DIR}/objects/unity_${batch_index}.cpp")
+      set(obj "${unity}.o")
+      set(content "")
+      foreach(b ${batch})
+        string(APPEND content "#include \"${b}\"\n")
+      endforeach()
+      file(CONFIGURE OUTPUT "${unity}" CONTENT "${content}" @ONLY)
+      add_custom_command(
+        OUTPUT "${obj}"
+        COMMAND "${TL_CLANGXX}" ${TL_FUZZ_FLAGS} -fsanitize=fuzzer-no-link -MD -MF "${obj}.d" -c "${unity}" -o "${obj}"
+        DEPENDS "${unity}" ${batch}
+        DEPFILE "${obj}.d"
+        COMMENT "Compiling core batch ${batch_index} with clang++ for the fuzz targets"
+        VERBATIM)
+      list(APPEND core_objects "${obj}")
+      math(EXPR batch_index "${batch_index} + 1")
+      set(batch "")
+    endif()
+  endforeach()
+  set(core_objects ${core_objects} PARENT_SCOPE)
+  set(batch_index ${batch_index} PARENT_SCOPE)
+endfunction()
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/objects")
+tl_fuzz_unity_batches(${core_sources})
+tl_fuzz_unity_batches(${hot_sources})
 set(core_archive "${CMAKE_CURRENT_BINARY_DIR}/libtlcore_fuzz.a")
 add_custom_command(
   OUTPUT "${core_archive}"
