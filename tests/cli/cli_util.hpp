@@ -1,5 +1,8 @@
-// cli_util.hpp — run the real `transformlab` binary and capture its exit code, stdout and stderr.
+// cli_util.hpp — run the real `transformlab` binary and capture its exit code, stdout and stderr; read a
+// good run's JSON (parse_ok) and check a refused one (expect_bad).
 #pragma once
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +12,8 @@
 #include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 namespace tl::test {
 
@@ -39,6 +44,22 @@ inline Run run_cli(const std::vector<std::string>& args, const std::string& cwd 
     std::remove((base + ".out").c_str());
     std::remove((base + ".err").c_str());
     return r;
+}
+
+// A run that succeeded (exit 0, nothing on stderr) and printed JSON: that JSON (discarded when it is not).
+inline nlohmann::json parse_ok(const Run& r) {
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << r.out;
+    return j;
+}
+
+// A run refused as bad input: exit 2, `part` in the message on stderr, nothing on stdout.
+inline void expect_bad(const Run& r, const std::string& part) {
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 }  // namespace tl::test

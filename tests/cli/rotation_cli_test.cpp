@@ -12,22 +12,9 @@
 namespace t_rotation_cli_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
 using nlohmann::json;
+using tl::test::expect_bad;
+using tl::test::parse_ok;
 using tl::test::run_cli;
-
-namespace {
-json parse_ok(const tl::test::Run& r) {
-    EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_TRUE(r.err.empty()) << r.err;
-    json j = json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.out;
-    return j;
-}
-void expect_bad(const tl::test::Run& r, const std::string& part) {
-    EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-}
-}  // namespace
 
 TEST(RotationCli, RzNinetyJson) {
     const json j = parse_ok(run_cli({"rotation", "Rz(90)", "--json"}));

@@ -15,18 +15,8 @@ using tl::test::run_cli;
 using nlohmann::json;
 
 namespace {
-json parse_ok(const tl::test::Run& r) {
-    EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_TRUE(r.err.empty()) << r.err;
-    json j = json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.out;
-    return j;
-}
-void expect_bad(const tl::test::Run& r, const std::string& part) {
-    EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-}
+using tl::test::expect_bad;
+using tl::test::parse_ok;
 void expect_matrix(const json& m, const std::array<double, 9>& rows, double eps = 0) {
     ASSERT_TRUE(m.is_array());
     ASSERT_EQ(m.size(), 3u);

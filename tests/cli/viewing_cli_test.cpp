@@ -18,7 +18,8 @@ using nlohmann::json;
 using tl::test::run_cli;
 
 namespace {
-json parse_ok(const tl::test::Run& r) {
+// exit 0 and JSON, as parse_ok (cli_util.hpp) but without its empty-stderr check, and no nan or Infinity in it
+json parse_ok_finite(const tl::test::Run& r) {
     EXPECT_EQ(r.code, 0) << r.err;
     json j = json::parse(r.out, nullptr, false);
     EXPECT_FALSE(j.is_discarded()) << r.out;
@@ -26,11 +27,7 @@ json parse_ok(const tl::test::Run& r) {
     EXPECT_EQ(r.out.find("Infinity"), std::string::npos) << r.out;
     return j;
 }
-void expect_bad(const tl::test::Run& r, const std::string& part) {
-    EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-}
+using tl::test::expect_bad;
 void expect_vec(const json& a, std::initializer_list<double> want, double tol = 1e-12) {
     ASSERT_TRUE(a.is_array()) << a.dump();
     ASSERT_EQ(a.size(), want.size()) << a.dump();
@@ -42,7 +39,7 @@ const char* kPersp = "perspective(90, 1, 1, 3)";
 
 // ---- apply with a projection ----------------------------------------------------------------------------------
 TEST(ViewingCli, ApplyPerspectiveShowsClipDivideNdc) {
-    const json j = parse_ok(run_cli({"apply", kPersp, "1", "1", "-2", "--json"}));
+    const json j = parse_ok_finite(run_cli({"apply", kPersp, "1", "1", "-2", "--json"}));
     expect_vec(j["clip"], {1, 1, 1, 2});
     EXPECT_NEAR(j["w"].get<double>(), 2, 1e-12);
     expect_vec(j["ndc"], {0.5, 0.5, 0.5});
@@ -58,17 +55,17 @@ TEST(ViewingCli, ApplyPerspectiveShowsClipDivideNdc) {
 
 TEST(ViewingCli, ApplyRpiPerspective) {
     // P(2): (3, 2, 4) -> (3, 2, 4, 2) -> (1.5, 1, 2): on the image plane z = 2
-    const json j = parse_ok(run_cli({"apply", "P(2)", "3", "2", "4", "--json"}));
+    const json j = parse_ok_finite(run_cli({"apply", "P(2)", "3", "2", "4", "--json"}));
     expect_vec(j["clip"], {3, 2, 4, 2});
     expect_vec(j["ndc"], {1.5, 1, 2});
     // Pa(2): (4, 2, 2) -> (4, 2, 0, 2) -> (2, 1, 0)
-    const json k = parse_ok(run_cli({"apply", "Pa(2)", "4", "2", "2", "--json"}));
+    const json k = parse_ok_finite(run_cli({"apply", "Pa(2)", "4", "2", "2", "--json"}));
     expect_vec(k["clip"], {4, 2, 0, 2});
     expect_vec(k["ndc"], {2, 1, 0});
 }
 
 TEST(ViewingCli, ApplyBehindTheEyeAndAtInfinity) {
-    const json b = parse_ok(run_cli({"apply", kPersp, "0", "0", "2", "--json"}));
+    const json b = parse_ok_finite(run_cli({"apply", kPersp, "0", "0", "2", "--json"}));
     EXPECT_EQ(b["divide"]["side"], "behind");
     EXPECT_LT(b["w"].get<double>(), 0);
     ASSERT_TRUE(b.contains("notes")) << b.dump();
@@ -77,7 +74,7 @@ TEST(ViewingCli, ApplyBehindTheEyeAndAtInfinity) {
     ASSERT_EQ(bt.code, 0) << bt.err;
     EXPECT_NE(bt.out.find("note: "), std::string::npos) << bt.out;
     // on the eye's plane z = 0: w = 0, a point at infinity, never NaN
-    const json e = parse_ok(run_cli({"apply", kPersp, "1", "0", "0", "--json"}));
+    const json e = parse_ok_finite(run_cli({"apply", kPersp, "1", "0", "0", "--json"}));
     EXPECT_EQ(e["divide"]["side"], "eye_plane");
     EXPECT_TRUE(e["ndc"].is_null()) << e.dump();
     EXPECT_EQ(e["at_infinity"], true);
@@ -88,23 +85,23 @@ TEST(ViewingCli, ApplyBehindTheEyeAndAtInfinity) {
 }
 
 TEST(ViewingCli, ApplyAffineUnchanged) {
-    const json j = parse_ok(run_cli({"apply", "T(1,2,3)", "1", "1", "1", "--json"}));
+    const json j = parse_ok_finite(run_cli({"apply", "T(1,2,3)", "1", "1", "1", "--json"}));
     EXPECT_FALSE(j.contains("clip")) << j.dump();
     EXPECT_FALSE(j.contains("ndc")) << j.dump();
 }
 
 // ---- unproject --------------------------------------------------------------------------------------------------
 TEST(ViewingCli, UnprojectPointAndRay) {
-    const json n = parse_ok(run_cli({"unproject", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "50", "50", "0", "--json"}));
+    const json n = parse_ok_finite(run_cli({"unproject", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "50", "50", "0", "--json"}));
     expect_vec(n["ndc"], {0, 0, -1});
     expect_vec(n["point"], {0, 0, -1}, 1e-9);
-    const json f = parse_ok(run_cli({"unproject", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "100", "100", "1", "--json"}));
+    const json f = parse_ok_finite(run_cli({"unproject", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "100", "100", "1", "--json"}));
     expect_vec(f["point"], {3, 3, -3}, 1e-9);   // the far plane's corner: r f / n = 3
     // a view: the camera at (0, 0, 5) looking at the origin, so the near plane's centre is (0, 0, 4)
-    const json v = parse_ok(run_cli({"unproject", "--proj", kPersp, "--view", "lookat(0,0,5, 0,0,0, 0,1,0)", "--viewport", "0", "0",
+    const json v = parse_ok_finite(run_cli({"unproject", "--proj", kPersp, "--view", "lookat(0,0,5, 0,0,0, 0,1,0)", "--viewport", "0", "0",
                                      "100", "100", "50", "50", "0", "--json"}));
     expect_vec(v["point"], {0, 0, 4}, 1e-9);
-    const json r = parse_ok(run_cli({"unproject", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "100", "50", "--json"}));
+    const json r = parse_ok_finite(run_cli({"unproject", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "100", "50", "--json"}));
     ASSERT_TRUE(r.contains("ray")) << r.dump();
     expect_vec(r["ray"]["origin"], {1, 0, -1}, 1e-9);
     const double h = std::sqrt(0.5);
@@ -138,15 +135,15 @@ TEST(ViewingCli, UnprojectBadInputsNameTheArgument) {
 // ---- vanish -------------------------------------------------------------------------------------------------
 TEST(ViewingCli, VanishingPointAndAtInfinity) {
     // (1, 0, -1, 0) -> (1, 0, 2, 1): ndc (1, 0), on a 100 x 100 viewport the pixel (100, 50)
-    const json j = parse_ok(run_cli({"vanish", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "1", "0", "-1", "--json"}));
+    const json j = parse_ok_finite(run_cli({"vanish", "--proj", kPersp, "--viewport", "0", "0", "100", "100", "1", "0", "-1", "--json"}));
     EXPECT_EQ(j["vanishing"]["at_infinity"], false);
     expect_vec(j["vanishing"]["ndc"], {1, 0});
     expect_vec(j["vanishing"]["pixel"], {100, 50});
     // two parallel directions of different length: the same point
-    const json k = parse_ok(run_cli({"vanish", "--proj", kPersp, "3", "0", "-3", "--json"}));
+    const json k = parse_ok_finite(run_cli({"vanish", "--proj", kPersp, "3", "0", "-3", "--json"}));
     expect_vec(k["vanishing"]["ndc"], {1, 0});
     // parallel to the image plane: at infinity
-    const json i = parse_ok(run_cli({"vanish", "--proj", kPersp, "1", "0", "0", "--json"}));
+    const json i = parse_ok_finite(run_cli({"vanish", "--proj", kPersp, "1", "0", "0", "--json"}));
     EXPECT_EQ(i["vanishing"]["at_infinity"], true);
     EXPECT_TRUE(i["vanishing"]["ndc"].is_null());
     const auto t = run_cli({"vanish", "--proj", kPersp, "1", "0", "0"});
@@ -156,13 +153,13 @@ TEST(ViewingCli, VanishingPointAndAtInfinity) {
 
 TEST(ViewingCli, Horizon) {
     // the ground plane (normal y) seen by a camera at the origin looking down -z: the horizon is y_ndc = 0
-    const json j = parse_ok(run_cli({"vanish", "--proj", kPersp, "--horizon", "0", "1", "0", "--json"}));
+    const json j = parse_ok_finite(run_cli({"vanish", "--proj", kPersp, "--horizon", "0", "1", "0", "--json"}));
     EXPECT_EQ(j["horizon"]["at_infinity"], false);
     EXPECT_NEAR(j["horizon"]["ndc"]["a"].get<double>(), 0, 1e-12);
     EXPECT_NEAR(std::fabs(j["horizon"]["ndc"]["b"].get<double>()), 1, 1e-12);
     EXPECT_NEAR(j["horizon"]["ndc"]["c"].get<double>(), 0, 1e-12);
     // planes parallel to the image plane (normal z) have no horizon in the picture
-    const json z = parse_ok(run_cli({"vanish", "--proj", kPersp, "--horizon", "0", "0", "1", "--json"}));
+    const json z = parse_ok_finite(run_cli({"vanish", "--proj", kPersp, "--horizon", "0", "0", "1", "--json"}));
     EXPECT_EQ(z["horizon"]["at_infinity"], true);
 }
 

@@ -10,6 +10,7 @@
 #include "rotation/euler.hpp"
 #include "rotation/expmap.hpp"
 #include "rotation/quaternion.hpp"
+#include "mat_test_util.hpp"
 
 namespace t_expr3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
@@ -30,12 +31,7 @@ bool same_bits(const Mat4& a, const Mat4& b) {
     return true;
 }
 
-double max_diff(const Mat4& a, const Mat4& b) {
-    double d = 0;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
+using tl::test::max_diff;
 
 Dim dim_of(const std::string& s) {
     auto e = parse_transform(s);

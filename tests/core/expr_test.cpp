@@ -8,6 +8,7 @@
 #include <random>
 
 #include "expr.hpp"
+#include "mat_test_util.hpp"
 
 namespace t_expr_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
@@ -21,12 +22,7 @@ Mat3 ev(const std::string& s) {
     return r.ok() ? r.value() : Mat3(0.0);
 }
 
-double max_diff(const Mat3& a, const Mat3& b) {
-    double d = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
+using tl::test::max_diff;
 
 bool same_bits(const Mat3& a, const Mat3& b) {
     for (int r = 0; r < 3; ++r)

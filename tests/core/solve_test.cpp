@@ -10,18 +10,14 @@
 
 #include "linalg.hpp"
 #include "transform2d.hpp"
+#include "mat_test_util.hpp"
 
 namespace t_solve_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
 using namespace tl;
 
 namespace {
-double max_diff(const Mat3& a, const Mat3& b) {
-    double d = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
+using tl::test::max_diff;
 Mat3 unit_frobenius(const Mat3& m) {
     double n = 0;
     for (double v : to_rows(m)) n += v * v;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "transform2d.hpp"
+#include "mat_test_util.hpp"
 
 namespace t_transform2d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
@@ -20,12 +21,7 @@ void expect_mat_near(const Mat3& m, const std::array<double, 9>& rows, double ep
             EXPECT_NEAR(at(m, r, c), rows[r * 3 + c], eps) << "row " << r << ", column " << c;
 }
 
-double max_diff(const Mat3& a, const Mat3& b) {
-    double d = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
+using tl::test::max_diff;
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "transform3d.hpp"
+#include "mat_test_util.hpp"
 
 namespace t_transform3d_test {  // this file's own names: the test programs are unity builds (tests/CMakeLists.txt)
 
@@ -18,19 +19,8 @@ void expect_mat_near(const Mat4& m, const std::array<double, 16>& rows, double e
         for (int c = 0; c < 4; ++c) EXPECT_NEAR(at(m, r, c), rows[r * 4 + c], eps) << "row " << r << ", column " << c;
 }
 
-double max_diff(const Mat4& a, const Mat4& b) {
-    double d = 0;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
+using tl::test::max_diff;
 
-double max_diff3(const Mat3& a, const Mat3& b) {
-    double d = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
 
 bool no_nan_no_negative_zero(const Mat4& m) {
     for (double v : to_rows(m))
@@ -103,7 +93,7 @@ TEST(Transform3d, ScaleTranslateAffineLiterals) {
     Mat3 l = from_rows({1, 2, 3, 4, 5, 6, 7, 8, 10});
     const Mat4 m = from_linear(l, Vec3(7, 8, 9));
     expect_mat_near(m, {1, 2, 3, 7, 4, 5, 6, 8, 7, 8, 10, 9, 0, 0, 0, 1}, 0);
-    EXPECT_EQ(max_diff3(linear_part(m), l), 0.0);
+    EXPECT_EQ(max_diff(linear_part(m), l), 0.0);
 }
 
 TEST(Transform3d, UnitAxisNormalizesAndRefusesZero) {
@@ -130,7 +120,7 @@ TEST(Transform3d, RodriguesTermsSumToTheRotation) {
     const Angle a = Angle::deg(50);
     const RodriguesTerms t = rodrigues_terms(a, k);
     const Mat3 sum = t.cos_term + t.axis_term + t.cross_term;
-    EXPECT_LE(max_diff3(sum, rodrigues(a, k)), 1e-15);
+    EXPECT_LE(max_diff(sum, rodrigues(a, k)), 1e-15);
     // each term as written: cos a I; (1 - cos a) k k^T; sin a [k]x
     const double c = std::cos(a.radians), s = std::sin(a.radians);
     EXPECT_NEAR(at(t.cos_term, 1, 1), c, 1e-15);
@@ -160,7 +150,7 @@ TEST(Transform3d, RodriguesOnRandomAxesIsARotationFixingItsAxis) {
         const Vec3 k = *unit_axis(Vec3(u(rng), u(rng), u(rng)));
         const Angle a = Angle::deg(ang(rng));
         const Mat3 r = rodrigues(a, k);
-        EXPECT_LE(max_diff3(glm::transpose(r) * r, Mat3(1.0)), 1e-15);  // orthonormal
+        EXPECT_LE(max_diff(glm::transpose(r) * r, Mat3(1.0)), 1e-15);  // orthonormal
         EXPECT_NEAR(det3(r), 1.0, 1e-15);
         const Vec3 rk = r * k;
         EXPECT_NEAR(rk.x, k.x, 1e-15);
@@ -275,7 +265,7 @@ TEST(Transform3d, InverseSpecialCasesAreExact) {
     auto r = inverse(rigid);
     ASSERT_TRUE(r);
     const Mat3 rt = glm::transpose(linear_part(rigid));
-    EXPECT_EQ(max_diff3(linear_part(*r), rt), 0.0);  // the transpose, bit for bit
+    EXPECT_EQ(max_diff(linear_part(*r), rt), 0.0);  // the transpose, bit for bit
     EXPECT_LE(identity_error(rigid, *r), 1e-15);
     EXPECT_TRUE(no_nan_no_negative_zero(*r));
     auto rx = inverse(rotate_x(Angle::deg(90)));

@@ -1,22 +1,17 @@
-// rotation_test_util.hpp — seeded random rotations and matrix comparisons for the rotation tests.
+// rotation_test_util.hpp — seeded random rotations and matrix comparisons for the rotation tests
+// (max_diff: mat_test_util.hpp).
 #pragma once
 #include <cmath>
 #include <random>
 
 #include "rotation/quaternion.hpp"
 #include "transform2d.hpp"
+#include "../mat_test_util.hpp"
 
 namespace tl::test {
 
 constexpr int kSamples = 2000;   // random cases per property
 constexpr unsigned kSeed = 20261216;
-
-inline double max_diff(const Mat3& a, const Mat3& b) {
-    double d = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
 
 inline bool finiteq(const Quat& q) {
     return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "viewing/viewing.hpp"
+#include "../mat_test_util.hpp"
 
 namespace tl::viewing::vtest {
 
@@ -39,12 +40,7 @@ inline Mat4 mat_from_rows(const nlohmann::json& rows) {
     return from_rows4(a);
 }
 // The largest entry-wise difference of two 4x4 matrices.
-inline double max_diff(const Mat4& a, const Mat4& b) {
-    double d = 0;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(at(a, r, c) - at(b, r, c)));
-    return d;
-}
+using tl::test::max_diff;   // mat_test_util.hpp
 
 // Every number in j is finite and not -0.
 inline void expect_clean(const nlohmann::json& j) {
